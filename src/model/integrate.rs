@@ -1,0 +1,329 @@
+//! Time integration of `M q'' + C q' + K q = T_F^T F(angle, w, alpha)` for
+//! any step and any speed history (MODEL.md §8.3).
+//!
+//! The system is linear, so the state `x = [q; q']` is advanced with its
+//! exact transition matrix `Phi(h) = exp(A h)`:
+//!
+//! * **constant speed** (alpha = 0): `x(t) = x_p(t) + Phi (x(t_n) - x_p(t_n))`
+//!   with `x_p` the exact periodic solution. Exact up to rounding, for any h.
+//! * **varying speed**: `x_{n+1} = Phi x_n + sum_k G_k F(t_n + s_k)` with
+//!   `G_k = w_k exp(A (h - s_k)) B`, 5-point Gauss-Legendre nodes `s_k`.
+//!   The step is split into substeps with `Omega h_sub <= 1`, where Omega is
+//!   the highest force frequency plus the highest natural frequency [rad/s];
+//!   the quadrature's relative error per substep is then below
+//!   `(5!)^4 / (11 (10!)^3) (Omega h)^10 < 4e-13`.
+
+use std::f64::consts::TAU;
+
+use nalgebra::{SMatrix, SVector, Vector2, Vector3, Vector6};
+
+use crate::model::error::ModelError;
+use crate::model::modes::modes;
+use crate::model::steady::PeriodicSolution;
+use crate::model::system::Model;
+
+type Matrix12 = SMatrix<f64, 12, 12>;
+type Vector12 = SVector<f64, 12>;
+type Input = SMatrix<f64, 12, 2>;
+
+/// Gauss-Legendre nodes on [-1, 1] and weights, 5 points.
+const GAUSS_NODES: [f64; 5] = [
+    -0.906_179_845_938_664,
+    -0.538_469_310_105_683,
+    0.0,
+    0.538_469_310_105_683,
+    0.906_179_845_938_664,
+];
+const GAUSS_WEIGHTS: [f64; 5] = [
+    0.236_926_885_056_189,
+    0.478_628_670_499_366,
+    0.568_888_888_888_889,
+    0.478_628_670_499_366,
+    0.236_926_885_056_189,
+];
+
+/// Largest `Omega h` per substep on the varying-speed path.
+const MAX_PHASE_PER_SUBSTEP: f64 = 1.0;
+
+/// The body's motion and the crank's angle at one instant.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct State {
+    /// Generalised displacement `[X, Y, Z, phi, theta, psi]` [m, rad].
+    pub q: Vector6<f64>,
+    /// Generalised velocity [m/s, rad/s].
+    pub v: Vector6<f64>,
+    /// Crank angle, kept in [0, 2 pi) [rad].
+    pub angle: f64,
+    /// Time [s].
+    pub time: f64,
+}
+
+impl State {
+    /// At rest in static equilibrium, crank angle 0.
+    pub fn rest(time: f64) -> State {
+        State {
+            q: Vector6::zeros(),
+            v: Vector6::zeros(),
+            angle: 0.0,
+            time,
+        }
+    }
+
+    /// On the periodic steady state at speed `omega` [rad/s], crank angle 0.
+    pub fn periodic(model: &Model, omega: f64, time: f64) -> Result<State, ModelError> {
+        let (q, v) = PeriodicSolution::solve(model, omega)?.state_at(0.0);
+        Ok(State {
+            q,
+            v,
+            angle: 0.0,
+            time,
+        })
+    }
+
+    fn packed(&self) -> Vector12 {
+        let mut x = Vector12::zeros();
+        x.fixed_rows_mut::<6>(0).copy_from(&self.q);
+        x.fixed_rows_mut::<6>(6).copy_from(&self.v);
+        x
+    }
+
+    fn unpack(&mut self, x: &Vector12) {
+        self.q = x.fixed_rows::<6>(0).into_owned();
+        self.v = x.fixed_rows::<6>(6).into_owned();
+    }
+}
+
+/// Everything the model outputs at one instant.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Outputs {
+    /// Sensor-point acceleration `T(r_P) q''` [m/s^2].
+    pub sensor_acc: Vector3<f64>,
+    /// CG linear [m/s^2] and angular [rad/s^2] acceleration `q''`.
+    pub cg_acc: Vector6<f64>,
+    /// Generalised displacement [m, rad].
+    pub q: Vector6<f64>,
+    /// Generalised velocity [m/s, rad/s].
+    pub v: Vector6<f64>,
+    /// Force [N] and moment about the base centre [N m] on the shell.
+    pub base: Vector6<f64>,
+}
+
+/// Transition matrices for one step length.
+#[derive(Clone, Debug)]
+struct Propagator {
+    h: f64,
+    transition: Matrix12,
+    /// Input matrices at the Gauss nodes, weights and h/2 included.
+    gauss: [Input; 5],
+}
+
+/// The periodic solution at one speed as real coefficients of `x_p`.
+#[derive(Clone, Debug)]
+struct Periodic {
+    omega: f64,
+    coefficients: Vec<SMatrix<f64, 12, 2>>,
+    orders: Vec<f64>,
+}
+
+impl Periodic {
+    fn state(&self, angle: f64) -> Vector12 {
+        let mut x = Vector12::zeros();
+        for (c, order) in self.coefficients.iter().zip(&self.orders) {
+            let (s, co) = (order * angle).sin_cos();
+            x += c * Vector2::new(co, s);
+        }
+        x
+    }
+}
+
+/// Advances a [`State`] of one model; caches transition matrices per step length.
+#[derive(Clone, Debug)]
+pub struct Integrator {
+    model: Model,
+    system: Matrix12,
+    input: Input,
+    minv_stiffness: SMatrix<f64, 6, 6>,
+    minv_damping: SMatrix<f64, 6, 6>,
+    minv_force: SMatrix<f64, 6, 2>,
+    highest_natural: f64,
+    propagators: Vec<Propagator>,
+    periodic: Option<Periodic>,
+}
+
+/// How many step lengths keep their transition matrices.
+const PROPAGATOR_CACHE: usize = 4;
+
+impl Integrator {
+    /// Prepares the state-space form `x' = A x + B F` of `model`.
+    pub fn new(model: &Model) -> Result<Integrator, ModelError> {
+        let minv = model.mass.try_inverse().ok_or_else(|| {
+            ModelError::Inconsistent("the mass matrix is singular".to_string())
+        })?;
+        let minv_stiffness = minv * model.stiffness;
+        let minv_damping = minv * model.damping;
+        let minv_force = minv * model.force_map;
+        let mut system = Matrix12::zeros();
+        system
+            .fixed_view_mut::<6, 6>(0, 6)
+            .copy_from(&SMatrix::<f64, 6, 6>::identity());
+        system.fixed_view_mut::<6, 6>(6, 0).copy_from(&(-minv_stiffness));
+        system.fixed_view_mut::<6, 6>(6, 6).copy_from(&(-minv_damping));
+        let mut input = Input::zeros();
+        input.fixed_view_mut::<6, 2>(6, 0).copy_from(&minv_force);
+        let highest_natural = modes(model)
+            .last()
+            .map_or(0.0, |m| m.frequency * TAU);
+        Ok(Integrator {
+            model: model.clone(),
+            system,
+            input,
+            minv_stiffness,
+            minv_damping,
+            minv_force,
+            highest_natural,
+            propagators: Vec::new(),
+            periodic: None,
+        })
+    }
+
+    /// The model being integrated.
+    pub fn model(&self) -> &Model {
+        &self.model
+    }
+
+    /// Advances `state` by `h` [s] with the crank speed `omega + alpha s`
+    /// (s the time since the step's start) [rad/s, rad/s^2].
+    pub fn step(
+        &mut self,
+        state: &mut State,
+        h: f64,
+        omega: f64,
+        alpha: f64,
+    ) -> Result<(), ModelError> {
+        if !(h > 0.0 && h.is_finite()) {
+            return Err(ModelError::InvalidRequest(format!(
+                "step size h = {h} s must be positive and finite"
+            )));
+        }
+        if !omega.is_finite() || !alpha.is_finite() {
+            return Err(ModelError::InvalidRequest(format!(
+                "crank speed {omega} rad/s and acceleration {alpha} rad/s2 must be finite"
+            )));
+        }
+        if alpha == 0.0 {
+            self.step_constant(state, h, omega)?;
+        } else {
+            self.step_varying(state, h, omega, alpha);
+        }
+        state.time += h;
+        Ok(())
+    }
+
+    fn step_constant(&mut self, state: &mut State, h: f64, omega: f64) -> Result<(), ModelError> {
+        self.periodic_at(omega)?;
+        let propagator = self.propagator(h);
+        let Some(periodic) = self.periodic.as_ref() else {
+            unreachable!("periodic_at stores the solution it returns Ok for");
+        };
+        let next_angle = wrap_angle(state.angle + omega * h);
+        let x0 = state.packed() - periodic.state(state.angle);
+        let x1 = periodic.state(next_angle) + self.propagators[propagator].transition * x0;
+        state.unpack(&x1);
+        state.angle = next_angle;
+        Ok(())
+    }
+
+    fn step_varying(&mut self, state: &mut State, h: f64, omega: f64, alpha: f64) {
+        let fastest = omega.abs().max((omega + alpha * h).abs());
+        let phase_rate =
+            f64::from(self.model.excitation.highest_order()) * fastest + self.highest_natural;
+        let substeps = ((phase_rate * h / MAX_PHASE_PER_SUBSTEP).ceil() as usize).max(1);
+        let sub = h / substeps as f64;
+        let p = self.propagator(sub);
+        let mut x = state.packed();
+        for n in 0..substeps {
+            let s0 = n as f64 * sub;
+            let w0 = omega + alpha * s0;
+            let angle0 = state.angle + omega * s0 + 0.5 * alpha * s0 * s0;
+            let mut forced = self.propagators[p].transition * x;
+            for (k, node) in GAUSS_NODES.iter().enumerate() {
+                let s = 0.5 * sub * (1.0 + node);
+                let angle = angle0 + w0 * s + 0.5 * alpha * s * s;
+                let force = self.model.excitation.force(angle, w0 + alpha * s, alpha);
+                forced += self.propagators[p].gauss[k] * force;
+            }
+            x = forced;
+        }
+        state.unpack(&x);
+        state.angle = wrap_angle(state.angle + omega * h + 0.5 * alpha * h * h);
+    }
+
+    /// Outputs of `state` with the crank at speed `omega`, acceleration `alpha`.
+    pub fn outputs(&self, state: &State, omega: f64, alpha: f64) -> Outputs {
+        let force = self.model.excitation.force(state.angle, omega, alpha);
+        let cg_acc =
+            self.minv_force * force - self.minv_stiffness * state.q - self.minv_damping * state.v;
+        Outputs {
+            sensor_acc: self.model.sensor_map * cg_acc,
+            cg_acc,
+            q: state.q,
+            v: state.v,
+            base: self.model.base_stiffness * state.q + self.model.base_damping * state.v,
+        }
+    }
+
+    /// Total mechanical energy `q'^T M q' / 2 + q^T K q / 2` [J].
+    pub fn energy(&self, state: &State) -> f64 {
+        0.5 * state.v.dot(&(self.model.mass * state.v))
+            + 0.5 * state.q.dot(&(self.model.stiffness * state.q))
+    }
+
+    /// Index of the cached propagator for `h`, computing it when missing.
+    fn propagator(&mut self, h: f64) -> usize {
+        if let Some(i) = self.propagators.iter().position(|p| p.h == h) {
+            return i;
+        }
+        let transition = (self.system * h).exp();
+        let gauss = std::array::from_fn(|k| {
+            let s = 0.5 * h * (1.0 + GAUSS_NODES[k]);
+            (self.system * (h - s)).exp() * self.input * (0.5 * h * GAUSS_WEIGHTS[k])
+        });
+        if self.propagators.len() == PROPAGATOR_CACHE {
+            self.propagators.remove(0);
+        }
+        self.propagators.push(Propagator {
+            h,
+            transition,
+            gauss,
+        });
+        self.propagators.len() - 1
+    }
+
+    /// Makes the periodic solution at `omega` current.
+    fn periodic_at(&mut self, omega: f64) -> Result<(), ModelError> {
+        if self.periodic.as_ref().is_some_and(|p| p.omega == omega) {
+            return Ok(());
+        }
+        let solution = PeriodicSolution::solve(&self.model, omega)?;
+        self.periodic = Some(Periodic {
+            omega,
+            coefficients: solution.state_coefficients(),
+            orders: solution
+                .harmonics
+                .iter()
+                .map(|h| f64::from(h.order))
+                .collect(),
+        });
+        Ok(())
+    }
+}
+
+/// Reduces an angle to [0, 2 pi).
+fn wrap_angle(angle: f64) -> f64 {
+    let wrapped = angle.rem_euclid(TAU);
+    if wrapped >= TAU {
+        0.0
+    } else {
+        wrapped
+    }
+}

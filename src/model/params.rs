@@ -1,0 +1,554 @@
+//! The model's parameters: one table of names, kinds, units, valid ranges and
+//! descriptions, and a flat value set indexed by [`Param`].
+//!
+//! The same names are used by the presets, the command line, the FMU's
+//! variables and the documentation. Values are stored as `f64`; integer,
+//! boolean and enumeration parameters hold whole numbers.
+
+use std::fmt;
+use std::ops::Index;
+
+use crate::model::error::ModelError;
+
+/// How a parameter's value is interpreted.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Kind {
+    /// A real number in SI units.
+    Real,
+    /// A whole number.
+    Integer,
+    /// 0 (false) or 1 (true).
+    Boolean,
+    /// One of a list of named items; the value is the item's number.
+    Enumeration(&'static Enumeration),
+}
+
+/// A named list of choices, numbered from `first`.
+#[derive(Debug, PartialEq, Eq)]
+pub struct Enumeration {
+    /// Type name, as used in the FMU's `<TypeDefinitions>`.
+    pub type_name: &'static str,
+    /// Number of the first item.
+    pub first: i32,
+    /// Items as `(name, description)`, in numeric order.
+    pub items: &'static [(&'static str, &'static str)],
+}
+
+impl Enumeration {
+    /// Item name for a value, if the value is one of the items.
+    pub fn name_of(&self, value: i32) -> Option<&'static str> {
+        let index = usize::try_from(value - self.first).ok()?;
+        self.items.get(index).map(|(name, _)| *name)
+    }
+
+    /// Value of a named item.
+    pub fn value_of(&self, name: &str) -> Option<i32> {
+        self.items
+            .iter()
+            .position(|(item, _)| *item == name)
+            .map(|index| self.first + index as i32)
+    }
+
+    /// Largest valid value.
+    pub fn last(&self) -> i32 {
+        self.first + self.items.len() as i32 - 1
+    }
+
+    /// The choices as `1 (name), 2 (name)`.
+    pub fn listing(&self) -> String {
+        self.items
+            .iter()
+            .enumerate()
+            .map(|(i, (name, _))| format!("{} ({name})", self.first + i as i32))
+            .collect::<Vec<_>>()
+            .join(", ")
+    }
+}
+
+/// A closed or open interval of valid values.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Range {
+    /// Lower bound.
+    pub min: f64,
+    /// Whether the lower bound itself is excluded.
+    pub min_open: bool,
+    /// Upper bound.
+    pub max: f64,
+}
+
+impl Range {
+    /// `min <= v <= max`.
+    pub const fn closed(min: f64, max: f64) -> Self {
+        Range {
+            min,
+            min_open: false,
+            max,
+        }
+    }
+
+    /// `min < v <= max`.
+    pub const fn above(min: f64, max: f64) -> Self {
+        Range {
+            min,
+            min_open: true,
+            max,
+        }
+    }
+
+    /// Whether `value` lies inside.
+    pub fn contains(&self, value: f64) -> bool {
+        let above_min = if self.min_open {
+            value > self.min
+        } else {
+            value >= self.min
+        };
+        above_min && value <= self.max
+    }
+}
+
+impl fmt::Display for Range {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let open = if self.min_open { '(' } else { '[' };
+        write!(f, "{open}{}, {}]", self.min, self.max)
+    }
+}
+
+/// Everything known about one parameter.
+#[derive(Debug)]
+pub struct ParamSpec {
+    /// Structured name, e.g. `spring.d`.
+    pub name: &'static str,
+    /// How the value is read.
+    pub kind: Kind,
+    /// SI unit (empty for dimensionless).
+    pub unit: &'static str,
+    /// Unit engineers prefer to read (for example `mm`), if different.
+    pub display_unit: Option<&'static str>,
+    /// Valid values.
+    pub range: Range,
+    /// What the parameter means.
+    pub description: &'static str,
+}
+
+/// Spring arrangements (MODEL.md §2).
+pub static ARRANGEMENT: Enumeration = Enumeration {
+    type_name: "Arrangement",
+    first: 0,
+    items: &[
+        ("explicit", "a, b and L as given by mount.a, mount.b, mount.L"),
+        ("narrow", "No. 1: a = b = L = 35 mm (assumed)"),
+        ("narrowY", "No. 2: a = b = 41.25 mm, L = 30 mm (assumed)"),
+        ("narrowX", "No. 3: a = b = 30 mm, L = 41.25 mm (assumed)"),
+        ("initial", "No. 4: a = b = L = 41.25 mm (the paper's Table 3)"),
+    ],
+};
+
+/// Spring wire materials (MODEL.md §4.3).
+pub static MATERIAL: Enumeration = Enumeration {
+    type_name: "Material",
+    first: 1,
+    items: &[
+        ("musicWire", "music wire, ASTM A228"),
+        ("hardDrawn", "hard-drawn wire, ASTM A227 (the paper's spring steel)"),
+        ("chromeVanadium", "chrome-vanadium, ASTM A232"),
+        ("chromeSilicon", "chrome-silicon, ASTM A401"),
+    ],
+};
+
+/// How the spring rates are obtained.
+pub static SPRING_MODE: Enumeration = Enumeration {
+    type_name: "SpringMode",
+    first: 1,
+    items: &[
+        (
+            "design",
+            "K, k' and h_s from wire diameter, coil diameter, coils, closing index, material",
+        ),
+        ("rates", "K and k' given directly"),
+        (
+            "ratesFromLength",
+            "K given, k' from C1, D and the loaded length h_s (the paper's Table 3)",
+        ),
+    ],
+};
+
+/// Damping models (MODEL.md §5).
+pub static DAMPING_MODEL: Enumeration = Enumeration {
+    type_name: "DampingModel",
+    first: 1,
+    items: &[
+        ("none", "no damping"),
+        ("mount", "a damper c = beta k in each mount"),
+        ("rayleigh", "C = alpha M + beta K"),
+    ],
+};
+
+/// What drives the body.
+pub static EXCITATION: Enumeration = Enumeration {
+    type_name: "Excitation",
+    first: 1,
+    items: &[
+        ("crank", "slider-crank piston force plus rotating unbalance"),
+        (
+            "quadrature",
+            "the paper's verification test: equal forces in X and Y, pi/2 out of phase",
+        ),
+    ],
+};
+
+/// An upper bound for lengths and positions: 1 m is far beyond any compressor.
+const METRE: f64 = 1.0;
+
+macro_rules! parameter_table {
+    ($( $id:ident => $name:literal, $kind:expr, $unit:literal, $display:expr, $range:expr, $desc:literal; )*) => {
+        /// A parameter of the model, an index into [`Parameters`].
+        #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+        pub enum Param { $( #[doc = $desc] $id, )* }
+
+        impl Param {
+            /// All parameters, in table order.
+            pub const ALL: &'static [Param] = &[ $( Param::$id, )* ];
+        }
+
+        /// The parameter table, in the order of [`Param::ALL`].
+        pub static SPECS: &[ParamSpec] = &[ $( ParamSpec {
+            name: $name,
+            kind: $kind,
+            unit: $unit,
+            display_unit: $display,
+            range: $range,
+            description: $desc,
+        }, )* ];
+    };
+}
+
+parameter_table! {
+    BodyMass => "body.mass", Kind::Real, "kg", None, Range::above(0.0, 1000.0),
+        "Mass of the suspended compressor body";
+    BodyIxx => "body.Ixx", Kind::Real, "kg.m2", None, Range::above(0.0, 100.0),
+        "Moment of inertia about the X axis through the CG (I_phi)";
+    BodyIyy => "body.Iyy", Kind::Real, "kg.m2", None, Range::above(0.0, 100.0),
+        "Moment of inertia about the Y axis through the CG (I_theta)";
+    BodyIzz => "body.Izz", Kind::Real, "kg.m2", None, Range::above(0.0, 100.0),
+        "Moment of inertia about the Z axis through the CG (I_psi)";
+    BodyIxy => "body.Ixy", Kind::Real, "kg.m2", None, Range::closed(-100.0, 100.0),
+        "Product of inertia integral of x*y dm (the tensor holds -Ixy)";
+    BodyIxz => "body.Ixz", Kind::Real, "kg.m2", None, Range::closed(-100.0, 100.0),
+        "Product of inertia integral of x*z dm (the tensor holds -Ixz)";
+    BodyIyz => "body.Iyz", Kind::Real, "kg.m2", None, Range::closed(-100.0, 100.0),
+        "Product of inertia integral of y*z dm (the tensor holds -Iyz)";
+    BodyCgHeight => "body.cgHeight", Kind::Real, "m", Some("mm"), Range::closed(0.0, METRE),
+        "Height d of the CG above the spring tops";
+    MountArrangement => "mount.arrangement", Kind::Enumeration(&ARRANGEMENT), "", None,
+        Range::closed(0.0, 4.0),
+        "Spring arrangement: 0 explicit (mount.a, mount.b, mount.L), 1-4 the paper's symmetric layouts";
+    MountA => "mount.a", Kind::Real, "m", Some("mm"), Range::above(0.0, METRE),
+        "X distance a from the CG to springs 1 and 2 (used when mount.arrangement = 0)";
+    MountB => "mount.b", Kind::Real, "m", Some("mm"), Range::above(0.0, METRE),
+        "X distance b from the CG to springs 3 and 4 (used when mount.arrangement = 0)";
+    MountL => "mount.L", Kind::Real, "m", Some("mm"), Range::above(0.0, METRE),
+        "Half distance L between the springs in Y (used when mount.arrangement = 0)";
+    MountGravityStiffness => "mount.gravityStiffness", Kind::Boolean, "", None, Range::closed(0.0, 1.0),
+        "Include the gravity preload geometric stiffness (K_phiphi, K_thetatheta minus m g d)";
+    SpringMode => "spring.mode", Kind::Enumeration(&SPRING_MODE), "", None, Range::closed(1.0, 3.0),
+        "How the spring rates are obtained: 1 design, 2 rates, 3 ratesFromLength";
+    SpringWireDiameter => "spring.d", Kind::Real, "m", Some("mm"), Range::closed(0.8e-3, 2.0e-3),
+        "Wire diameter d (Table 4: 0.8 to 2 mm)";
+    SpringCoilDiameter => "spring.D", Kind::Real, "m", Some("mm"), Range::closed(8.0e-3, 20.0e-3),
+        "Mean coil diameter D (Table 4: 8 to 20 mm)";
+    SpringActiveCoils => "spring.Na", Kind::Integer, "", None, Range::closed(3.0, 15.0),
+        "Number of active coils Na (Table 4: 3 to 15)";
+    SpringClosingIndex => "spring.xi", Kind::Real, "", None, Range::closed(0.15, 20.0),
+        "Closing index: fractional overrun to closure, F_solid = (1 + xi) m g (Table 4: 0.15 to 20)";
+    SpringMaterial => "spring.material", Kind::Enumeration(&MATERIAL), "", None, Range::closed(1.0, 4.0),
+        "Wire material: 1 music wire, 2 hard-drawn, 3 chrome-vanadium, 4 chrome-silicon";
+    SpringAxialRate => "spring.K", Kind::Real, "N/m", None, Range::above(0.0, 1.0e7),
+        "Axial rate K of one spring (used in the rates modes)";
+    SpringLateralRate => "spring.kLateral", Kind::Real, "N/m", None, Range::above(0.0, 1.0e7),
+        "Lateral rate k' of one spring (used in spring.mode = rates)";
+    SpringChartCoefficient => "spring.C1", Kind::Real, "", None, Range::above(0.0, 100.0),
+        "Chart coefficient C1 of the lateral-rate formula (Harris and Crede; the paper: 1.25)";
+    SpringLoadedLength => "spring.loadedLength", Kind::Real, "m", Some("mm"), Range::above(0.0, METRE),
+        "Spring length h_s under the static load (used in spring.mode = ratesFromLength)";
+    DampingModel => "damping.model", Kind::Enumeration(&DAMPING_MODEL), "", None, Range::closed(1.0, 3.0),
+        "Damping: 1 none, 2 mount dampers c = beta k, 3 Rayleigh C = alpha M + beta K";
+    DampingBeta => "damping.beta", Kind::Real, "s", Some("ms"), Range::closed(0.0, 1.0),
+        "Stiffness-proportional damping coefficient beta";
+    DampingAlpha => "damping.alpha", Kind::Real, "1/s", None, Range::closed(0.0, 1000.0),
+        "Mass-proportional damping coefficient alpha (Rayleigh only)";
+    ExcitationType => "excitation.type", Kind::Enumeration(&EXCITATION), "", None, Range::closed(1.0, 2.0),
+        "Excitation: 1 crank (piston and unbalance), 2 quadrature test force";
+    ExcitationAmplitude => "excitation.amplitude", Kind::Real, "N", None, Range::closed(0.0, 1.0e5),
+        "Amplitude of each quadrature test force (the paper's Table 2: 20 N)";
+    PistonMass => "piston.mass", Kind::Real, "kg", Some("g"), Range::closed(0.0, 100.0),
+        "Reciprocating mass m_p (piston and small end of the rod)";
+    CrankRadius => "crank.radius", Kind::Real, "m", Some("mm"), Range::above(0.0, METRE),
+        "Crank radius r";
+    CrankRodLength => "crank.rodLength", Kind::Real, "m", Some("mm"), Range::above(0.0, METRE),
+        "Connecting-rod length l (must exceed the crank radius)";
+    UnbalanceMoment => "unbalance.me", Kind::Real, "kg.m", None, Range::closed(0.0, 100.0),
+        "Rotating unbalance m_u*epsilon, the counterweight at crank angle + pi";
+    ForceHeight => "force.height", Kind::Real, "m", Some("mm"), Range::closed(-METRE, METRE),
+        "Height l_z of the force point above the CG";
+    SensorX => "sensor.x", Kind::Real, "m", Some("mm"), Range::closed(-METRE, METRE),
+        "Accelerometer position x relative to the CG";
+    SensorY => "sensor.y", Kind::Real, "m", Some("mm"), Range::closed(-METRE, METRE),
+        "Accelerometer position y relative to the CG";
+    SensorZ => "sensor.z", Kind::Real, "m", Some("mm"), Range::closed(-METRE, METRE),
+        "Accelerometer position z relative to the CG";
+    CrankSpeed => "crank.speed", Kind::Real, "Hz", None, Range::closed(0.0, 500.0),
+        "Crank speed (rotations per second)";
+    Gravity => "env.gravity", Kind::Real, "m/s2", None, Range::closed(0.0, 100.0),
+        "Gravitational acceleration, for the static spring load m g";
+}
+
+impl Param {
+    /// The parameter's table entry.
+    pub fn spec(self) -> &'static ParamSpec {
+        &SPECS[self as usize]
+    }
+
+    /// The parameter's structured name.
+    pub fn name(self) -> &'static str {
+        self.spec().name
+    }
+
+    /// Looks a parameter up by its structured name.
+    pub fn from_name(name: &str) -> Option<Param> {
+        Param::ALL.iter().copied().find(|p| p.name() == name)
+    }
+
+    /// Number of parameters.
+    pub const COUNT: usize = Param::ALL.len();
+}
+
+/// A complete set of parameter values, checked one by one on every write.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Parameters {
+    values: [f64; Param::COUNT],
+}
+
+impl Index<Param> for Parameters {
+    type Output = f64;
+    fn index(&self, param: Param) -> &f64 {
+        &self.values[param as usize]
+    }
+}
+
+impl Default for Parameters {
+    /// The `paper` preset.
+    fn default() -> Self {
+        crate::model::presets::paper()
+    }
+}
+
+impl Parameters {
+    /// A value set with every entry zero, to be filled by a preset.
+    pub(crate) fn zeroed() -> Self {
+        Parameters {
+            values: [0.0; Param::COUNT],
+        }
+    }
+
+    /// Sets one value after checking it against the parameter's kind and range.
+    pub fn set(&mut self, param: Param, value: f64) -> Result<(), ModelError> {
+        check_value(param, value)?;
+        self.values[param as usize] = value;
+        Ok(())
+    }
+
+    /// Sets a value given as text: a number, or an enumeration item's name.
+    pub fn set_text(&mut self, param: Param, text: &str) -> Result<(), ModelError> {
+        let value = parse_value(param, text)?;
+        self.set(param, value)
+    }
+
+    /// Sets a value by structured name.
+    pub fn set_named(&mut self, name: &str, value: f64) -> Result<(), ModelError> {
+        let param = Param::from_name(name).ok_or_else(|| ModelError::unknown(name))?;
+        self.set(param, value)
+    }
+
+    /// Value as an integer (integer, boolean and enumeration parameters).
+    pub fn integer(&self, param: Param) -> i32 {
+        self[param] as i32
+    }
+
+    /// Value as a boolean.
+    pub fn flag(&self, param: Param) -> bool {
+        self[param] != 0.0
+    }
+
+    /// All values, in table order.
+    pub fn values(&self) -> &[f64; Param::COUNT] {
+        &self.values
+    }
+
+    /// A value formatted for people: enumeration names, whole numbers.
+    pub fn display(&self, param: Param) -> String {
+        format_value(param, self[param])
+    }
+
+    /// Parameters that do not influence the model with the current choices of
+    /// `mount.arrangement`, `spring.mode`, `damping.model` and `excitation.type`.
+    pub fn unused(&self) -> Vec<Param> {
+        use Param::*;
+        let mut unused = Vec::new();
+        if self.integer(MountArrangement) != 0 {
+            unused.extend([MountA, MountB, MountL]);
+        }
+        match self.integer(SpringMode) {
+            1 => unused.extend([SpringAxialRate, SpringLateralRate, SpringLoadedLength]),
+            2 => unused.extend([
+                SpringWireDiameter,
+                SpringCoilDiameter,
+                SpringActiveCoils,
+                SpringClosingIndex,
+                SpringMaterial,
+                SpringChartCoefficient,
+                SpringLoadedLength,
+            ]),
+            _ => unused.extend([
+                SpringWireDiameter,
+                SpringActiveCoils,
+                SpringClosingIndex,
+                SpringMaterial,
+                SpringLateralRate,
+            ]),
+        }
+        match self.integer(DampingModel) {
+            1 => unused.extend([DampingBeta, DampingAlpha]),
+            2 => unused.push(DampingAlpha),
+            _ => {}
+        }
+        match self.integer(ExcitationType) {
+            1 => unused.push(ExcitationAmplitude),
+            _ => unused.extend([PistonMass, CrankRadius, CrankRodLength, UnbalanceMoment]),
+        }
+        unused.sort();
+        unused
+    }
+}
+
+/// Checks one value against its parameter's kind and range.
+pub fn check_value(param: Param, value: f64) -> Result<(), ModelError> {
+    let spec = param.spec();
+    if !value.is_finite() {
+        return Err(ModelError::out_of_range(param, value));
+    }
+    match spec.kind {
+        Kind::Real => {}
+        Kind::Integer | Kind::Boolean => {
+            if value.fract() != 0.0 {
+                return Err(ModelError::NotWhole {
+                    name: spec.name,
+                    value,
+                    range: spec.range,
+                });
+            }
+        }
+        Kind::Enumeration(choices) => {
+            if value.fract() != 0.0 || choices.name_of(value as i32).is_none() {
+                return Err(ModelError::NotAChoice {
+                    name: spec.name,
+                    value: value.to_string(),
+                    choices: choices.listing(),
+                });
+            }
+        }
+    }
+    if !spec.range.contains(value) {
+        return Err(ModelError::out_of_range(param, value));
+    }
+    Ok(())
+}
+
+/// Reads a value written by a person: a number (`true`/`false` for booleans,
+/// an item name or number for enumerations).
+pub fn parse_value(param: Param, text: &str) -> Result<f64, ModelError> {
+    let text = text.trim();
+    let spec = param.spec();
+    match spec.kind {
+        Kind::Enumeration(choices) => {
+            if let Some(value) = choices.value_of(text) {
+                return Ok(f64::from(value));
+            }
+        }
+        Kind::Boolean => match text {
+            "true" => return Ok(1.0),
+            "false" => return Ok(0.0),
+            _ => {}
+        },
+        Kind::Real | Kind::Integer => {}
+    }
+    text.parse::<f64>().map_err(|_| match spec.kind {
+        Kind::Enumeration(choices) => ModelError::NotAChoice {
+            name: spec.name,
+            value: text.to_string(),
+            choices: choices.listing(),
+        },
+        _ => ModelError::NotANumber {
+            name: spec.name,
+            text: text.to_string(),
+            range: spec.range,
+        },
+    })
+}
+
+/// Formats a value for people: item names for enumerations.
+pub fn format_value(param: Param, value: f64) -> String {
+    match param.spec().kind {
+        Kind::Enumeration(choices) => choices
+            .name_of(value as i32)
+            .map_or_else(|| value.to_string(), str::to_string),
+        Kind::Boolean => (value != 0.0).to_string(),
+        Kind::Integer => format!("{}", value as i64),
+        Kind::Real => format!("{value}"),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn table_order_matches_enum() {
+        for (index, param) in Param::ALL.iter().enumerate() {
+            assert_eq!(*param as usize, index);
+            assert_eq!(Param::from_name(param.name()), Some(*param));
+        }
+    }
+
+    #[test]
+    fn enumeration_bounds_match_ranges() {
+        for spec in SPECS {
+            if let Kind::Enumeration(choices) = spec.kind {
+                assert_eq!(spec.range.min, f64::from(choices.first), "{}", spec.name);
+                assert_eq!(spec.range.max, f64::from(choices.last()), "{}", spec.name);
+            }
+        }
+    }
+
+    #[test]
+    fn rejects_out_of_range_nan_and_fractional_integers() {
+        let mut p = Parameters::default();
+        let err = p.set(Param::BodyMass, -1.0).unwrap_err().to_string();
+        assert!(err.contains("body.mass") && err.contains("(0, 1000]"), "{err}");
+        assert!(p.set(Param::BodyMass, 0.0).is_err());
+        assert!(p.set(Param::SpringWireDiameter, f64::NAN).is_err());
+        let err = p.set(Param::SpringActiveCoils, 7.5).unwrap_err().to_string();
+        assert!(err.contains("spring.Na") && err.contains("whole"), "{err}");
+        let err = p.set_text(Param::SpringMaterial, "brass").unwrap_err().to_string();
+        assert!(err.contains("chromeSilicon"), "{err}");
+        assert_eq!(p[Param::BodyMass], 5.49, "a rejected value changes nothing");
+    }
+
+    #[test]
+    fn parses_enumeration_names_and_numbers() {
+        let mut p = Parameters::default();
+        p.set_text(Param::SpringMaterial, "chromeSilicon").unwrap();
+        assert_eq!(p.integer(Param::SpringMaterial), 4);
+        p.set_text(Param::SpringMaterial, "1").unwrap();
+        assert_eq!(p.display(Param::SpringMaterial), "musicWire");
+    }
+}

@@ -1,0 +1,119 @@
+//! Named parameter sets, kept as TOML data embedded in the crate and readable
+//! from files, so that a user can read, copy and override them.
+//!
+//! A preset file has an optional `base = "NAME"` and a `[parameters]` table of
+//! structured names to numbers, booleans or enumeration item names. Without a
+//! base, every parameter must be given.
+
+use crate::model::error::ModelError;
+use crate::model::params::{parse_value, Param, Parameters};
+
+/// The presets shipped with the crate, as `(name, TOML text)`.
+pub const BUILT_IN: &[(&str, &str)] = &[
+    ("paper", include_str!("presets/paper.toml")),
+    ("paper-design", include_str!("presets/paper-design.toml")),
+];
+
+/// The `paper` preset (MODEL.md §10).
+pub fn paper() -> Parameters {
+    // The embedded preset is covered by tests; failing to read it is a build defect.
+    match load("paper") {
+        Ok(p) => p,
+        Err(e) => panic!("built-in preset 'paper' is invalid: {e}"),
+    }
+}
+
+/// The TOML text of a built-in preset.
+pub fn text(name: &str) -> Option<&'static str> {
+    BUILT_IN.iter().find(|(n, _)| *n == name).map(|(_, t)| *t)
+}
+
+/// A built-in preset by name, or a preset file by path.
+pub fn load(name_or_path: &str) -> Result<Parameters, ModelError> {
+    load_depth(name_or_path, 0)
+}
+
+fn load_depth(name_or_path: &str, depth: usize) -> Result<Parameters, ModelError> {
+    let error = |reason: String| ModelError::Preset {
+        preset: name_or_path.to_string(),
+        reason,
+    };
+    if depth > 8 {
+        return Err(error("base presets nest more than 8 deep".to_string()));
+    }
+    let owned;
+    let source = match text(name_or_path) {
+        Some(t) => t,
+        None => {
+            owned = std::fs::read_to_string(name_or_path).map_err(|e| {
+                let names: Vec<&str> = BUILT_IN.iter().map(|(n, _)| *n).collect();
+                error(format!(
+                    "not a built-in preset ({}) and not a readable file: {e}",
+                    names.join(", ")
+                ))
+            })?;
+            &owned
+        }
+    };
+    let document: toml::Table = toml::from_str(source).map_err(|e| error(e.to_string()))?;
+    for key in document.keys() {
+        if key != "base" && key != "parameters" {
+            return Err(error(format!(
+                "unknown key '{key}': a preset has 'base' and [parameters]"
+            )));
+        }
+    }
+    let mut params = match document.get("base") {
+        Some(toml::Value::String(base)) => load_depth(base, depth + 1)?,
+        Some(other) => return Err(error(format!("base = {other} must be a preset name"))),
+        None => Parameters::zeroed(),
+    };
+    let mut given = vec![false; Param::COUNT];
+    let table = match document.get("parameters") {
+        Some(toml::Value::Table(t)) => t.clone(),
+        Some(_) => return Err(error("[parameters] must be a table".to_string())),
+        None => toml::Table::new(),
+    };
+    for (name, value) in &table {
+        let param = Param::from_name(name).ok_or_else(|| error(ModelError::unknown(name).to_string()))?;
+        let text = match value {
+            toml::Value::String(s) => s.clone(),
+            toml::Value::Integer(i) => i.to_string(),
+            toml::Value::Float(f) => f.to_string(),
+            toml::Value::Boolean(b) => b.to_string(),
+            other => return Err(error(format!("{name} = {other} is not a number or a name"))),
+        };
+        let value = parse_value(param, &text).map_err(|e| error(e.to_string()))?;
+        params.set(param, value).map_err(|e| error(e.to_string()))?;
+        given[param as usize] = true;
+    }
+    if !document.contains_key("base") {
+        let missing: Vec<&str> = Param::ALL
+            .iter()
+            .filter(|p| !given[**p as usize])
+            .map(|p| p.name())
+            .collect();
+        if !missing.is_empty() {
+            return Err(error(format!(
+                "without a base preset every parameter is needed; missing: {}",
+                missing.join(", ")
+            )));
+        }
+    }
+    Ok(params)
+}
+
+/// A preset file that reproduces `params` (every parameter, no base).
+pub fn to_toml(params: &Parameters, comment: &str) -> String {
+    let mut out = format!("# {comment}\n\n[parameters]\n");
+    for param in Param::ALL {
+        let value = match param.spec().kind {
+            crate::model::params::Kind::Enumeration(_) => format!("\"{}\"", params.display(*param)),
+            crate::model::params::Kind::Boolean => params.display(*param),
+            crate::model::params::Kind::Integer => format!("{}", params.integer(*param)),
+            crate::model::params::Kind::Real => format!("{:?}", params[*param]),
+        };
+        out.push_str(&format!("\"{}\" = {value}\n", param.name()));
+    }
+    out
+}

@@ -1,0 +1,199 @@
+//! Assembly of the equations of motion `M q'' + C q' + K q = f(t)`
+//! (MODEL.md §5-7) from a checked parameter set.
+
+use nalgebra::{Matrix3, Matrix6, SMatrix, Vector3};
+
+use crate::model::error::ModelError;
+use crate::model::excitation::Excitation;
+use crate::model::geometry::{point_map, Layout, PointMap};
+use crate::model::mass::Body;
+use crate::model::params::{Param, Parameters};
+use crate::model::spring::{self, Material, SpringDesign, SpringSummary};
+
+/// Names of the generalised coordinates, in order.
+pub const DOF_NAMES: [&str; 6] = ["X", "Y", "Z", "phi", "theta", "psi"];
+
+/// The assembled linear model, ready for the solvers.
+#[derive(Clone, Debug)]
+pub struct Model {
+    /// The parameters it was built from.
+    pub params: Parameters,
+    /// Mount distances.
+    pub layout: Layout,
+    /// Spring rates and derived spring values.
+    pub spring: SpringSummary,
+    /// Mass matrix M.
+    pub mass: Matrix6<f64>,
+    /// Stiffness matrix K.
+    pub stiffness: Matrix6<f64>,
+    /// Damping matrix C.
+    pub damping: Matrix6<f64>,
+    /// The force law.
+    pub excitation: Excitation,
+    /// `T(r_F)^T` restricted to the F_x, F_y columns: generalised force per unit force.
+    pub force_map: SMatrix<f64, 6, 2>,
+    /// `T(r_P)`: sensor-point motion from the generalised coordinates.
+    pub sensor_map: PointMap,
+    /// Force [N] and moment about the base centre [N m] on the shell per unit q.
+    pub base_stiffness: Matrix6<f64>,
+    /// Force and moment on the shell per unit q'.
+    pub base_damping: Matrix6<f64>,
+    /// Crank speed [rad/s] from `crank.speed`.
+    pub omega: f64,
+}
+
+impl Model {
+    /// Checks the parameters together and assembles the matrices.
+    pub fn new(params: &Parameters) -> Result<Model, ModelError> {
+        use Param::*;
+        let p = params;
+        let body = Body {
+            mass: p[BodyMass],
+            moments: [p[BodyIxx], p[BodyIyy], p[BodyIzz]],
+            products: [p[BodyIxy], p[BodyIxz], p[BodyIyz]],
+        };
+        let mass = body.mass_matrix()?;
+        let layout = Layout::new(
+            p.integer(MountArrangement),
+            (p[MountA], p[MountB], p[MountL]),
+            p[BodyCgHeight],
+        )?;
+        let spring = spring_summary(p)?;
+
+        let mount_stiffness = Matrix3::from_diagonal(&Vector3::new(
+            spring.lateral_rate,
+            spring.lateral_rate,
+            spring.axial_rate,
+        ));
+        let (mount_damper_beta, rayleigh) = match p.integer(DampingModel) {
+            1 => (0.0, None),
+            2 => (p[DampingBeta], None),
+            _ => (0.0, Some((p[DampingAlpha], p[DampingBeta]))),
+        };
+        let mount_damping = mount_stiffness * mount_damper_beta;
+
+        let base_centre = layout.base_centre();
+        let mut stiffness = Matrix6::zeros();
+        let mut damping = Matrix6::zeros();
+        let mut base_stiffness = Matrix6::zeros();
+        let mut base_damping = Matrix6::zeros();
+        for r in layout.mount_points() {
+            let t = point_map(&r);
+            stiffness += t.transpose() * mount_stiffness * t;
+            damping += t.transpose() * mount_damping * t;
+            // Force on the shell k u (+ c u') and its moment about the base centre.
+            let arm = (r - base_centre).cross_matrix();
+            let force_k = mount_stiffness * t;
+            let force_c = mount_damping * t;
+            let mut force_rows = base_stiffness.fixed_view_mut::<3, 6>(0, 0);
+            force_rows += force_k;
+            let mut moment_rows = base_stiffness.fixed_view_mut::<3, 6>(3, 0);
+            moment_rows += arm * force_k;
+            let mut force_rows = base_damping.fixed_view_mut::<3, 6>(0, 0);
+            force_rows += force_c;
+            let mut moment_rows = base_damping.fixed_view_mut::<3, 6>(3, 0);
+            moment_rows += arm * force_c;
+        }
+        if p.flag(MountGravityStiffness) {
+            let geometric = p[BodyMass] * p[Gravity] * layout.d;
+            stiffness[(3, 3)] -= geometric;
+            stiffness[(4, 4)] -= geometric;
+        }
+        if let Some((alpha, beta)) = rayleigh {
+            damping = mass * alpha + stiffness * beta;
+            // The springs carry the stiffness-proportional part to the shell.
+            base_damping = base_stiffness * beta;
+        }
+        if stiffness.cholesky().is_none() {
+            return Err(ModelError::Inconsistent(format!(
+                "the suspension is unstable: the stiffness matrix is not positive definite \
+                 (mount.gravityStiffness with body.cgHeight = {} m outweighs the spring tilt stiffness)",
+                layout.d
+            )));
+        }
+
+        let excitation = match p.integer(ExcitationType) {
+            1 => {
+                if p[CrankRodLength] <= p[CrankRadius] {
+                    return Err(ModelError::Inconsistent(format!(
+                        "crank.rodLength = {} m must exceed crank.radius = {} m",
+                        p[CrankRodLength], p[CrankRadius]
+                    )));
+                }
+                Excitation::Crank {
+                    piston_mass: p[PistonMass],
+                    radius: p[CrankRadius],
+                    lambda: p[CrankRadius] / p[CrankRodLength],
+                    unbalance: p[UnbalanceMoment],
+                }
+            }
+            _ => Excitation::Quadrature {
+                amplitude: p[ExcitationAmplitude],
+            },
+        };
+        let force_point = Vector3::new(0.0, 0.0, p[ForceHeight]);
+        let force_map = point_map(&force_point).transpose().fixed_columns::<2>(0).into_owned();
+        let sensor_map = point_map(&Vector3::new(p[SensorX], p[SensorY], p[SensorZ]));
+
+        Ok(Model {
+            params: p.clone(),
+            layout,
+            spring,
+            mass,
+            stiffness,
+            damping,
+            excitation,
+            force_map,
+            sensor_map,
+            base_stiffness,
+            base_damping,
+            omega: 2.0 * std::f64::consts::PI * p[CrankSpeed],
+        })
+    }
+
+    /// The same model with another crank speed [rad/s] (no re-assembly).
+    pub fn with_omega(&self, omega: f64) -> Model {
+        Model {
+            omega,
+            ..self.clone()
+        }
+    }
+}
+
+/// Spring rates by `spring.mode`, with the working load m g.
+fn spring_summary(p: &Parameters) -> Result<SpringSummary, ModelError> {
+    use Param::*;
+    let load = p[BodyMass] * p[Gravity];
+    match p.integer(SpringMode) {
+        1 => {
+            let design = SpringDesign {
+                wire_diameter: p[SpringWireDiameter],
+                coil_diameter: p[SpringCoilDiameter],
+                active_coils: p[SpringActiveCoils],
+                closing_index: p[SpringClosingIndex],
+                material: Material::from_number(p.integer(SpringMaterial)).ok_or_else(|| {
+                    ModelError::out_of_range(SpringMaterial, p[SpringMaterial])
+                })?,
+                chart_coefficient: p[SpringChartCoefficient],
+            };
+            design.summarize(load)
+        }
+        2 => Ok(spring::rates_summary(
+            p[SpringAxialRate],
+            p[SpringLateralRate],
+            None,
+            load,
+        )),
+        _ => {
+            let axial = p[SpringAxialRate];
+            let length = p[SpringLoadedLength];
+            let lateral = spring::lateral_rate(
+                axial,
+                length,
+                p[SpringCoilDiameter],
+                p[SpringChartCoefficient],
+            );
+            Ok(spring::rates_summary(axial, lateral, Some(length), load))
+        }
+    }
+}
