@@ -1,1 +1,138 @@
-fn main() {}
+//! Physics benchmarks: `cargo bench --bench physics`.
+//!
+//! Prints ns per time step at a 1 kHz communication step at constant speed
+//! (with the error against the exact steady state), ns per step during a
+//! run-up, and µs per steady-state objective evaluation (assembly included).
+
+use std::f64::consts::TAU;
+use std::hint::black_box;
+use std::time::Instant;
+
+use compressor_suspension::model::{
+    presets, steady_rms, Integrator, Model, Param, PeriodicSolution, State,
+};
+use num_complex::Complex64;
+
+const STEP: f64 = 1e-3;
+
+/// Best of `rounds` timings of `f`, in seconds.
+fn best_of(rounds: usize, mut f: impl FnMut()) -> f64 {
+    (0..rounds)
+        .map(|_| {
+            let start = Instant::now();
+            f();
+            start.elapsed().as_secs_f64()
+        })
+        .fold(f64::INFINITY, f64::min)
+}
+
+fn constant_speed(model: &Model) {
+    let omega = model.omega;
+    let steps = 1_000_000;
+    let mut integrator = Integrator::new(model).unwrap();
+    let mut state = State::periodic(model, omega, 0.0).unwrap();
+    integrator.step(&mut state, STEP, omega, 0.0).unwrap();
+    let step_only = best_of(3, || {
+        for _ in 0..steps {
+            integrator
+                .step(black_box(&mut state), STEP, omega, 0.0)
+                .unwrap();
+        }
+    });
+    let seconds = best_of(3, || {
+        for _ in 0..steps {
+            integrator.step(&mut state, STEP, omega, 0.0).unwrap();
+            black_box(integrator.outputs(&state, omega, 0.0));
+        }
+    });
+    println!(
+        "constant speed, 1 kHz step: {:7.1} ns/step (state update only)",
+        step_only / steps as f64 * 1e9
+    );
+    // Error against the exact periodic solution over 10 s of 1 kHz steps.
+    let exact = PeriodicSolution::solve(model, omega).unwrap();
+    let mut integrator = Integrator::new(model).unwrap();
+    let mut state = State::periodic(model, omega, 0.0).unwrap();
+    let mut worst: f64 = 0.0;
+    let mut scale: f64 = 0.0;
+    for n in 1..=10_000 {
+        integrator.step(&mut state, STEP, omega, 0.0).unwrap();
+        let angle = omega * n as f64 * STEP;
+        let mut acc = nalgebra::Vector3::zeros();
+        for h in &exact.harmonics {
+            let w = h.frequency;
+            let phasor = Complex64::from_polar(-w * w, f64::from(h.order) * angle);
+            let q = h.displacement.map(|c| (c * phasor).re);
+            acc += model.sensor_map * q;
+        }
+        let got = integrator.outputs(&state, omega, 0.0).sensor_acc;
+        worst = worst.max((got - acc).norm());
+        scale = scale.max(acc.norm());
+    }
+    println!(
+        "constant speed, 1 kHz step: {:7.1} ns/step (step + outputs), max error vs exact steady state {:.1e} (relative to peak)",
+        seconds / steps as f64 * 1e9,
+        worst / scale
+    );
+}
+
+fn run_up(model: &Model) {
+    // Standstill to 50 Hz in 1 s, as the library drives it (linear speed per step).
+    let steps = 200_000;
+    let alpha = TAU * 50.0;
+    let seconds = best_of(3, || {
+        let mut integrator = Integrator::new(model).unwrap();
+        let mut state = State::rest(0.0);
+        for n in 0..steps {
+            let omega = (alpha * n as f64 * STEP).min(TAU * 50.0);
+            let rate = if omega < TAU * 50.0 { alpha } else { 0.0 };
+            integrator.step(&mut state, STEP, omega, rate).unwrap();
+            black_box(integrator.outputs(&state, omega, rate));
+        }
+    });
+    println!(
+        "run-up 0-50 Hz in 1 s:       {:7.1} ns/step (first 1000 steps accelerate, the rest hold 50 Hz)",
+        seconds / steps as f64 * 1e9
+    );
+    // All steps accelerating: the varying-speed path only.
+    let seconds = best_of(3, || {
+        let mut integrator = Integrator::new(model).unwrap();
+        let mut state = State::rest(0.0);
+        for n in 0..steps {
+            let omega = alpha * 1e-3 * n as f64 * STEP;
+            integrator
+                .step(&mut state, STEP, omega, alpha * 1e-3)
+                .unwrap();
+            black_box(integrator.outputs(&state, omega, alpha * 1e-3));
+        }
+    });
+    println!(
+        "accelerating every step:     {:7.1} ns/step (varying-speed quadrature path)",
+        seconds / steps as f64 * 1e9
+    );
+}
+
+fn objective(params: &compressor_suspension::model::Parameters) {
+    let evaluations = 200_000;
+    let mut p = params.clone();
+    let seconds = best_of(3, || {
+        for n in 0..evaluations {
+            p.set(Param::SpringCoilDiameter, 8e-3 + 1e-8 * (n % 1000) as f64)
+                .unwrap();
+            let model = Model::new(black_box(&p)).unwrap();
+            black_box(steady_rms(&model).unwrap().objective);
+        }
+    });
+    println!(
+        "steady-state objective:      {:7.3} µs/evaluation (design-mode assembly + harmonic solve)",
+        seconds / evaluations as f64 * 1e6
+    );
+}
+
+fn main() {
+    let paper = presets::load("paper").unwrap();
+    let model = Model::new(&paper).unwrap();
+    constant_speed(&model);
+    run_up(&model);
+    objective(&presets::load("paper-design").unwrap());
+}

@@ -28,7 +28,11 @@ fn vertical_mode_is_sqrt_4k_over_m() {
     let model = Model::new(&paper()).unwrap();
     let expected = (4.0 * 4838.0 / 5.49_f64).sqrt() / TAU;
     let z = modes(&model).into_iter().find(|m| m.label == "Z").unwrap();
-    assert!(relative(z.frequency, expected) < 1e-12, "{} {expected}", z.frequency);
+    assert!(
+        relative(z.frequency, expected) < 1e-12,
+        "{} {expected}",
+        z.frequency
+    );
 }
 
 #[test]
@@ -38,7 +42,10 @@ fn torsion_mode_is_sqrt_kpsipsi_over_ipsi() {
     let (a, l) = (41.25e-3, 41.25e-3);
     let k_psi = 2.0 * k * (a * a + a * a + 2.0 * l * l);
     let expected = (k_psi / 0.009669).sqrt() / TAU;
-    let psi = modes(&model).into_iter().find(|m| m.label == "psi").unwrap();
+    let psi = modes(&model)
+        .into_iter()
+        .find(|m| m.label == "psi")
+        .unwrap();
     assert!(relative(psi.frequency, expected) < 1e-12);
 }
 
@@ -64,7 +71,7 @@ fn x_theta_pair_matches_closed_form_and_its_invariant() {
     for d in [0.0, 0.03, 0.05761, 0.09] {
         let params = with(paper(), &[(Param::BodyCgHeight, d)]);
         let (f1, f2, fx0, ft0) = x_theta_pair(&params);
-    let _ = ft0;
+        let _ = ft0;
         let found: Vec<f64> = modes(&Model::new(&params).unwrap())
             .iter()
             .filter(|m| m.label == "X" || m.label == "theta")
@@ -157,7 +164,14 @@ fn time_domain_rms_from_periodic_start_equals_harmonic_rms() {
     let model = Model::new(&paper()).unwrap();
     let exact = steady_rms(&model).unwrap();
     // One second: 50 whole crank periods sampled at 1 kHz.
-    let run = simulate(&model, SpeedProfile::Constant(50.0), StartMode::Periodic, 1e-3, 1.0).unwrap();
+    let run = simulate(
+        &model,
+        SpeedProfile::Constant(50.0),
+        StartMode::Periodic,
+        1e-3,
+        1.0,
+    )
+    .unwrap();
     let mut rms = [0.0; 3];
     let samples = &run.outputs[1..];
     for o in samples {
@@ -167,7 +181,11 @@ fn time_domain_rms_from_periodic_start_equals_harmonic_rms() {
     }
     for (axis, r) in rms.iter().enumerate() {
         let value = (r / samples.len() as f64).sqrt();
-        assert!(relative(value, exact.sensor[axis]) < 1e-6, "axis {axis}: {value} vs {}", exact.sensor[axis]);
+        assert!(
+            relative(value, exact.sensor[axis]) < 1e-6,
+            "axis {axis}: {value} vs {}",
+            exact.sensor[axis]
+        );
     }
 }
 
@@ -197,7 +215,14 @@ fn varying_speed_path_agrees_with_exact_constant_speed_path() {
 fn from_rest_with_damping_converges_to_the_steady_state() {
     let model = Model::new(&paper()).unwrap();
     let exact = steady_rms(&model).unwrap();
-    let run = simulate(&model, SpeedProfile::Constant(50.0), StartMode::Rest, 1e-3, 40.0).unwrap();
+    let run = simulate(
+        &model,
+        SpeedProfile::Constant(50.0),
+        StartMode::Rest,
+        1e-3,
+        40.0,
+    )
+    .unwrap();
     let error = |from: f64, to: f64| {
         let mut worst: f64 = 0.0;
         let window: Vec<_> = run
@@ -222,7 +247,14 @@ fn from_rest_with_damping_converges_to_the_steady_state() {
 #[test]
 fn sensor_acceleration_is_cg_acceleration_plus_alpha_cross_r() {
     let model = Model::new(&paper()).unwrap();
-    let run = simulate(&model, SpeedProfile::run_up(50.0, 2.0), StartMode::Rest, 1e-3, 0.5).unwrap();
+    let run = simulate(
+        &model,
+        SpeedProfile::run_up(50.0, 2.0),
+        StartMode::Rest,
+        1e-3,
+        0.5,
+    )
+    .unwrap();
     let r = Vector3::new(0.03236, 0.03236, 0.100);
     for o in run.outputs.iter().skip(1) {
         let linear = Vector3::new(o.cg_acc[0], o.cg_acc[1], o.cg_acc[2]);
@@ -276,15 +308,34 @@ fn transmitted_force_rms_matches_hand_estimate() {
 #[test]
 fn run_up_from_standstill_passes_the_low_modes_and_settles() {
     let model = Model::new(&paper()).unwrap();
-    let run = simulate(&model, SpeedProfile::run_up(50.0, 2.0), StartMode::Rest, 1e-3, 12.0).unwrap();
+    let run = simulate(
+        &model,
+        SpeedProfile::run_up(50.0, 2.0),
+        StartMode::Rest,
+        1e-3,
+        12.0,
+    )
+    .unwrap();
     let peak = run.peak_mount_excursion(&model);
-    let steady = simulate(&model, SpeedProfile::Constant(50.0), StartMode::Periodic, 1e-3, 0.2).unwrap();
+    let steady = simulate(
+        &model,
+        SpeedProfile::Constant(50.0),
+        StartMode::Periodic,
+        1e-3,
+        0.2,
+    )
+    .unwrap();
     let steady_peak = steady.peak_mount_excursion(&model);
-    assert!(peak.is_finite() && peak > 3.0 * steady_peak, "{peak} vs {steady_peak}");
+    assert!(
+        peak.is_finite() && peak > 3.0 * steady_peak,
+        "{peak} vs {steady_peak}"
+    );
     let rms = run.sensor_rms(11.0);
     let exact = steady_rms(&model).unwrap();
-    for axis in 0..3 {
-        assert!(relative(rms[axis], exact.sensor[axis]) < 0.02, "axis {axis}");
+    // 9 s after the ramp the slowest transient (zeta w = beta w^2 / 2 =
+    // 0.54 /s at 4.27 Hz) has decayed to e^-4.9 = 0.008 of its start.
+    for (axis, (got, want)) in rms.iter().zip(exact.sensor).enumerate() {
+        assert!(relative(*got, want) < 0.02, "axis {axis}: {got} vs {want}");
     }
 }
 
@@ -293,12 +344,21 @@ fn quadrature_test_spectrum_shows_the_first_mode_and_the_drive() {
     // The paper's Table 2 test: 20 N at 50 Hz in X and Y, pi/2 apart, from rest.
     let params = with(paper(), &[(Param::ExcitationType, 2.0)]);
     let model = Model::new(&params).unwrap();
-    let run = simulate(&model, SpeedProfile::Constant(50.0), StartMode::Rest, 1e-3, 20.0).unwrap();
+    let run = simulate(
+        &model,
+        SpeedProfile::Constant(50.0),
+        StartMode::Rest,
+        1e-3,
+        20.0,
+    )
+    .unwrap();
     // The transients from rest are weak next to the 50 Hz line (their
     // accelerations scale with (f_n / 50 Hz)^2 and decay), so look far down.
     let peaks_of = |dof: usize| {
         let x: Vec<f64> = run.outputs.iter().map(|o| o.cg_acc[dof]).collect();
-        spectrum::power_spectrum(&x, 1e-3, spectrum::Window::Hann).unwrap().peaks(1e-14)
+        spectrum::power_spectrum(&x, 1e-3, spectrum::Window::Hann)
+            .unwrap()
+            .peaks(1e-14)
     };
     // The free transients ring at the damped frequencies f sqrt(1 - zeta^2),
     // zeta = beta w / 2 for mount dampers c = beta k.
@@ -307,16 +367,27 @@ fn quadrature_test_spectrum_shows_the_first_mode_and_the_drive() {
         let zeta = beta * TAU * f / 2.0;
         f * (1.0 - zeta * zeta).sqrt()
     };
-    let near = |peaks: &[spectrum::Peak], f: f64, tol: f64| peaks.iter().any(|p| (p.frequency - f).abs() < tol);
+    let near = |peaks: &[spectrum::Peak], f: f64, tol: f64| {
+        peaks.iter().any(|p| (p.frequency - f).abs() < tol)
+    };
     let (x, theta) = (peaks_of(0), peaks_of(4));
-    assert!(near(&x, 50.0, 1e-6) && near(&theta, 50.0, 1e-6), "{x:?} {theta:?}");
+    assert!(
+        near(&x, 50.0, 1e-6) && near(&theta, 50.0, 1e-6),
+        "{x:?} {theta:?}"
+    );
     let pair: Vec<f64> = modes(&model)
         .iter()
         .filter(|m| m.label == "X" || m.label == "theta")
         .map(|m| m.frequency)
         .collect();
-    assert!(near(&x, damped(pair[0]), 1e-3) && near(&theta, damped(pair[0]), 1e-3), "{x:?} {theta:?}");
-    assert!(near(&x, damped(pair[1]), 1e-2) && near(&theta, damped(pair[1]), 1e-2), "{x:?} {theta:?}");
+    assert!(
+        near(&x, damped(pair[0]), 1e-3) && near(&theta, damped(pair[0]), 1e-3),
+        "{x:?} {theta:?}"
+    );
+    assert!(
+        near(&x, damped(pair[1]), 1e-2) && near(&theta, damped(pair[1]), 1e-2),
+        "{x:?} {theta:?}"
+    );
 }
 
 #[test]
@@ -326,21 +397,36 @@ fn invalid_parameters_are_refused_with_their_names() {
     assert!(err.contains("body.mass"), "{err}");
     let design = with(
         presets::load("paper-design").unwrap(),
-        &[(Param::SpringWireDiameter, 2e-3), (Param::SpringCoilDiameter, 8e-3)],
+        &[
+            (Param::SpringWireDiameter, 2e-3),
+            (Param::SpringCoilDiameter, 8e-3),
+        ],
     );
     assert!(Model::new(&design).is_ok());
     // d >= D cannot be reached within Table 4's ranges, so check the rule directly.
-    let crank = with(paper(), &[(Param::CrankRadius, 0.05), (Param::CrankRodLength, 0.04)]);
+    let crank = with(
+        paper(),
+        &[(Param::CrankRadius, 0.05), (Param::CrankRodLength, 0.04)],
+    );
     let err = Model::new(&crank).unwrap_err().to_string();
-    assert!(err.contains("crank.rodLength") && err.contains("crank.radius"), "{err}");
+    assert!(
+        err.contains("crank.rodLength") && err.contains("crank.radius"),
+        "{err}"
+    );
     let inertia = with(paper(), &[(Param::BodyIxy, 0.02)]);
     let err = Model::new(&inertia).unwrap_err().to_string();
     assert!(err.contains("positive definite"), "{err}");
     let unstable = with(
         paper(),
-        &[(Param::MountGravityStiffness, 1.0), (Param::BodyCgHeight, 0.9)],
+        &[
+            (Param::MountGravityStiffness, 1.0),
+            (Param::BodyCgHeight, 0.9),
+        ],
     );
-    assert!(Model::new(&unstable).unwrap_err().to_string().contains("unstable"));
+    assert!(Model::new(&unstable)
+        .unwrap_err()
+        .to_string()
+        .contains("unstable"));
     let err = p.set_named("spring.dd", 1.0).unwrap_err().to_string();
     assert!(err.contains("did you mean 'spring.d'"), "{err}");
 }
@@ -373,12 +459,18 @@ fn far_above_resonance_the_sensor_follows_the_mass_line() {
     let mut mean_square = 0.0;
     for h in fast.excitation.harmonics(fast.omega) {
         let load = model.force_map.map(num_complex::Complex64::from) * h.amplitude;
-        let acc = model.sensor_map.map(num_complex::Complex64::from) * minv.map(num_complex::Complex64::from) * load;
+        let acc = model.sensor_map.map(num_complex::Complex64::from)
+            * minv.map(num_complex::Complex64::from)
+            * load;
         mean_square += acc.iter().map(|c| c.norm_sqr() / 2.0).sum::<f64>();
     }
     let highest = modes(&model).last().unwrap().frequency;
     let objective = steady_rms(&fast).unwrap().objective;
     let bound = 2.0 * (highest / f).powi(2);
-    assert!(relative(objective, mean_square.sqrt()) < bound, "{objective} {} {bound}", mean_square.sqrt());
+    assert!(
+        relative(objective, mean_square.sqrt()) < bound,
+        "{objective} {} {bound}",
+        mean_square.sqrt()
+    );
     let _ = PI;
 }

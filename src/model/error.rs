@@ -104,7 +104,12 @@ impl ModelError {
 pub fn closest_name(name: &str) -> Option<&'static str> {
     Param::ALL
         .iter()
-        .map(|p| (strsim::levenshtein(&name.to_lowercase(), &p.name().to_lowercase()), p.name()))
+        .map(|p| {
+            (
+                strsim::levenshtein(&name.to_lowercase(), &p.name().to_lowercase()),
+                p.name(),
+            )
+        })
         .min_by_key(|(distance, _)| *distance)
         .filter(|(distance, _)| *distance <= name.len().max(4) / 2)
         .map(|(_, best)| best)

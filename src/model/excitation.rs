@@ -44,6 +44,12 @@ impl Excitation {
     /// `F_x = -m_p x_p'' - m_u e (w^2 cos + alpha sin)`,
     /// `F_y = -m_u e (w^2 sin - alpha cos)`.
     pub fn force(&self, angle: f64, omega: f64, alpha: f64) -> Vector2<f64> {
+        let (sin, cos) = angle.sin_cos();
+        self.force_trig(sin, cos, omega, alpha)
+    }
+
+    /// [`Excitation::force`] with the angle given by its sine and cosine.
+    pub fn force_trig(&self, s1: f64, c1: f64, omega: f64, alpha: f64) -> Vector2<f64> {
         match *self {
             Excitation::Crank {
                 piston_mass,
@@ -51,7 +57,6 @@ impl Excitation {
                 lambda,
                 unbalance,
             } => {
-                let (s1, c1) = angle.sin_cos();
                 let (s2, c2) = (2.0 * s1 * c1, c1 * c1 - s1 * s1);
                 let w2 = omega * omega;
                 let piston_acc =
@@ -61,10 +66,7 @@ impl Excitation {
                     -unbalance * (w2 * s1 - alpha * c1),
                 )
             }
-            Excitation::Quadrature { amplitude } => {
-                let (s, c) = angle.sin_cos();
-                Vector2::new(amplitude * c, amplitude * s)
-            }
+            Excitation::Quadrature { amplitude } => Vector2::new(amplitude * c1, amplitude * s1),
         }
     }
 
@@ -90,7 +92,10 @@ impl Excitation {
                     },
                     ForceHarmonic {
                         order: 2,
-                        amplitude: Vector2::new(Complex64::new(lambda * a, 0.0), Complex64::new(0.0, 0.0)),
+                        amplitude: Vector2::new(
+                            Complex64::new(lambda * a, 0.0),
+                            Complex64::new(0.0, 0.0),
+                        ),
                     },
                 ]
             }
@@ -173,6 +178,11 @@ mod tests {
         let dt = 1e-4;
         let acc = (position(t + dt) - 2.0 * position(t) + position(t - dt)) / (dt * dt);
         let f = excitation.force(0.5 * alpha * t * t, alpha * t, alpha);
-        assert!((f.x + acc).abs() < 1e-5 * acc.abs().max(1.0), "{} {}", f.x, -acc);
+        assert!(
+            (f.x + acc).abs() < 1e-5 * acc.abs().max(1.0),
+            "{} {}",
+            f.x,
+            -acc
+        );
     }
 }

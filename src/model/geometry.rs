@@ -12,8 +12,10 @@ pub type PointMap = SMatrix<f64, 3, 6>;
 /// the CG) is `T(r) q`, so `u_x = X + z theta - y psi` and so on.
 pub fn point_map(r: &Vector3<f64>) -> PointMap {
     let mut t = PointMap::zeros();
-    t.fixed_view_mut::<3, 3>(0, 0).copy_from(&Matrix3::identity());
-    t.fixed_view_mut::<3, 3>(0, 3).copy_from(&(-r.cross_matrix()));
+    t.fixed_view_mut::<3, 3>(0, 0)
+        .copy_from(&Matrix3::identity());
+    t.fixed_view_mut::<3, 3>(0, 3)
+        .copy_from(&(-r.cross_matrix()));
     t
 }
 

@@ -15,7 +15,9 @@
 
 use std::f64::consts::TAU;
 
-use nalgebra::{SMatrix, SVector, Vector2, Vector3, Vector6};
+use std::cell::Cell;
+
+use nalgebra::{SMatrix, SVector, Vector3, Vector4, Vector6};
 
 use crate::model::error::ModelError;
 use crate::model::modes::modes;
@@ -117,24 +119,34 @@ struct Propagator {
     gauss: [Input; 5],
 }
 
-/// The periodic solution at one speed as real coefficients of `x_p`.
+/// The periodic solution at one speed: `x_p = C [cos a, sin a, cos 2a, sin 2a]`.
 #[derive(Clone, Debug)]
 struct Periodic {
     omega: f64,
-    coefficients: Vec<SMatrix<f64, 12, 2>>,
-    orders: Vec<f64>,
+    coefficients: SMatrix<f64, 12, 4>,
+    /// `x_p` at the angle of the last step's end, reused as the next start.
+    last: Option<(f64, Vector12)>,
 }
 
 impl Periodic {
-    fn state(&self, angle: f64) -> Vector12 {
-        let mut x = Vector12::zeros();
-        for (c, order) in self.coefficients.iter().zip(&self.orders) {
-            let (s, co) = (order * angle).sin_cos();
-            x += c * Vector2::new(co, s);
+    fn state(&self, sin: f64, cos: f64) -> Vector12 {
+        let harmonics = Vector4::new(cos, sin, cos * cos - sin * sin, 2.0 * sin * cos);
+        self.coefficients * harmonics
+    }
+
+    fn state_at(&self, angle: f64) -> Vector12 {
+        match self.last {
+            Some((cached, x)) if cached == angle => x,
+            _ => {
+                let (sin, cos) = angle.sin_cos();
+                self.state(sin, cos)
+            }
         }
-        x
     }
 }
+
+/// Highest force harmonic the constant-speed path represents.
+const MAX_ORDER: u32 = 2;
 
 /// Advances a [`State`] of one model; caches transition matrices per step length.
 #[derive(Clone, Debug)]
@@ -148,6 +160,8 @@ pub struct Integrator {
     highest_natural: f64,
     propagators: Vec<Propagator>,
     periodic: Option<Periodic>,
+    /// `(angle, sin, cos)` of the last step's end, for the outputs.
+    trig: Cell<(f64, f64, f64)>,
 }
 
 /// How many step lengths keep their transition matrices.
@@ -156,9 +170,10 @@ const PROPAGATOR_CACHE: usize = 4;
 impl Integrator {
     /// Prepares the state-space form `x' = A x + B F` of `model`.
     pub fn new(model: &Model) -> Result<Integrator, ModelError> {
-        let minv = model.mass.try_inverse().ok_or_else(|| {
-            ModelError::Inconsistent("the mass matrix is singular".to_string())
-        })?;
+        let minv = model
+            .mass
+            .try_inverse()
+            .ok_or_else(|| ModelError::Inconsistent("the mass matrix is singular".to_string()))?;
         let minv_stiffness = minv * model.stiffness;
         let minv_damping = minv * model.damping;
         let minv_force = minv * model.force_map;
@@ -166,13 +181,15 @@ impl Integrator {
         system
             .fixed_view_mut::<6, 6>(0, 6)
             .copy_from(&SMatrix::<f64, 6, 6>::identity());
-        system.fixed_view_mut::<6, 6>(6, 0).copy_from(&(-minv_stiffness));
-        system.fixed_view_mut::<6, 6>(6, 6).copy_from(&(-minv_damping));
+        system
+            .fixed_view_mut::<6, 6>(6, 0)
+            .copy_from(&(-minv_stiffness));
+        system
+            .fixed_view_mut::<6, 6>(6, 6)
+            .copy_from(&(-minv_damping));
         let mut input = Input::zeros();
         input.fixed_view_mut::<6, 2>(6, 0).copy_from(&minv_force);
-        let highest_natural = modes(model)
-            .last()
-            .map_or(0.0, |m| m.frequency * TAU);
+        let highest_natural = modes(model).last().map_or(0.0, |m| m.frequency * TAU);
         Ok(Integrator {
             model: model.clone(),
             system,
@@ -183,6 +200,7 @@ impl Integrator {
             highest_natural,
             propagators: Vec::new(),
             periodic: None,
+            trig: Cell::new((0.0, 0.0, 1.0)),
         })
     }
 
@@ -222,12 +240,16 @@ impl Integrator {
     fn step_constant(&mut self, state: &mut State, h: f64, omega: f64) -> Result<(), ModelError> {
         self.periodic_at(omega)?;
         let propagator = self.propagator(h);
-        let Some(periodic) = self.periodic.as_ref() else {
+        let Some(periodic) = self.periodic.as_mut() else {
             unreachable!("periodic_at stores the solution it returns Ok for");
         };
         let next_angle = wrap_angle(state.angle + omega * h);
-        let x0 = state.packed() - periodic.state(state.angle);
-        let x1 = periodic.state(next_angle) + self.propagators[propagator].transition * x0;
+        let (sin, cos) = next_angle.sin_cos();
+        let start = periodic.state_at(state.angle);
+        let end = periodic.state(sin, cos);
+        let x1 = end + self.propagators[propagator].transition * (state.packed() - start);
+        periodic.last = Some((next_angle, end));
+        self.trig.set((next_angle, sin, cos));
         state.unpack(&x1);
         state.angle = next_angle;
         Ok(())
@@ -260,7 +282,13 @@ impl Integrator {
 
     /// Outputs of `state` with the crank at speed `omega`, acceleration `alpha`.
     pub fn outputs(&self, state: &State, omega: f64, alpha: f64) -> Outputs {
-        let force = self.model.excitation.force(state.angle, omega, alpha);
+        let (angle, sin, cos) = self.trig.get();
+        let (sin, cos) = if angle == state.angle {
+            (sin, cos)
+        } else {
+            state.angle.sin_cos()
+        };
+        let force = self.model.excitation.force_trig(sin, cos, omega, alpha);
         let cg_acc =
             self.minv_force * force - self.minv_stiffness * state.q - self.minv_damping * state.v;
         Outputs {
@@ -268,7 +296,7 @@ impl Integrator {
             cg_acc,
             q: state.q,
             v: state.v,
-            base: self.model.base_stiffness * state.q + self.model.base_damping * state.v,
+            base: self.model.base_stiffness * (state.q + state.v * self.model.beta),
         }
     }
 
@@ -280,7 +308,7 @@ impl Integrator {
 
     /// Index of the cached propagator for `h`, computing it when missing.
     fn propagator(&mut self, h: f64) -> usize {
-        if let Some(i) = self.propagators.iter().position(|p| p.h == h) {
+        if let Some(i) = self.propagators.iter().rposition(|p| p.h == h) {
             return i;
         }
         let transition = (self.system * h).exp();
@@ -305,14 +333,21 @@ impl Integrator {
             return Ok(());
         }
         let solution = PeriodicSolution::solve(&self.model, omega)?;
+        let mut coefficients = SMatrix::<f64, 12, 4>::zeros();
+        for (harmonic, c) in solution.harmonics.iter().zip(solution.state_coefficients()) {
+            if harmonic.order == 0 || harmonic.order > MAX_ORDER {
+                return Err(ModelError::InvalidRequest(format!(
+                    "force harmonic {} is beyond the integrator's {MAX_ORDER}",
+                    harmonic.order
+                )));
+            }
+            let column = 2 * (harmonic.order as usize - 1);
+            coefficients.fixed_columns_mut::<2>(column).copy_from(&c);
+        }
         self.periodic = Some(Periodic {
             omega,
-            coefficients: solution.state_coefficients(),
-            orders: solution
-                .harmonics
-                .iter()
-                .map(|h| f64::from(h.order))
-                .collect(),
+            coefficients,
+            last: None,
         });
         Ok(())
     }
@@ -320,6 +355,12 @@ impl Integrator {
 
 /// Reduces an angle to [0, 2 pi).
 fn wrap_angle(angle: f64) -> f64 {
+    if (0.0..TAU).contains(&angle) {
+        return angle;
+    }
+    if (TAU..2.0 * TAU).contains(&angle) {
+        return angle - TAU;
+    }
     let wrapped = angle.rem_euclid(TAU);
     if wrapped >= TAU {
         0.0

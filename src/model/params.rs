@@ -135,11 +135,17 @@ pub static ARRANGEMENT: Enumeration = Enumeration {
     type_name: "Arrangement",
     first: 0,
     items: &[
-        ("explicit", "a, b and L as given by mount.a, mount.b, mount.L"),
+        (
+            "explicit",
+            "a, b and L as given by mount.a, mount.b, mount.L",
+        ),
         ("narrow", "No. 1: a = b = L = 35 mm (assumed)"),
         ("narrowY", "No. 2: a = b = 41.25 mm, L = 30 mm (assumed)"),
         ("narrowX", "No. 3: a = b = 30 mm, L = 41.25 mm (assumed)"),
-        ("initial", "No. 4: a = b = L = 41.25 mm (the paper's Table 3)"),
+        (
+            "initial",
+            "No. 4: a = b = L = 41.25 mm (the paper's Table 3)",
+        ),
     ],
 };
 
@@ -149,7 +155,10 @@ pub static MATERIAL: Enumeration = Enumeration {
     first: 1,
     items: &[
         ("musicWire", "music wire, ASTM A228"),
-        ("hardDrawn", "hard-drawn wire, ASTM A227 (the paper's spring steel)"),
+        (
+            "hardDrawn",
+            "hard-drawn wire, ASTM A227 (the paper's spring steel)",
+        ),
         ("chromeVanadium", "chrome-vanadium, ASTM A232"),
         ("chromeSilicon", "chrome-silicon, ASTM A401"),
     ],
@@ -179,7 +188,7 @@ pub static DAMPING_MODEL: Enumeration = Enumeration {
     items: &[
         ("none", "no damping"),
         ("mount", "a damper c = beta k in each mount"),
-        ("rayleigh", "C = alpha M + beta K"),
+        ("rayleigh", "C = alpha M + beta K_springs"),
     ],
 };
 
@@ -271,7 +280,7 @@ parameter_table! {
     SpringLoadedLength => "spring.loadedLength", Kind::Real, "m", Some("mm"), Range::above(0.0, METRE),
         "Spring length h_s under the static load (used in spring.mode = ratesFromLength)";
     DampingModel => "damping.model", Kind::Enumeration(&DAMPING_MODEL), "", None, Range::closed(1.0, 3.0),
-        "Damping: 1 none, 2 mount dampers c = beta k, 3 Rayleigh C = alpha M + beta K";
+        "Damping: 1 none, 2 mount dampers c = beta k, 3 Rayleigh C = alpha M + beta K_springs";
     DampingBeta => "damping.beta", Kind::Real, "s", Some("ms"), Range::closed(0.0, 1.0),
         "Stiffness-proportional damping coefficient beta";
     DampingAlpha => "damping.alpha", Kind::Real, "1/s", None, Range::closed(0.0, 1000.0),
@@ -533,12 +542,21 @@ mod tests {
     fn rejects_out_of_range_nan_and_fractional_integers() {
         let mut p = Parameters::default();
         let err = p.set(Param::BodyMass, -1.0).unwrap_err().to_string();
-        assert!(err.contains("body.mass") && err.contains("(0, 1000]"), "{err}");
+        assert!(
+            err.contains("body.mass") && err.contains("(0, 1000]"),
+            "{err}"
+        );
         assert!(p.set(Param::BodyMass, 0.0).is_err());
         assert!(p.set(Param::SpringWireDiameter, f64::NAN).is_err());
-        let err = p.set(Param::SpringActiveCoils, 7.5).unwrap_err().to_string();
+        let err = p
+            .set(Param::SpringActiveCoils, 7.5)
+            .unwrap_err()
+            .to_string();
         assert!(err.contains("spring.Na") && err.contains("whole"), "{err}");
-        let err = p.set_text(Param::SpringMaterial, "brass").unwrap_err().to_string();
+        let err = p
+            .set_text(Param::SpringMaterial, "brass")
+            .unwrap_err()
+            .to_string();
         assert!(err.contains("chromeSilicon"), "{err}");
         assert_eq!(p[Param::BodyMass], 5.49, "a rejected value changes nothing");
     }

@@ -68,14 +68,15 @@ fn load_depth(name_or_path: &str, depth: usize) -> Result<Parameters, ModelError
         Some(other) => return Err(error(format!("base = {other} must be a preset name"))),
         None => Parameters::zeroed(),
     };
-    let mut given = vec![false; Param::COUNT];
+    let mut given = [false; Param::COUNT];
     let table = match document.get("parameters") {
         Some(toml::Value::Table(t)) => t.clone(),
         Some(_) => return Err(error("[parameters] must be a table".to_string())),
         None => toml::Table::new(),
     };
     for (name, value) in &table {
-        let param = Param::from_name(name).ok_or_else(|| error(ModelError::unknown(name).to_string()))?;
+        let param =
+            Param::from_name(name).ok_or_else(|| error(ModelError::unknown(name).to_string()))?;
         let text = match value {
             toml::Value::String(s) => s.clone(),
             toml::Value::Integer(i) => i.to_string(),

@@ -69,7 +69,13 @@ impl SpeedProfile {
                 to,
                 start,
                 duration,
-            } => from.is_finite() && to.is_finite() && start.is_finite() && duration > 0.0 && duration.is_finite(),
+            } => {
+                from.is_finite()
+                    && to.is_finite()
+                    && start.is_finite()
+                    && duration > 0.0
+                    && duration.is_finite()
+            }
         };
         if ok {
             Ok(())
@@ -131,7 +137,9 @@ pub fn simulate(
         // Split the step where the speed law changes so each piece is linear.
         while state.time < target {
             let (omega, alpha, change) = profile.segment(state.time);
-            let end = change.filter(|&c| c > state.time && c < target).unwrap_or(target);
+            let end = change
+                .filter(|&c| c > state.time && c < target)
+                .unwrap_or(target);
             let h = end - state.time;
             if h <= 0.0 {
                 break;

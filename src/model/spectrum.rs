@@ -148,7 +148,11 @@ pub fn power_spectrum(samples: &[f64], dt: f64, window: Window) -> Result<Spectr
         .enumerate()
         .map(|(k, c)| {
             // Bins 0 and (for even n) n/2 have no mirror image.
-            let one_sided = if k == 0 || (n % 2 == 0 && k == n / 2) { 1.0 } else { 2.0 };
+            let one_sided = if k == 0 || (n % 2 == 0 && k == n / 2) {
+                1.0
+            } else {
+                2.0
+            };
             one_sided * c.norm_sqr() * scale
         })
         .collect();
@@ -188,7 +192,10 @@ mod tests {
         let mean_square = samples.iter().map(|x| x * x).sum::<f64>() / samples.len() as f64;
         let s = power_spectrum(&samples, 1e-3, Window::Rectangular).unwrap();
         let total: f64 = s.power.iter().sum();
-        assert!((total - mean_square).abs() < 1e-12 * mean_square, "{total} {mean_square}");
+        assert!(
+            (total - mean_square).abs() < 1e-12 * mean_square,
+            "{total} {mean_square}"
+        );
     }
 
     #[test]

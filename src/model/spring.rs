@@ -289,7 +289,12 @@ mod tests {
     #[test]
     fn hard_drawn_initial_spring_is_softer_than_table_3() {
         // MODEL.md §10: d 1.7, D 13.9, Na 8 with hard-drawn wire gives 3853 N/m.
-        let k = axial_rate(Material::HardDrawn.shear_modulus(1.7e-3), 1.7e-3, 13.9e-3, 8.0);
+        let k = axial_rate(
+            Material::HardDrawn.shear_modulus(1.7e-3),
+            1.7e-3,
+            13.9e-3,
+            8.0,
+        );
         assert!((k - 3853.0).abs() < 1.0, "{k}");
     }
 
@@ -306,7 +311,11 @@ mod tests {
         };
         let details = spring.summarize(5.49 * 9.80665).unwrap().design.unwrap();
         assert!((details.buckling_length - 88.37e-3).abs() < 0.01e-3);
-        assert!((details.free_length - 88.7e-3).abs() < 0.1e-3, "{}", details.free_length);
+        assert!(
+            (details.free_length - 88.7e-3).abs() < 0.1e-3,
+            "{}",
+            details.free_length
+        );
         assert!(details.safety_factor < 1.0);
     }
 
@@ -321,6 +330,9 @@ mod tests {
             chart_coefficient: 1.25,
         };
         let err = spring.summarize(50.0).unwrap_err().to_string();
-        assert!(err.contains("spring.d") && err.contains("spring.D"), "{err}");
+        assert!(
+            err.contains("spring.d") && err.contains("spring.D"),
+            "{err}"
+        );
     }
 }

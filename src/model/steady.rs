@@ -56,7 +56,7 @@ impl PeriodicSolution {
                         frequency * model.damping[(i, j)],
                     )
                 });
-                let load: Vector6<Complex64> = model.force_map.map(Complex64::from) * force.amplitude;
+                let load = real_times_complex(&model.force_map, &force.amplitude);
                 let displacement = dynamic.lu().solve(&load).ok_or_else(|| {
                     ModelError::InvalidRequest(format!(
                         "undamped resonance: harmonic {} of crank.speed = {} Hz coincides with a natural frequency",
@@ -71,10 +71,11 @@ impl PeriodicSolution {
                 })
             })
             .collect::<Result<Vec<_>, ModelError>>()?;
-        if harmonics
-            .iter()
-            .any(|h| h.displacement.iter().any(|c| !c.re.is_finite() || !c.im.is_finite()))
-        {
+        if harmonics.iter().any(|h| {
+            h.displacement
+                .iter()
+                .any(|c| !c.re.is_finite() || !c.im.is_finite())
+        }) {
             return Err(ModelError::InvalidRequest(format!(
                 "undamped resonance at crank.speed = {} Hz: the steady state is unbounded",
                 omega / (2.0 * std::f64::consts::PI)
@@ -123,12 +124,14 @@ impl PeriodicSolution {
         let mut base = Vector6::<f64>::zeros();
         for h in &self.harmonics {
             let w = h.frequency;
-            let acc = model.sensor_map.map(Complex64::from) * h.displacement * Complex64::from(-w * w);
-            sensor += acc.map(|c| c.norm_sqr() / 2.0);
-            let dynamic_base: Matrix6<Complex64> = Matrix6::from_fn(|i, j| {
-                Complex64::new(model.base_stiffness[(i, j)], w * model.base_damping[(i, j)])
-            });
-            base += (dynamic_base * h.displacement).map(|c| c.norm_sqr() / 2.0);
+            let (re, im) = split(&h.displacement);
+            // a = -w^2 T_P q; load on the shell = (K_base + i w C_base) q.
+            let (acc_re, acc_im) = (model.sensor_map * re, model.sensor_map * im);
+            sensor +=
+                (acc_re.component_mul(&acc_re) + acc_im.component_mul(&acc_im)) * (w.powi(4) / 2.0);
+            let load_re = model.base_stiffness * re - model.base_damping * im * w;
+            let load_im = model.base_stiffness * im + model.base_damping * re * w;
+            base += (load_re.component_mul(&load_re) + load_im.component_mul(&load_im)) / 2.0;
         }
         let objective = sensor.sum().sqrt();
         let sensor = sensor.map(f64::sqrt);
@@ -140,6 +143,21 @@ impl PeriodicSolution {
             base_moment: [base[3], base[4], base[5]],
         }
     }
+}
+
+/// Real and imaginary parts of a complex vector.
+fn split(v: &Vector6<Complex64>) -> (Vector6<f64>, Vector6<f64>) {
+    (v.map(|c| c.re), v.map(|c| c.im))
+}
+
+/// A real 6x2 matrix times a complex 2-vector.
+fn real_times_complex(
+    m: &SMatrix<f64, 6, 2>,
+    v: &nalgebra::Vector2<Complex64>,
+) -> Vector6<Complex64> {
+    let re = m * v.map(|c| c.re);
+    let im = m * v.map(|c| c.im);
+    Vector6::from_fn(|i, _| Complex64::new(re[i], im[i]))
 }
 
 /// Steady-state RMS at the model's own crank speed.

@@ -1,7 +1,7 @@
 //! Assembly of the equations of motion `M q'' + C q' + K q = f(t)`
 //! (MODEL.md §5-7) from a checked parameter set.
 
-use nalgebra::{Matrix3, Matrix6, SMatrix, Vector3};
+use nalgebra::{Matrix6, SMatrix, Vector3};
 
 use crate::model::error::ModelError;
 use crate::model::excitation::Excitation;
@@ -36,8 +36,10 @@ pub struct Model {
     pub sensor_map: PointMap,
     /// Force [N] and moment about the base centre [N m] on the shell per unit q.
     pub base_stiffness: Matrix6<f64>,
-    /// Force and moment on the shell per unit q'.
+    /// Force and moment on the shell per unit q' (= `beta` x `base_stiffness`).
     pub base_damping: Matrix6<f64>,
+    /// Stiffness-proportional damping coefficient of the springs [s].
+    pub beta: f64,
     /// Crank speed [rad/s] from `crank.speed`.
     pub omega: f64,
 }
@@ -60,50 +62,42 @@ impl Model {
         )?;
         let spring = spring_summary(p)?;
 
-        let mount_stiffness = Matrix3::from_diagonal(&Vector3::new(
-            spring.lateral_rate,
-            spring.lateral_rate,
-            spring.axial_rate,
-        ));
-        let (mount_damper_beta, rayleigh) = match p.integer(DampingModel) {
-            1 => (0.0, None),
-            2 => (p[DampingBeta], None),
-            _ => (0.0, Some((p[DampingAlpha], p[DampingBeta]))),
-        };
-        let mount_damping = mount_stiffness * mount_damper_beta;
-
+        let rates = [spring.lateral_rate, spring.lateral_rate, spring.axial_rate];
         let base_centre = layout.base_centre();
-        let mut stiffness = Matrix6::zeros();
-        let mut damping = Matrix6::zeros();
+        // K = sum_i T_i^T k_i T_i with k_i diagonal: a sum of rank-one terms
+        // k_j t_j t_j^T over the rows t_j of T_i. The force on the shell is
+        // k_j t_j^T q per axis and its moment (r_i - base centre) x force.
+        let mut spring_stiffness = Matrix6::zeros();
         let mut base_stiffness = Matrix6::zeros();
-        let mut base_damping = Matrix6::zeros();
         for r in layout.mount_points() {
             let t = point_map(&r);
-            stiffness += t.transpose() * mount_stiffness * t;
-            damping += t.transpose() * mount_damping * t;
-            // Force on the shell k u (+ c u') and its moment about the base centre.
-            let arm = (r - base_centre).cross_matrix();
-            let force_k = mount_stiffness * t;
-            let force_c = mount_damping * t;
-            let mut force_rows = base_stiffness.fixed_view_mut::<3, 6>(0, 0);
-            force_rows += force_k;
-            let mut moment_rows = base_stiffness.fixed_view_mut::<3, 6>(3, 0);
-            moment_rows += arm * force_k;
-            let mut force_rows = base_damping.fixed_view_mut::<3, 6>(0, 0);
-            force_rows += force_c;
-            let mut moment_rows = base_damping.fixed_view_mut::<3, 6>(3, 0);
-            moment_rows += arm * force_c;
+            let arm = r - base_centre;
+            for (axis, rate) in rates.iter().enumerate() {
+                let row = t.row(axis).transpose();
+                spring_stiffness += row * row.transpose() * *rate;
+                let mut unit = Vector3::zeros();
+                unit[axis] = *rate;
+                let moment = arm.cross(&unit);
+                let load =
+                    nalgebra::Vector6::new(unit.x, unit.y, unit.z, moment.x, moment.y, moment.z);
+                base_stiffness += load * t.row(axis);
+            }
         }
+        let mut stiffness = spring_stiffness;
         if p.flag(MountGravityStiffness) {
             let geometric = p[BodyMass] * p[Gravity] * layout.d;
             stiffness[(3, 3)] -= geometric;
             stiffness[(4, 4)] -= geometric;
         }
-        if let Some((alpha, beta)) = rayleigh {
-            damping = mass * alpha + stiffness * beta;
-            // The springs carry the stiffness-proportional part to the shell.
-            base_damping = base_stiffness * beta;
-        }
+        // Mount dampers c_i = beta k_i assemble to beta K_springs; Rayleigh
+        // adds alpha M. The springs carry the stiffness-proportional part to the shell.
+        let (alpha, beta) = match p.integer(DampingModel) {
+            1 => (0.0, 0.0),
+            2 => (0.0, p[DampingBeta]),
+            _ => (p[DampingAlpha], p[DampingBeta]),
+        };
+        let damping = mass * alpha + spring_stiffness * beta;
+        let base_damping = base_stiffness * beta;
         if stiffness.cholesky().is_none() {
             return Err(ModelError::Inconsistent(format!(
                 "the suspension is unstable: the stiffness matrix is not positive definite \
@@ -132,7 +126,10 @@ impl Model {
             },
         };
         let force_point = Vector3::new(0.0, 0.0, p[ForceHeight]);
-        let force_map = point_map(&force_point).transpose().fixed_columns::<2>(0).into_owned();
+        let force_map = point_map(&force_point)
+            .transpose()
+            .fixed_columns::<2>(0)
+            .into_owned();
         let sensor_map = point_map(&Vector3::new(p[SensorX], p[SensorY], p[SensorZ]));
 
         Ok(Model {
@@ -147,6 +144,7 @@ impl Model {
             sensor_map,
             base_stiffness,
             base_damping,
+            beta,
             omega: 2.0 * std::f64::consts::PI * p[CrankSpeed],
         })
     }
@@ -171,9 +169,8 @@ fn spring_summary(p: &Parameters) -> Result<SpringSummary, ModelError> {
                 coil_diameter: p[SpringCoilDiameter],
                 active_coils: p[SpringActiveCoils],
                 closing_index: p[SpringClosingIndex],
-                material: Material::from_number(p.integer(SpringMaterial)).ok_or_else(|| {
-                    ModelError::out_of_range(SpringMaterial, p[SpringMaterial])
-                })?,
+                material: Material::from_number(p.integer(SpringMaterial))
+                    .ok_or_else(|| ModelError::out_of_range(SpringMaterial, p[SpringMaterial]))?,
                 chart_coefficient: p[SpringChartCoefficient],
             };
             design.summarize(load)
