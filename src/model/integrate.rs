@@ -44,6 +44,9 @@ const GAUSS_WEIGHTS: [f64; 5] = [
     0.236_926_885_056_189,
 ];
 
+/// Most substeps one varying-speed step may take.
+const MAX_SUBSTEPS: f64 = 1e7;
+
 /// Largest `Omega h` per substep on the varying-speed path.
 const MAX_PHASE_PER_SUBSTEP: f64 = 1.0;
 
@@ -228,17 +231,20 @@ impl Integrator {
                 "crank speed {omega} rad/s and acceleration {alpha} rad/s2 must be finite"
             )));
         }
-        if alpha == 0.0 {
-            self.step_constant(state, h, omega)?;
+        // At constant speed the exact path needs the periodic solution; at an
+        // undamped resonance there is none, and the quadrature path (which
+        // integrates the growing response) takes over.
+        if alpha != 0.0 || self.periodic_at(omega).is_err() {
+            self.step_varying(state, h, omega, alpha)?;
         } else {
-            self.step_varying(state, h, omega, alpha);
+            self.step_constant(state, h, omega);
         }
         state.time += h;
         Ok(())
     }
 
-    fn step_constant(&mut self, state: &mut State, h: f64, omega: f64) -> Result<(), ModelError> {
-        self.periodic_at(omega)?;
+    /// The exact constant-speed step; `periodic_at(omega)` has succeeded.
+    fn step_constant(&mut self, state: &mut State, h: f64, omega: f64) {
         let propagator = self.propagator(h);
         let Some(periodic) = self.periodic.as_mut() else {
             unreachable!("periodic_at stores the solution it returns Ok for");
@@ -252,14 +258,26 @@ impl Integrator {
         self.trig.set((next_angle, sin, cos));
         state.unpack(&x1);
         state.angle = next_angle;
-        Ok(())
     }
 
-    fn step_varying(&mut self, state: &mut State, h: f64, omega: f64, alpha: f64) {
+    fn step_varying(
+        &mut self,
+        state: &mut State,
+        h: f64,
+        omega: f64,
+        alpha: f64,
+    ) -> Result<(), ModelError> {
         let fastest = omega.abs().max((omega + alpha * h).abs());
         let phase_rate =
             f64::from(self.model.excitation.highest_order()) * fastest + self.highest_natural;
-        let substeps = ((phase_rate * h / MAX_PHASE_PER_SUBSTEP).ceil() as usize).max(1);
+        let substeps = (phase_rate * h / MAX_PHASE_PER_SUBSTEP).ceil().max(1.0);
+        if substeps > MAX_SUBSTEPS {
+            return Err(ModelError::InvalidRequest(format!(
+                "a step of {h} s while the speed changes needs {substeps:e} substeps; \
+                 the limit is {MAX_SUBSTEPS:e}: use shorter communication steps"
+            )));
+        }
+        let substeps = substeps as usize;
         let sub = h / substeps as f64;
         let p = self.propagator(sub);
         let mut x = state.packed();
@@ -278,6 +296,7 @@ impl Integrator {
         }
         state.unpack(&x);
         state.angle = wrap_angle(state.angle + omega * h + 0.5 * alpha * h * h);
+        Ok(())
     }
 
     /// Outputs of `state` with the crank at speed `omega`, acceleration `alpha`.

@@ -332,9 +332,36 @@ impl Param {
 }
 
 /// A complete set of parameter values, checked one by one on every write.
-#[derive(Clone, Debug, PartialEq)]
+/// Serialised as the list of values in table order, checked when read back.
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(try_from = "Vec<f64>", into = "Vec<f64>")]
 pub struct Parameters {
     values: [f64; Param::COUNT],
+}
+
+impl From<Parameters> for Vec<f64> {
+    fn from(p: Parameters) -> Vec<f64> {
+        p.values.to_vec()
+    }
+}
+
+impl TryFrom<Vec<f64>> for Parameters {
+    type Error = ModelError;
+
+    fn try_from(values: Vec<f64>) -> Result<Parameters, ModelError> {
+        if values.len() != Param::COUNT {
+            return Err(ModelError::InvalidRequest(format!(
+                "{} parameter values given, this model has {}",
+                values.len(),
+                Param::COUNT
+            )));
+        }
+        let mut p = Parameters::zeroed();
+        for (param, value) in Param::ALL.iter().zip(values) {
+            p.set(*param, value)?;
+        }
+        Ok(p)
+    }
 }
 
 impl Index<Param> for Parameters {

@@ -119,6 +119,13 @@ pub fn simulate(
             "step = {step} s must be positive and duration = {duration} s non-negative"
         )));
     }
+    const MAX_SAMPLES: f64 = 1e8;
+    if duration / step > MAX_SAMPLES {
+        return Err(ModelError::InvalidRequest(format!(
+            "duration / step = {} samples exceeds the limit of {MAX_SAMPLES:e}",
+            duration / step
+        )));
+    }
     let mut integrator = Integrator::new(model)?;
     let (omega0, alpha0, _) = profile.segment(0.0);
     let mut state = match start {

@@ -1,0 +1,68 @@
+//! Build script: turns the FMU's variable table (`src/fmi2/variables.rs`)
+//! into `modelDescription.xml` and its GUID in OUT_DIR, and restricts the
+//! cdylib's exports to the `fmi2*` functions.
+//!
+//! The table, the parameter table and the presets are compiled here from the
+//! same files the library uses, so there is one source of truth.
+
+#![allow(dead_code)]
+
+#[path = "src/fmi2/description.rs"]
+mod fmi2_description;
+#[path = "src/fmi2/variables.rs"]
+mod fmi2_variables;
+#[path = "src/model/error.rs"]
+mod model_error;
+#[path = "src/model/params.rs"]
+mod model_params;
+#[path = "src/model/presets.rs"]
+mod model_presets;
+
+/// The library's module paths, so the included files resolve `crate::model::...`.
+mod model {
+    pub(crate) use crate::model_error as error;
+    pub(crate) use crate::model_params as params;
+    pub(crate) use crate::model_presets as presets;
+}
+
+mod fmi2 {
+    pub(crate) use crate::fmi2_description as description;
+    pub(crate) use crate::fmi2_variables as variables;
+}
+
+use std::path::PathBuf;
+
+fn main() {
+    for path in [
+        "src/model/error.rs",
+        "src/model/params.rs",
+        "src/model/presets.rs",
+        "src/model/presets/paper.toml",
+        "src/model/presets/paper-design.toml",
+        "src/fmi2/description.rs",
+        "src/fmi2/variables.rs",
+    ] {
+        println!("cargo:rerun-if-changed={path}");
+    }
+    let out = PathBuf::from(std::env::var("OUT_DIR").expect("cargo sets OUT_DIR"));
+    let (xml, guid) =
+        fmi2::description::model_description().expect("model description is writable");
+    std::fs::write(out.join("modelDescription.xml"), xml).expect("OUT_DIR is writable");
+    std::fs::write(out.join("guid.txt"), guid).expect("OUT_DIR is writable");
+
+    // Export only the FMI functions, and stay mapped after dlclose so that
+    // thread-local destructors registered by the library never dangle.
+    let script = out.join("exports.map");
+    std::fs::write(
+        &script,
+        "{\n  global: fmi2*;\n  local: callback_log; *;\n};\n",
+    )
+    .expect("OUT_DIR is writable");
+    if std::env::var("CARGO_CFG_TARGET_OS").as_deref() == Ok("linux") {
+        println!(
+            "cargo:rustc-cdylib-link-arg=-Wl,--version-script={}",
+            script.display()
+        );
+        println!("cargo:rustc-cdylib-link-arg=-Wl,-z,nodelete");
+    }
+}

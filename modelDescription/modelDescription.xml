@@ -1,0 +1,456 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="CompressorSuspension" guid="{2ec4f37c-621a-71a0-d174-6b2b12a7648b}" description="Hermetic refrigerator compressor on four helical springs: 6-DoF rigid body, slider-crank and unbalance excitation, exact linear time integration" generationTool="compressor-suspension build.rs" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="CompressorSuspension" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+      <DisplayUnit name="g" factor="1000"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+      <DisplayUnit name="kg.cm2" factor="10000"/>
+    </Unit>
+    <Unit name="kg.m">
+      <BaseUnit kg="1" m="1"/>
+      <DisplayUnit name="g.mm" factor="1000000"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+      <DisplayUnit name="mm" factor="1000"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+      <DisplayUnit name="ms" factor="1000"/>
+    </Unit>
+    <Unit name="1/s">
+      <BaseUnit s="-1"/>
+    </Unit>
+    <Unit name="Hz">
+      <BaseUnit s="-1"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="N/m">
+      <BaseUnit kg="1" s="-2"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+      <DisplayUnit name="mm/s" factor="1000"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
+    </Unit>
+  </UnitDefinitions>
+  <TypeDefinitions>
+    <SimpleType name="Arrangement">
+      <Enumeration>
+        <Item name="explicit" value="0" description="a, b and L as given by mount.a, mount.b, mount.L"/>
+        <Item name="narrow" value="1" description="No. 1: a = b = L = 35 mm (assumed)"/>
+        <Item name="narrowY" value="2" description="No. 2: a = b = 41.25 mm, L = 30 mm (assumed)"/>
+        <Item name="narrowX" value="3" description="No. 3: a = b = 30 mm, L = 41.25 mm (assumed)"/>
+        <Item name="initial" value="4" description="No. 4: a = b = L = 41.25 mm (the paper&apos;s Table 3)"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="Material">
+      <Enumeration>
+        <Item name="musicWire" value="1" description="music wire, ASTM A228"/>
+        <Item name="hardDrawn" value="2" description="hard-drawn wire, ASTM A227 (the paper&apos;s spring steel)"/>
+        <Item name="chromeVanadium" value="3" description="chrome-vanadium, ASTM A232"/>
+        <Item name="chromeSilicon" value="4" description="chrome-silicon, ASTM A401"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="SpringMode">
+      <Enumeration>
+        <Item name="design" value="1" description="K, k&apos; and h_s from wire diameter, coil diameter, coils, closing index, material"/>
+        <Item name="rates" value="2" description="K and k&apos; given directly"/>
+        <Item name="ratesFromLength" value="3" description="K given, k&apos; from C1, D and the loaded length h_s (the paper&apos;s Table 3)"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="DampingModel">
+      <Enumeration>
+        <Item name="none" value="1" description="no damping"/>
+        <Item name="mount" value="2" description="a damper c = beta k in each mount"/>
+        <Item name="rayleigh" value="3" description="C = alpha M + beta K_springs"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="Excitation">
+      <Enumeration>
+        <Item name="crank" value="1" description="slider-crank piston force plus rotating unbalance"/>
+        <Item name="quadrature" value="2" description="the paper&apos;s verification test: equal forces in X and Y, pi/2 out of phase"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="StartMode">
+      <Enumeration>
+        <Item name="rest" value="1" description="at rest in static equilibrium"/>
+        <Item name="periodic" value="2" description="on the periodic steady state of the start speed: no start-up transient"/>
+      </Enumeration>
+    </SimpleType>
+  </TypeDefinitions>
+  <LogCategories>
+    <Category name="logStatusError" description="errors: refused calls and values, failed steps"/>
+    <Category name="logStatusWarning" description="warnings"/>
+    <Category name="logCalls" description="every FMI call with its arguments (debug)"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="1" stepSize="0.001"/>
+  <ModelVariables>
+    <ScalarVariable name="time" valueReference="0" description="Simulation time" causality="independent" variability="continuous">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <ScalarVariable name="body.mass" valueReference="1" description="Mass of the suspended compressor body" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0" max="1000" start="5.49"/>
+    </ScalarVariable>
+    <ScalarVariable name="body.Ixx" valueReference="2" description="Moment of inertia about the X axis through the CG (I_phi)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" max="100" start="0.01266"/>
+    </ScalarVariable>
+    <ScalarVariable name="body.Iyy" valueReference="3" description="Moment of inertia about the Y axis through the CG (I_theta)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" max="100" start="0.01165"/>
+    </ScalarVariable>
+    <ScalarVariable name="body.Izz" valueReference="4" description="Moment of inertia about the Z axis through the CG (I_psi)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" max="100" start="0.009669"/>
+    </ScalarVariable>
+    <ScalarVariable name="body.Ixy" valueReference="5" description="Product of inertia integral of x*y dm (the tensor holds -Ixy)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="-100" max="100" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="body.Ixz" valueReference="6" description="Product of inertia integral of x*z dm (the tensor holds -Ixz)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="-100" max="100" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="body.Iyz" valueReference="7" description="Product of inertia integral of y*z dm (the tensor holds -Iyz)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="-100" max="100" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="body.cgHeight" valueReference="8" description="Height d of the CG above the spring tops" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="0" max="1" start="0.05761"/>
+    </ScalarVariable>
+    <ScalarVariable name="mount.arrangement" valueReference="9" description="Spring arrangement: 0 explicit (mount.a, mount.b, mount.L), 1-4 the paper&apos;s symmetric layouts" causality="parameter" variability="tunable" initial="exact">
+      <Enumeration declaredType="Arrangement" start="4"/>
+    </ScalarVariable>
+    <ScalarVariable name="mount.a" valueReference="10" description="X distance a from the CG to springs 1 and 2 (used when mount.arrangement = 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="0" max="1" start="0.04125"/>
+    </ScalarVariable>
+    <ScalarVariable name="mount.b" valueReference="11" description="X distance b from the CG to springs 3 and 4 (used when mount.arrangement = 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="0" max="1" start="0.04125"/>
+    </ScalarVariable>
+    <ScalarVariable name="mount.L" valueReference="12" description="Half distance L between the springs in Y (used when mount.arrangement = 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="0" max="1" start="0.04125"/>
+    </ScalarVariable>
+    <ScalarVariable name="mount.gravityStiffness" valueReference="13" description="Include the gravity preload geometric stiffness (K_phiphi, K_thetatheta minus m g d)" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="spring.mode" valueReference="14" description="How the spring rates are obtained: 1 design, 2 rates, 3 ratesFromLength" causality="parameter" variability="tunable" initial="exact">
+      <Enumeration declaredType="SpringMode" start="3"/>
+    </ScalarVariable>
+    <ScalarVariable name="spring.d" valueReference="15" description="Wire diameter d (Table 4: 0.8 to 2 mm)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" displayUnit="mm" min="0.0008" max="0.002" start="0.0017"/>
+    </ScalarVariable>
+    <ScalarVariable name="spring.D" valueReference="16" description="Mean coil diameter D (Table 4: 8 to 20 mm)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" displayUnit="mm" min="0.008" max="0.02" start="0.0122"/>
+    </ScalarVariable>
+    <ScalarVariable name="spring.Na" valueReference="17" description="Number of active coils Na (Table 4: 3 to 15)" causality="parameter" variability="tunable" initial="exact">
+      <Integer min="3" max="15" start="8"/>
+    </ScalarVariable>
+    <ScalarVariable name="spring.xi" valueReference="18" description="Closing index: fractional overrun to closure, F_solid = (1 + xi) m g (Table 4: 0.15 to 20)" causality="parameter" variability="tunable" initial="exact">
+      <Real min="0.15" max="20" start="1.28"/>
+    </ScalarVariable>
+    <ScalarVariable name="spring.material" valueReference="19" description="Wire material: 1 music wire, 2 hard-drawn, 3 chrome-vanadium, 4 chrome-silicon" causality="parameter" variability="tunable" initial="exact">
+      <Enumeration declaredType="Material" start="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="spring.K" valueReference="20" description="Axial rate K of one spring (used in the rates modes)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N/m" min="0" max="10000000" start="4838"/>
+    </ScalarVariable>
+    <ScalarVariable name="spring.kLateral" valueReference="21" description="Lateral rate k&apos; of one spring (used in spring.mode = rates)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N/m" min="0" max="10000000" start="2202.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="spring.C1" valueReference="22" description="Chart coefficient C1 of the lateral-rate formula (Harris and Crede; the paper: 1.25)" causality="parameter" variability="tunable" initial="exact">
+      <Real min="0" max="100" start="1.25"/>
+    </ScalarVariable>
+    <ScalarVariable name="spring.loadedLength" valueReference="23" description="Spring length h_s under the static load (used in spring.mode = ratesFromLength)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" displayUnit="mm" min="0" max="1" start="0.033"/>
+    </ScalarVariable>
+    <ScalarVariable name="damping.model" valueReference="24" description="Damping: 1 none, 2 mount dampers c = beta k, 3 Rayleigh C = alpha M + beta K_springs" causality="parameter" variability="tunable" initial="exact">
+      <Enumeration declaredType="DampingModel" start="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="damping.beta" valueReference="25" description="Stiffness-proportional damping coefficient beta" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="s" displayUnit="ms" min="0" max="1" start="0.0015"/>
+    </ScalarVariable>
+    <ScalarVariable name="damping.alpha" valueReference="26" description="Mass-proportional damping coefficient alpha (Rayleigh only)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1/s" min="0" max="1000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="excitation.type" valueReference="27" description="Excitation: 1 crank (piston and unbalance), 2 quadrature test force" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="Excitation" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="excitation.amplitude" valueReference="28" description="Amplitude of each quadrature test force (the paper&apos;s Table 2: 20 N)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" min="0" max="100000" start="20"/>
+    </ScalarVariable>
+    <ScalarVariable name="piston.mass" valueReference="29" description="Reciprocating mass m_p (piston and small end of the rod)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" displayUnit="g" min="0" max="100" start="0.02258"/>
+    </ScalarVariable>
+    <ScalarVariable name="crank.radius" valueReference="30" description="Crank radius r" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="0" max="1" start="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="crank.rodLength" valueReference="31" description="Connecting-rod length l (must exceed the crank radius)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="0" max="1" start="0.04"/>
+    </ScalarVariable>
+    <ScalarVariable name="unbalance.me" valueReference="32" description="Rotating unbalance m_u*epsilon, the counterweight at crank angle + pi" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m" min="0" max="100" start="0.000154"/>
+    </ScalarVariable>
+    <ScalarVariable name="force.height" valueReference="33" description="Height l_z of the force point above the CG" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="-1" max="1" start="0.051"/>
+    </ScalarVariable>
+    <ScalarVariable name="sensor.x" valueReference="34" description="Accelerometer position x relative to the CG" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="-1" max="1" start="0.03236"/>
+    </ScalarVariable>
+    <ScalarVariable name="sensor.y" valueReference="35" description="Accelerometer position y relative to the CG" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="-1" max="1" start="0.03236"/>
+    </ScalarVariable>
+    <ScalarVariable name="sensor.z" valueReference="36" description="Accelerometer position z relative to the CG" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="-1" max="1" start="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="crank.speed" valueReference="37" description="Crank speed (rotations per second)" causality="input" variability="continuous" initial="exact">
+      <Real unit="Hz" min="0" max="500" start="50"/>
+    </ScalarVariable>
+    <ScalarVariable name="env.gravity" valueReference="38" description="Gravitational acceleration, for the static spring load m g" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" min="0" max="100" start="9.80665"/>
+    </ScalarVariable>
+    <ScalarVariable name="start.mode" valueReference="39" description="Start at rest (1) or on the periodic steady state of the start speed (2)" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="StartMode" start="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="rms.startTime" valueReference="40" description="Time from which rms.x, rms.y, rms.z and rms.objective accumulate (samples at communication points)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="-1000000000" max="1000000000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="derived.spring.K" valueReference="41" description="Axial rate K of one spring" causality="calculatedParameter" variability="tunable" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="derived.spring.kLateral" valueReference="42" description="Lateral rate k&apos; of one spring" causality="calculatedParameter" variability="tunable" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="derived.spring.hs" valueReference="43" description="Spring length under the static load (0 when spring.mode = rates)" causality="calculatedParameter" variability="tunable" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="derived.spring.L0" valueReference="44" description="Free length (0 unless spring.mode = design)" causality="calculatedParameter" variability="tunable" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="derived.spring.C" valueReference="45" description="Spring index D/d (0 unless spring.mode = design)" causality="calculatedParameter" variability="tunable" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="derived.spring.safetyFactor" valueReference="46" description="Static safety factor at solid S_sy/tau_s (0 unless spring.mode = design)" causality="calculatedParameter" variability="tunable" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="derived.spring.bucklingMargin" valueReference="47" description="Buckling margin 1 - L0/L0_critical, negative may buckle (0 unless spring.mode = design)" causality="calculatedParameter" variability="tunable" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="derived.spring.sag" valueReference="48" description="Static sag m g / (4 K)" causality="calculatedParameter" variability="tunable" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="derived.mode.f1" valueReference="49" description="Lowest natural frequency" causality="calculatedParameter" variability="tunable" initial="calculated">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <ScalarVariable name="derived.mode.f2" valueReference="50" description="Second natural frequency" causality="calculatedParameter" variability="tunable" initial="calculated">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <ScalarVariable name="derived.mode.f3" valueReference="51" description="Third natural frequency" causality="calculatedParameter" variability="tunable" initial="calculated">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <ScalarVariable name="derived.mode.f4" valueReference="52" description="Fourth natural frequency" causality="calculatedParameter" variability="tunable" initial="calculated">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <ScalarVariable name="derived.mode.f5" valueReference="53" description="Fifth natural frequency" causality="calculatedParameter" variability="tunable" initial="calculated">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <ScalarVariable name="derived.mode.f6" valueReference="54" description="Highest natural frequency" causality="calculatedParameter" variability="tunable" initial="calculated">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <ScalarVariable name="sensor.ax" valueReference="55" description="Sensor acceleration along X" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="sensor.ay" valueReference="56" description="Sensor acceleration along Y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="sensor.az" valueReference="57" description="Sensor acceleration along Z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="cg.ax" valueReference="58" description="CG acceleration along X" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="cg.ay" valueReference="59" description="CG acceleration along Y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="cg.az" valueReference="60" description="CG acceleration along Z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="cg.alphaX" valueReference="61" description="Angular acceleration about X" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="cg.alphaY" valueReference="62" description="Angular acceleration about Y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="cg.alphaZ" valueReference="63" description="Angular acceleration about Z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="cg.x" valueReference="64" description="CG displacement along X from static equilibrium" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="cg.y" valueReference="65" description="CG displacement along Y from static equilibrium" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="cg.z" valueReference="66" description="CG displacement along Z from static equilibrium" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="cg.phi" valueReference="67" description="Rotation about X" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="cg.theta" valueReference="68" description="Rotation about Y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="cg.psi" valueReference="69" description="Rotation about Z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="cg.vx" valueReference="70" description="CG velocity along X" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="mm/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="cg.vy" valueReference="71" description="CG velocity along Y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="mm/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="cg.vz" valueReference="72" description="CG velocity along Z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="mm/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="cg.omegaX" valueReference="73" description="Angular velocity about X" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="cg.omegaY" valueReference="74" description="Angular velocity about Y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="cg.omegaZ" valueReference="75" description="Angular velocity about Z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.Fx" valueReference="76" description="Force on the shell through the springs along X" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.Fy" valueReference="77" description="Force on the shell through the springs along Y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.Fz" valueReference="78" description="Force on the shell through the springs along Z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.Mx" valueReference="79" description="Moment on the shell about the base centre, X" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.My" valueReference="80" description="Moment on the shell about the base centre, Y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.Mz" valueReference="81" description="Moment on the shell about the base centre, Z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="rms.x" valueReference="82" description="RMS of sensor.ax over communication points since rms.startTime" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="rms.y" valueReference="83" description="RMS of sensor.ay over communication points since rms.startTime" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="rms.z" valueReference="84" description="RMS of sensor.az over communication points since rms.startTime" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="rms.objective" valueReference="85" description="The paper&apos;s Eq. 17 objective sqrt(rms.x^2 + rms.y^2 + rms.z^2)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="crank.angle" valueReference="86" description="Crank angle, in [0, 2 pi)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="56" dependencies="38"/>
+      <Unknown index="57" dependencies="38"/>
+      <Unknown index="58" dependencies="38"/>
+      <Unknown index="59" dependencies="38"/>
+      <Unknown index="60" dependencies="38"/>
+      <Unknown index="61" dependencies="38"/>
+      <Unknown index="62" dependencies="38"/>
+      <Unknown index="63" dependencies="38"/>
+      <Unknown index="64" dependencies="38"/>
+      <Unknown index="65" dependencies=""/>
+      <Unknown index="66" dependencies=""/>
+      <Unknown index="67" dependencies=""/>
+      <Unknown index="68" dependencies=""/>
+      <Unknown index="69" dependencies=""/>
+      <Unknown index="70" dependencies=""/>
+      <Unknown index="71" dependencies=""/>
+      <Unknown index="72" dependencies=""/>
+      <Unknown index="73" dependencies=""/>
+      <Unknown index="74" dependencies=""/>
+      <Unknown index="75" dependencies=""/>
+      <Unknown index="76" dependencies=""/>
+      <Unknown index="77" dependencies=""/>
+      <Unknown index="78" dependencies=""/>
+      <Unknown index="79" dependencies=""/>
+      <Unknown index="80" dependencies=""/>
+      <Unknown index="81" dependencies=""/>
+      <Unknown index="82" dependencies=""/>
+      <Unknown index="83" dependencies=""/>
+      <Unknown index="84" dependencies=""/>
+      <Unknown index="85" dependencies=""/>
+      <Unknown index="86" dependencies=""/>
+      <Unknown index="87" dependencies=""/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="42"/>
+      <Unknown index="43"/>
+      <Unknown index="44"/>
+      <Unknown index="45"/>
+      <Unknown index="46"/>
+      <Unknown index="47"/>
+      <Unknown index="48"/>
+      <Unknown index="49"/>
+      <Unknown index="50"/>
+      <Unknown index="51"/>
+      <Unknown index="52"/>
+      <Unknown index="53"/>
+      <Unknown index="54"/>
+      <Unknown index="55"/>
+      <Unknown index="56"/>
+      <Unknown index="57"/>
+      <Unknown index="58"/>
+      <Unknown index="59"/>
+      <Unknown index="60"/>
+      <Unknown index="61"/>
+      <Unknown index="62"/>
+      <Unknown index="63"/>
+      <Unknown index="64"/>
+      <Unknown index="65"/>
+      <Unknown index="66"/>
+      <Unknown index="67"/>
+      <Unknown index="68"/>
+      <Unknown index="69"/>
+      <Unknown index="70"/>
+      <Unknown index="71"/>
+      <Unknown index="72"/>
+      <Unknown index="73"/>
+      <Unknown index="74"/>
+      <Unknown index="75"/>
+      <Unknown index="76"/>
+      <Unknown index="77"/>
+      <Unknown index="78"/>
+      <Unknown index="79"/>
+      <Unknown index="80"/>
+      <Unknown index="81"/>
+      <Unknown index="82"/>
+      <Unknown index="83"/>
+      <Unknown index="84"/>
+      <Unknown index="85"/>
+      <Unknown index="86"/>
+      <Unknown index="87"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>

@@ -1,0 +1,279 @@
+//! Writes `modelDescription.xml` from the variable table, with a GUID that is
+//! a fingerprint of everything else in the file. Used by `build.rs`.
+
+use std::io;
+
+use quick_xml::events::{BytesDecl, Event};
+use quick_xml::Writer;
+use sha2::{Digest, Sha256};
+
+use crate::fmi2::variables::{
+    table, Causality, Source, ValueType, Variability, Variable, LOG_CATEGORIES, MODEL_IDENTIFIER,
+    START_MODE, UNITS,
+};
+use crate::model::params::{
+    Enumeration, ARRANGEMENT, DAMPING_MODEL, EXCITATION, MATERIAL, SPRING_MODE,
+};
+
+/// Placeholder the GUID replaces; the fingerprint is taken over the text with it.
+const GUID_PLACEHOLDER: &str = "{00000000-0000-0000-0000-000000000000}";
+
+/// Enumeration types declared in `<TypeDefinitions>`.
+const ENUMERATIONS: [&Enumeration; 6] = [
+    &ARRANGEMENT,
+    &MATERIAL,
+    &SPRING_MODE,
+    &DAMPING_MODEL,
+    &EXCITATION,
+    &START_MODE,
+];
+
+/// The model description and its GUID.
+pub fn model_description() -> io::Result<(String, String)> {
+    let text = write_with_guid(GUID_PLACEHOLDER)?;
+    let digest = Sha256::digest(text.as_bytes());
+    let hex: String = digest[..16].iter().map(|b| format!("{b:02x}")).collect();
+    let guid = format!(
+        "{{{}-{}-{}-{}-{}}}",
+        &hex[0..8],
+        &hex[8..12],
+        &hex[12..16],
+        &hex[16..20],
+        &hex[20..32]
+    );
+    Ok((text.replacen(GUID_PLACEHOLDER, &guid, 1), guid))
+}
+
+fn number(value: f64) -> String {
+    format!("{value}")
+}
+
+fn causality(c: Causality) -> &'static str {
+    match c {
+        Causality::Parameter => "parameter",
+        Causality::CalculatedParameter => "calculatedParameter",
+        Causality::Input => "input",
+        Causality::Output => "output",
+        Causality::Independent => "independent",
+    }
+}
+
+fn variability(v: Variability) -> &'static str {
+    match v {
+        Variability::Fixed => "fixed",
+        Variability::Tunable => "tunable",
+        Variability::Continuous => "continuous",
+    }
+}
+
+/// `initial` as the standard's defaults would give it, written out explicitly.
+fn initial(v: &Variable) -> Option<&'static str> {
+    match v.causality {
+        Causality::Parameter | Causality::Input => Some("exact"),
+        Causality::CalculatedParameter | Causality::Output => Some("calculated"),
+        Causality::Independent => None,
+    }
+}
+
+fn write_with_guid(guid: &str) -> io::Result<String> {
+    let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
+    w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
+    w.create_element("fmiModelDescription")
+        .with_attribute(("fmiVersion", "2.0"))
+        .with_attribute(("modelName", MODEL_IDENTIFIER))
+        .with_attribute(("guid", guid))
+        .with_attribute((
+            "description",
+            "Hermetic refrigerator compressor on four helical springs: 6-DoF rigid body, \
+             slider-crank and unbalance excitation, exact linear time integration",
+        ))
+        .with_attribute(("generationTool", "compressor-suspension build.rs"))
+        .with_attribute(("variableNamingConvention", "structured"))
+        .with_attribute(("numberOfEventIndicators", "0"))
+        .write_inner_content(|w| {
+            w.create_element("CoSimulation")
+                .with_attribute(("modelIdentifier", MODEL_IDENTIFIER))
+                .with_attribute(("needsExecutionTool", "false"))
+                .with_attribute(("canHandleVariableCommunicationStepSize", "true"))
+                .with_attribute(("canInterpolateInputs", "true"))
+                .with_attribute(("maxOutputDerivativeOrder", "0"))
+                .with_attribute(("canRunAsynchronuously", "false"))
+                .with_attribute(("canBeInstantiatedOnlyOncePerProcess", "false"))
+                .with_attribute(("canNotUseMemoryManagementFunctions", "true"))
+                .with_attribute(("canGetAndSetFMUstate", "true"))
+                .with_attribute(("canSerializeFMUstate", "true"))
+                .with_attribute(("providesDirectionalDerivative", "false"))
+                .write_empty()?;
+            write_units(w)?;
+            write_types(w)?;
+            w.create_element("LogCategories").write_inner_content(|w| {
+                for (name, description) in LOG_CATEGORIES {
+                    w.create_element("Category")
+                        .with_attribute(("name", *name))
+                        .with_attribute(("description", *description))
+                        .write_empty()?;
+                }
+                Ok(())
+            })?;
+            w.create_element("DefaultExperiment")
+                .with_attribute(("startTime", "0"))
+                .with_attribute(("stopTime", "1"))
+                .with_attribute(("stepSize", "0.001"))
+                .write_empty()?;
+            w.create_element("ModelVariables")
+                .write_inner_content(|w| {
+                    for (index, v) in table().iter().enumerate() {
+                        write_variable(w, index, v)?;
+                    }
+                    Ok(())
+                })?;
+            write_structure(w)
+        })?;
+    let mut text = String::from_utf8(w.into_inner()).map_err(io::Error::other)?;
+    text.push('\n');
+    Ok(text)
+}
+
+fn write_units(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
+    w.create_element("UnitDefinitions")
+        .write_inner_content(|w| {
+            for (name, [kg, m, s, rad], displays) in UNITS {
+                w.create_element("Unit")
+                    .with_attribute(("name", *name))
+                    .write_inner_content(|w| {
+                        let mut base = w.create_element("BaseUnit");
+                        for (key, exponent) in [("kg", kg), ("m", m), ("s", s), ("rad", rad)] {
+                            if *exponent != 0 {
+                                base = base.with_attribute((key, exponent.to_string().as_str()));
+                            }
+                        }
+                        base.write_empty()?;
+                        for (display, factor) in *displays {
+                            w.create_element("DisplayUnit")
+                                .with_attribute(("name", *display))
+                                .with_attribute(("factor", number(*factor).as_str()))
+                                .write_empty()?;
+                        }
+                        Ok(())
+                    })?;
+            }
+            Ok(())
+        })?;
+    Ok(())
+}
+
+fn write_types(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
+    w.create_element("TypeDefinitions")
+        .write_inner_content(|w| {
+            for e in ENUMERATIONS {
+                w.create_element("SimpleType")
+                    .with_attribute(("name", e.type_name))
+                    .write_inner_content(|w| {
+                        w.create_element("Enumeration").write_inner_content(|w| {
+                            for (i, (name, description)) in e.items.iter().enumerate() {
+                                w.create_element("Item")
+                                    .with_attribute(("name", *name))
+                                    .with_attribute((
+                                        "value",
+                                        (e.first + i as i32).to_string().as_str(),
+                                    ))
+                                    .with_attribute(("description", *description))
+                                    .write_empty()?;
+                            }
+                            Ok(())
+                        })?;
+                        Ok(())
+                    })?;
+            }
+            Ok(())
+        })?;
+    Ok(())
+}
+
+fn write_variable(w: &mut Writer<Vec<u8>>, index: usize, v: &Variable) -> io::Result<()> {
+    let reference = index.to_string();
+    let mut element = w
+        .create_element("ScalarVariable")
+        .with_attribute(("name", v.name))
+        .with_attribute(("valueReference", reference.as_str()))
+        .with_attribute(("description", v.description))
+        .with_attribute(("causality", causality(v.causality)))
+        .with_attribute(("variability", variability(v.variability)));
+    if let Some(initial) = initial(v) {
+        element = element.with_attribute(("initial", initial));
+    }
+    element.write_inner_content(|w| {
+        let (tag, declared) = match v.value_type {
+            ValueType::Real => ("Real", None),
+            ValueType::Integer => ("Integer", None),
+            ValueType::Boolean => ("Boolean", None),
+            ValueType::Enumeration(e) => ("Enumeration", Some(e.type_name)),
+        };
+        let mut inner = w.create_element(tag);
+        if let Some(declared) = declared {
+            inner = inner.with_attribute(("declaredType", declared));
+        }
+        if !v.unit.is_empty() {
+            inner = inner.with_attribute(("unit", v.unit));
+        }
+        if let Some(display) = v.display_unit {
+            inner = inner.with_attribute(("displayUnit", display));
+        }
+        if let (Some((min, max)), ValueType::Real | ValueType::Integer) = (v.range, v.value_type) {
+            inner = inner
+                .with_attribute(("min", number(min).as_str()))
+                .with_attribute(("max", number(max).as_str()));
+        }
+        if let Some(start) = v.start {
+            let text = match v.value_type {
+                ValueType::Boolean => (start != 0.0).to_string(),
+                ValueType::Real => number(start),
+                ValueType::Integer | ValueType::Enumeration(_) => format!("{}", start as i64),
+            };
+            inner = inner.with_attribute(("start", text.as_str()));
+        }
+        inner.write_empty()?;
+        Ok(())
+    })?;
+    Ok(())
+}
+
+fn write_structure(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
+    let variables = table();
+    let input = variables
+        .iter()
+        .position(|v| v.causality == Causality::Input)
+        .map(|i| (i + 1).to_string())
+        .unwrap_or_default();
+    w.create_element("ModelStructure")
+        .write_inner_content(|w| {
+            w.create_element("Outputs").write_inner_content(|w| {
+                for (i, v) in variables.iter().enumerate() {
+                    if v.causality == Causality::Output {
+                        let dependencies = if v.feedthrough { input.as_str() } else { "" };
+                        w.create_element("Unknown")
+                            .with_attribute(("index", (i + 1).to_string().as_str()))
+                            .with_attribute(("dependencies", dependencies))
+                            .write_empty()?;
+                    }
+                }
+                Ok(())
+            })?;
+            // Initial unknowns depend on the input and the exact-initialised
+            // parameters: no dependencies attribute means "all of them".
+            w.create_element("InitialUnknowns")
+                .write_inner_content(|w| {
+                    for (i, v) in variables.iter().enumerate() {
+                        let calculated = matches!(v.source, Source::Derived(_) | Source::Signal(_));
+                        if calculated {
+                            w.create_element("Unknown")
+                                .with_attribute(("index", (i + 1).to_string().as_str()))
+                                .write_empty()?;
+                        }
+                    }
+                    Ok(())
+                })?;
+            Ok(())
+        })?;
+    Ok(())
+}

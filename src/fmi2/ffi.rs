@@ -1,0 +1,854 @@
+//! The exported FMI 2.0 C functions: thin shims that check pointers, catch
+//! panics and hand over to [`Instance`]. Each export's signature is checked at
+//! compile time against the `fmi-sys` function type of the same name.
+//!
+//! This is the only module with `unsafe` code.
+
+#![allow(unsafe_code)]
+#![allow(non_snake_case)]
+
+use std::ffi::{c_char, CStr, CString};
+use std::panic::{self, AssertUnwindSafe};
+use std::ptr;
+use std::sync::Once;
+
+use fmi_sys::fmi2::*;
+
+use crate::fmi2::instance::{CallResult, Category, Instance, LogSink, Refusal, Status};
+use crate::fmi2::uri;
+
+fn status_code(status: Status) -> fmi2Status {
+    match status {
+        Status::Ok => fmi2Status_fmi2OK,
+        Status::Warning => fmi2Status_fmi2Warning,
+        Status::Discard => fmi2Status_fmi2Discard,
+        Status::Error => fmi2Status_fmi2Error,
+        Status::Fatal => fmi2Status_fmi2Fatal,
+    }
+}
+
+/// A C string for the logger; interior NULs become spaces.
+fn c_text(text: &str) -> CString {
+    CString::new(text.replace('\0', " ")).unwrap_or_default()
+}
+
+/// Silences the default panic message on stderr. The hook belongs to this
+/// library's own copy of std (a cdylib links its own), not to the host's.
+fn quiet_panics() {
+    static ONCE: Once = Once::new();
+    ONCE.call_once(|| panic::set_hook(Box::new(|_| {})));
+}
+
+fn panic_text(payload: &(dyn std::any::Any + Send)) -> String {
+    payload
+        .downcast_ref::<&str>()
+        .map(|s| s.to_string())
+        .or_else(|| payload.downcast_ref::<String>().cloned())
+        .unwrap_or_else(|| "unknown panic".to_string())
+}
+
+/// # Safety
+/// `c` is null or a pointer returned by `fmi2Instantiate` and not yet freed.
+unsafe fn instance<'a>(c: fmi2Component) -> Option<&'a mut Instance> {
+    // SAFETY: per the contract above, a non-null c points to a live Instance.
+    unsafe { c.cast::<Instance>().as_mut() }
+}
+
+/// Runs `body` on the instance behind `c`, turning refusals and panics into
+/// statuses and log messages.
+fn call(
+    c: fmi2Component,
+    function: &str,
+    body: impl FnOnce(&mut Instance) -> CallResult,
+) -> fmi2Status {
+    // SAFETY: the importer passes the component fmi2Instantiate returned.
+    let Some(inst) = (unsafe { instance(c) }) else {
+        return fmi2Status_fmi2Error;
+    };
+    if inst.logs_calls() {
+        inst.log(Status::Ok, Category::Calls, function);
+    }
+    match panic::catch_unwind(AssertUnwindSafe(|| body(&mut *inst))) {
+        Ok(Ok(())) => fmi2Status_fmi2OK,
+        Ok(Err(Refusal { status, message })) => {
+            let category = if status >= Status::Error {
+                Category::Error
+            } else {
+                Category::Warning
+            };
+            inst.log(status, category, &message);
+            status_code(status)
+        }
+        Err(payload) => {
+            inst.set_fatal();
+            let message = format!("{function}: internal error: {}", panic_text(&*payload));
+            let _ = panic::catch_unwind(AssertUnwindSafe(|| {
+                inst.log(Status::Fatal, Category::Error, &message)
+            }));
+            fmi2Status_fmi2Fatal
+        }
+    }
+}
+
+/// # Safety
+/// `data` is null only when `n` is 0, else points to `n` readable values.
+unsafe fn input<'a, T>(data: *const T, n: usize) -> Result<&'a [T], Refusal> {
+    if n == 0 {
+        return Ok(&[]);
+    }
+    if data.is_null() {
+        return Err(Refusal {
+            status: Status::Error,
+            message: format!("a NULL array was passed for {n} values"),
+        });
+    }
+    // SAFETY: non-null and, per the FMI contract, n elements long.
+    Ok(unsafe { std::slice::from_raw_parts(data, n) })
+}
+
+/// # Safety
+/// `data` is null only when `n` is 0, else points to `n` writable values.
+unsafe fn output<'a, T>(data: *mut T, n: usize) -> Result<&'a mut [T], Refusal> {
+    if n == 0 {
+        return Ok(&mut []);
+    }
+    if data.is_null() {
+        return Err(Refusal {
+            status: Status::Error,
+            message: format!("a NULL array was passed for {n} values"),
+        });
+    }
+    // SAFETY: non-null and, per the FMI contract, n writable elements.
+    Ok(unsafe { std::slice::from_raw_parts_mut(data, n) })
+}
+
+/// # Safety
+/// `text` is null or a NUL-terminated string.
+unsafe fn text(text: fmi2String) -> Option<String> {
+    if text.is_null() {
+        return None;
+    }
+    // SAFETY: non-null, NUL-terminated per the FMI contract.
+    Some(
+        unsafe { CStr::from_ptr(text) }
+            .to_string_lossy()
+            .into_owned(),
+    )
+}
+
+// ---------------------------------------------------------------- common
+
+#[no_mangle]
+pub extern "C" fn fmi2GetTypesPlatform() -> *const c_char {
+    c"default".as_ptr()
+}
+const _: fmi2GetTypesPlatformTYPE = Some(fmi2GetTypesPlatform);
+
+#[no_mangle]
+pub extern "C" fn fmi2GetVersion() -> *const c_char {
+    c"2.0".as_ptr()
+}
+const _: fmi2GetVersionTYPE = Some(fmi2GetVersion);
+
+/// Creates an instance; NULL when a required argument is missing or wrong.
+///
+/// # Safety
+/// Pointers are NULL or valid as the FMI 2.0 standard requires.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2Instantiate(
+    instanceName: fmi2String,
+    fmuType: fmi2Type,
+    fmuGUID: fmi2String,
+    fmuResourceLocation: fmi2String,
+    functions: *const fmi2CallbackFunctions,
+    _visible: fmi2Boolean,
+    loggingOn: fmi2Boolean,
+) -> fmi2Component {
+    quiet_panics();
+    let created = panic::catch_unwind(|| {
+        // SAFETY: functions is NULL or points to the importer's callbacks.
+        let callbacks = unsafe { functions.as_ref() }?;
+        let logger = callbacks.logger?;
+        let environment = callbacks.componentEnvironment;
+        // SAFETY: the strings are NULL or NUL-terminated per the standard.
+        let (name, guid, resources) =
+            unsafe { (text(instanceName), text(fmuGUID), text(fmuResourceLocation)) };
+        let shown_name = c_text(name.as_deref().unwrap_or("?"));
+        let log_early = |message: &str| {
+            let message = c_text(message);
+            // SAFETY: logger comes from the importer; "%s" takes one string.
+            unsafe {
+                logger(
+                    environment,
+                    shown_name.as_ptr(),
+                    fmi2Status_fmi2Error,
+                    c"logStatusError".as_ptr(),
+                    c"%s".as_ptr(),
+                    message.as_ptr(),
+                )
+            };
+        };
+        let Some(name) = name else {
+            log_early("fmi2Instantiate: instanceName is NULL");
+            return None;
+        };
+        match guid {
+            Some(g) if g == crate::fmi2::GUID => {}
+            Some(g) => {
+                log_early(&format!(
+                    "fmi2Instantiate: GUID {g} does not match this FMU's {}: the modelDescription.xml belongs to another build",
+                    crate::fmi2::GUID
+                ));
+                return None;
+            }
+            None => {
+                log_early("fmi2Instantiate: fmuGUID is NULL");
+                return None;
+            }
+        }
+        if fmuType != fmi2Type_fmi2CoSimulation {
+            log_early("fmi2Instantiate: this FMU supports Co-Simulation only, not Model Exchange");
+            return None;
+        }
+        let instance_name = c_text(&name);
+        let sink: LogSink = Box::new(move |status, category, message| {
+            let category = c_text(category);
+            let message = c_text(message);
+            // SAFETY: logger and environment come from the importer and stay
+            // valid for the instance's life; "%s" takes exactly one string.
+            unsafe {
+                logger(
+                    environment,
+                    instance_name.as_ptr(),
+                    status_code(status),
+                    category.as_ptr(),
+                    c"%s".as_ptr(),
+                    message.as_ptr(),
+                )
+            };
+        });
+        let instance = Instance::new(&name, sink, loggingOn != 0);
+        if instance.logs_calls() {
+            let location =
+                resources
+                    .as_deref()
+                    .map_or("NULL".to_string(), |r| match uri::resource_path(r) {
+                        Some(path) => format!("{r} (directory {})", path.display()),
+                        None => format!("{r} (not a file URI; this FMU needs no resources)"),
+                    });
+            instance.log(
+                Status::Ok,
+                Category::Calls,
+                &format!("fmi2Instantiate: resources at {location}"),
+            );
+        }
+        Some(Box::into_raw(Box::new(instance)).cast::<std::ffi::c_void>())
+    });
+    created.ok().flatten().unwrap_or(ptr::null_mut())
+}
+const _: fmi2InstantiateTYPE = Some(fmi2Instantiate);
+
+/// Frees an instance and everything it owns.
+///
+/// # Safety
+/// `c` is NULL or an instance from `fmi2Instantiate`, not used afterwards.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
+    if c.is_null() {
+        return;
+    }
+    // SAFETY: c came from Box::into_raw in fmi2Instantiate and is freed once.
+    let boxed = unsafe { Box::from_raw(c.cast::<Instance>()) };
+    let _ = panic::catch_unwind(AssertUnwindSafe(move || drop(boxed)));
+}
+const _: fmi2FreeInstanceTYPE = Some(fmi2FreeInstance);
+
+/// # Safety
+/// `categories` points to `nCategories` C strings (or is NULL when 0).
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetDebugLogging(
+    c: fmi2Component,
+    loggingOn: fmi2Boolean,
+    nCategories: usize,
+    categories: *const fmi2String,
+) -> fmi2Status {
+    call(c, "fmi2SetDebugLogging", |inst| {
+        // SAFETY: the importer passes nCategories valid C strings.
+        let names: Vec<String> = unsafe { input(categories, nCategories) }?
+            .iter()
+            // SAFETY: each entry is NULL or a NUL-terminated string.
+            .map(|p| unsafe { text(*p) }.unwrap_or_default())
+            .collect();
+        inst.set_debug_logging(loggingOn != 0, &names)
+    })
+}
+const _: fmi2SetDebugLoggingTYPE = Some(fmi2SetDebugLogging);
+
+/// # Safety
+/// `c` is an instance from `fmi2Instantiate`.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetupExperiment(
+    c: fmi2Component,
+    toleranceDefined: fmi2Boolean,
+    tolerance: fmi2Real,
+    startTime: fmi2Real,
+    stopTimeDefined: fmi2Boolean,
+    stopTime: fmi2Real,
+) -> fmi2Status {
+    call(c, "fmi2SetupExperiment", |inst| {
+        inst.setup_experiment(
+            (toleranceDefined != 0).then_some(tolerance),
+            startTime,
+            (stopTimeDefined != 0).then_some(stopTime),
+        )
+    })
+}
+const _: fmi2SetupExperimentTYPE = Some(fmi2SetupExperiment);
+
+/// # Safety
+/// `c` is an instance from `fmi2Instantiate`.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
+    call(
+        c,
+        "fmi2EnterInitializationMode",
+        Instance::enter_initialization_mode,
+    )
+}
+const _: fmi2EnterInitializationModeTYPE = Some(fmi2EnterInitializationMode);
+
+/// # Safety
+/// `c` is an instance from `fmi2Instantiate`.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
+    call(
+        c,
+        "fmi2ExitInitializationMode",
+        Instance::exit_initialization_mode,
+    )
+}
+const _: fmi2ExitInitializationModeTYPE = Some(fmi2ExitInitializationMode);
+
+/// # Safety
+/// `c` is an instance from `fmi2Instantiate`.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
+    call(c, "fmi2Terminate", Instance::terminate)
+}
+const _: fmi2TerminateTYPE = Some(fmi2Terminate);
+
+/// # Safety
+/// `c` is an instance from `fmi2Instantiate`.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
+    call(c, "fmi2Reset", Instance::reset)
+}
+const _: fmi2ResetTYPE = Some(fmi2Reset);
+
+// ---------------------------------------------------------------- values
+
+/// Reads values as f64 and converts them with `convert`.
+fn get_values<T>(
+    c: fmi2Component,
+    function: &'static str,
+    kind: &'static str,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut T,
+    convert: impl Fn(f64) -> T,
+) -> fmi2Status {
+    call(c, function, |inst| {
+        // SAFETY: vr and value hold nvr elements per the FMI contract.
+        let (vrs, out) = unsafe { (input(vr, nvr)?, output(value, nvr)?) };
+        let mut values = vec![0.0; nvr];
+        inst.get(function, kind, vrs, &mut values)?;
+        for (slot, v) in out.iter_mut().zip(values) {
+            *slot = convert(v);
+        }
+        Ok(())
+    })
+}
+
+fn set_values<T: Copy>(
+    c: fmi2Component,
+    function: &'static str,
+    kind: &'static str,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const T,
+    convert: impl Fn(T) -> f64,
+) -> fmi2Status {
+    call(c, function, |inst| {
+        // SAFETY: vr and value hold nvr elements per the FMI contract.
+        let (vrs, given) = unsafe { (input(vr, nvr)?, input(value, nvr)?) };
+        let values: Vec<f64> = given.iter().map(|v| convert(*v)).collect();
+        inst.set(function, kind, vrs, &values)
+    })
+}
+
+/// # Safety
+/// `vr` and `value` point to `nvr` elements.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetReal(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Real,
+) -> fmi2Status {
+    get_values(c, "fmi2GetReal", "Real", vr, nvr, value, |v| v)
+}
+const _: fmi2GetRealTYPE = Some(fmi2GetReal);
+
+/// # Safety
+/// `vr` and `value` point to `nvr` elements.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetInteger(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Integer,
+) -> fmi2Status {
+    get_values(c, "fmi2GetInteger", "Integer", vr, nvr, value, |v| {
+        v as fmi2Integer
+    })
+}
+const _: fmi2GetIntegerTYPE = Some(fmi2GetInteger);
+
+/// # Safety
+/// `vr` and `value` point to `nvr` elements.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetBoolean(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Boolean,
+) -> fmi2Status {
+    get_values(c, "fmi2GetBoolean", "Boolean", vr, nvr, value, |v| {
+        fmi2Boolean::from(v != 0.0)
+    })
+}
+const _: fmi2GetBooleanTYPE = Some(fmi2GetBoolean);
+
+/// # Safety
+/// `vr` and `value` point to `nvr` elements.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetString(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2String,
+) -> fmi2Status {
+    get_values(c, "fmi2GetString", "String", vr, nvr, value, |_| {
+        ptr::null()
+    })
+}
+const _: fmi2GetStringTYPE = Some(fmi2GetString);
+
+/// # Safety
+/// `vr` and `value` point to `nvr` elements.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetReal(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Real,
+) -> fmi2Status {
+    set_values(c, "fmi2SetReal", "Real", vr, nvr, value, |v| v)
+}
+const _: fmi2SetRealTYPE = Some(fmi2SetReal);
+
+/// # Safety
+/// `vr` and `value` point to `nvr` elements.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetInteger(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Integer,
+) -> fmi2Status {
+    set_values(c, "fmi2SetInteger", "Integer", vr, nvr, value, f64::from)
+}
+const _: fmi2SetIntegerTYPE = Some(fmi2SetInteger);
+
+/// # Safety
+/// `vr` and `value` point to `nvr` elements.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetBoolean(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Boolean,
+) -> fmi2Status {
+    set_values(c, "fmi2SetBoolean", "Boolean", vr, nvr, value, |v| {
+        if v != 0 {
+            1.0
+        } else {
+            0.0
+        }
+    })
+}
+const _: fmi2SetBooleanTYPE = Some(fmi2SetBoolean);
+
+/// # Safety
+/// `vr` and `value` point to `nvr` elements.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetString(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2String,
+) -> fmi2Status {
+    set_values(c, "fmi2SetString", "String", vr, nvr, value, |_| 0.0)
+}
+const _: fmi2SetStringTYPE = Some(fmi2SetString);
+
+// ---------------------------------------------------------------- FMU state
+
+const STATE_TAG: u64 = 0x4353_464d_5553_5431;
+
+/// What an `fmi2FMUstate` points to: the instance's bytes behind a tag that
+/// catches pointers that are not ours.
+struct SavedState {
+    tag: u64,
+    bytes: Vec<u8>,
+}
+
+/// # Safety
+/// `state` is NULL or a pointer made by this library and not yet freed.
+unsafe fn saved<'a>(state: fmi2FMUstate) -> Result<&'a mut SavedState, Refusal> {
+    // SAFETY: per the contract, a non-null state points to a live SavedState.
+    match unsafe { state.cast::<SavedState>().as_mut() } {
+        Some(s) if s.tag == STATE_TAG => Ok(s),
+        Some(_) => Err(Refusal {
+            status: Status::Error,
+            message: "the FMU state was not made by this FMU".to_string(),
+        }),
+        None => Err(Refusal {
+            status: Status::Error,
+            message: "the FMU state is NULL".to_string(),
+        }),
+    }
+}
+
+fn new_state(bytes: Vec<u8>) -> fmi2FMUstate {
+    Box::into_raw(Box::new(SavedState {
+        tag: STATE_TAG,
+        bytes,
+    }))
+    .cast()
+}
+
+/// # Safety
+/// `FMUstate` points to NULL or to a state from this library.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetFMUstate(
+    c: fmi2Component,
+    FMUstate: *mut fmi2FMUstate,
+) -> fmi2Status {
+    call(c, "fmi2GetFMUstate", |inst| {
+        let bytes = inst.save()?;
+        // SAFETY: FMUstate is a valid out-pointer per the standard.
+        let slot = unsafe { FMUstate.as_mut() }.ok_or_else(|| Refusal {
+            status: Status::Error,
+            message: "fmi2GetFMUstate: FMUstate is NULL".to_string(),
+        })?;
+        if slot.is_null() {
+            *slot = new_state(bytes);
+        } else {
+            // SAFETY: a non-null *FMUstate is a state returned earlier (reuse).
+            unsafe { saved(*slot) }?.bytes = bytes;
+        }
+        Ok(())
+    })
+}
+const _: fmi2GetFMUstateTYPE = Some(fmi2GetFMUstate);
+
+/// # Safety
+/// `FMUstate` is a state from this library.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstate) -> fmi2Status {
+    call(c, "fmi2SetFMUstate", |inst| {
+        // SAFETY: the importer passes a state this library returned.
+        let state = unsafe { saved(FMUstate) }?;
+        inst.restore(&state.bytes)
+    })
+}
+const _: fmi2SetFMUstateTYPE = Some(fmi2SetFMUstate);
+
+/// # Safety
+/// `FMUstate` points to NULL or to a state from this library.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2FreeFMUstate(
+    c: fmi2Component,
+    FMUstate: *mut fmi2FMUstate,
+) -> fmi2Status {
+    call(c, "fmi2FreeFMUstate", |_| {
+        // SAFETY: FMUstate is NULL or a valid pointer to a state pointer.
+        let Some(slot) = (unsafe { FMUstate.as_mut() }) else {
+            return Ok(());
+        };
+        if !slot.is_null() {
+            // SAFETY: the state was made by new_state and is freed once.
+            unsafe { saved(*slot) }?;
+            // SAFETY: checked above to be a live SavedState from Box::into_raw.
+            drop(unsafe { Box::from_raw(slot.cast::<SavedState>()) });
+            *slot = ptr::null_mut();
+        }
+        Ok(())
+    })
+}
+const _: fmi2FreeFMUstateTYPE = Some(fmi2FreeFMUstate);
+
+/// # Safety
+/// `FMUstate` is a state from this library; `size` is writable.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
+    c: fmi2Component,
+    FMUstate: fmi2FMUstate,
+    size: *mut usize,
+) -> fmi2Status {
+    call(c, "fmi2SerializedFMUstateSize", |_| {
+        // SAFETY: the importer passes a state from this library.
+        let state = unsafe { saved(FMUstate) }?;
+        // SAFETY: size is a valid out-pointer per the standard.
+        let out = unsafe { output(size, 1) }?;
+        out[0] = state.bytes.len();
+        Ok(())
+    })
+}
+const _: fmi2SerializedFMUstateSizeTYPE = Some(fmi2SerializedFMUstateSize);
+
+/// # Safety
+/// `serializedState` has room for `size` bytes.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SerializeFMUstate(
+    c: fmi2Component,
+    FMUstate: fmi2FMUstate,
+    serializedState: *mut fmi2Byte,
+    size: usize,
+) -> fmi2Status {
+    call(c, "fmi2SerializeFMUstate", |_| {
+        // SAFETY: the importer passes a state from this library.
+        let state = unsafe { saved(FMUstate) }?;
+        if size < state.bytes.len() {
+            return Err(Refusal {
+                status: Status::Error,
+                message: format!(
+                    "fmi2SerializeFMUstate: size = {size} is smaller than the state's {} bytes",
+                    state.bytes.len()
+                ),
+            });
+        }
+        // SAFETY: serializedState has size >= len writable bytes.
+        let out = unsafe { output(serializedState.cast::<u8>(), state.bytes.len()) }?;
+        out.copy_from_slice(&state.bytes);
+        Ok(())
+    })
+}
+const _: fmi2SerializeFMUstateTYPE = Some(fmi2SerializeFMUstate);
+
+/// # Safety
+/// `serializedState` holds `size` readable bytes; `FMUstate` is writable.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
+    c: fmi2Component,
+    serializedState: *const fmi2Byte,
+    size: usize,
+    FMUstate: *mut fmi2FMUstate,
+) -> fmi2Status {
+    call(c, "fmi2DeSerializeFMUstate", |inst| {
+        // SAFETY: serializedState holds size bytes per the standard.
+        let bytes = unsafe { input(serializedState.cast::<u8>(), size) }?.to_vec();
+        inst.check_state_bytes(&bytes)?;
+        // SAFETY: FMUstate is a valid out-pointer per the standard.
+        let slot = unsafe { FMUstate.as_mut() }.ok_or_else(|| Refusal {
+            status: Status::Error,
+            message: "fmi2DeSerializeFMUstate: FMUstate is NULL".to_string(),
+        })?;
+        *slot = new_state(bytes);
+        Ok(())
+    })
+}
+const _: fmi2DeSerializeFMUstateTYPE = Some(fmi2DeSerializeFMUstate);
+
+// ---------------------------------------------------------------- derivatives
+
+/// # Safety
+/// Arrays as in the standard.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
+    c: fmi2Component,
+    _vUnknown_ref: *const fmi2ValueReference,
+    _nUnknown: usize,
+    _vKnown_ref: *const fmi2ValueReference,
+    _nKnown: usize,
+    _dvKnown: *const fmi2Real,
+    _dvUnknown: *mut fmi2Real,
+) -> fmi2Status {
+    call(c, "fmi2GetDirectionalDerivative", |inst| {
+        Err(inst.unsupported(
+            "fmi2GetDirectionalDerivative",
+            "providesDirectionalDerivative is false",
+        ))
+    })
+}
+const _: fmi2GetDirectionalDerivativeTYPE = Some(fmi2GetDirectionalDerivative);
+
+/// # Safety
+/// Arrays hold `nvr` elements.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    order: *const fmi2Integer,
+    value: *const fmi2Real,
+) -> fmi2Status {
+    call(c, "fmi2SetRealInputDerivatives", |inst| {
+        // SAFETY: the three arrays hold nvr elements per the standard.
+        let (vrs, orders, values) =
+            unsafe { (input(vr, nvr)?, input(order, nvr)?, input(value, nvr)?) };
+        inst.set_input_derivatives(vrs, orders, values)
+    })
+}
+const _: fmi2SetRealInputDerivativesTYPE = Some(fmi2SetRealInputDerivatives);
+
+/// # Safety
+/// Arrays hold `nvr` elements.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
+    c: fmi2Component,
+    _vr: *const fmi2ValueReference,
+    _nvr: usize,
+    _order: *const fmi2Integer,
+    _value: *mut fmi2Real,
+) -> fmi2Status {
+    call(c, "fmi2GetRealOutputDerivatives", |inst| {
+        Err(inst.unsupported(
+            "fmi2GetRealOutputDerivatives",
+            "maxOutputDerivativeOrder is 0",
+        ))
+    })
+}
+const _: fmi2GetRealOutputDerivativesTYPE = Some(fmi2GetRealOutputDerivatives);
+
+// ---------------------------------------------------------------- stepping
+
+/// # Safety
+/// `c` is an instance from `fmi2Instantiate`.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2DoStep(
+    c: fmi2Component,
+    currentCommunicationPoint: fmi2Real,
+    communicationStepSize: fmi2Real,
+    _noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
+) -> fmi2Status {
+    call(c, "fmi2DoStep", |inst| {
+        inst.do_step(currentCommunicationPoint, communicationStepSize)
+    })
+}
+const _: fmi2DoStepTYPE = Some(fmi2DoStep);
+
+/// # Safety
+/// `c` is an instance from `fmi2Instantiate`.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
+    call(c, "fmi2CancelStep", |inst| {
+        Err(inst.unsupported(
+            "fmi2CancelStep",
+            "steps are synchronous (canRunAsynchronuously is false)",
+        ))
+    })
+}
+const _: fmi2CancelStepTYPE = Some(fmi2CancelStep);
+
+/// # Safety
+/// `value` is writable.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetStatus(
+    c: fmi2Component,
+    _s: fmi2StatusKind,
+    _value: *mut fmi2Status,
+) -> fmi2Status {
+    call(c, "fmi2GetStatus", |inst| {
+        Err(inst.unsupported("fmi2GetStatus", "steps are synchronous and never pending"))
+    })
+}
+const _: fmi2GetStatusTYPE = Some(fmi2GetStatus);
+
+/// # Safety
+/// `value` is writable.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetRealStatus(
+    c: fmi2Component,
+    s: fmi2StatusKind,
+    value: *mut fmi2Real,
+) -> fmi2Status {
+    call(c, "fmi2GetRealStatus", |inst| {
+        if s != fmi2StatusKind_fmi2LastSuccessfulTime {
+            return Err(inst.unsupported(
+                "fmi2GetRealStatus",
+                "only fmi2LastSuccessfulTime is a Real status",
+            ));
+        }
+        let time = inst.last_successful_time()?;
+        // SAFETY: value is a valid out-pointer per the standard.
+        unsafe { output(value, 1) }?[0] = time;
+        Ok(())
+    })
+}
+const _: fmi2GetRealStatusTYPE = Some(fmi2GetRealStatus);
+
+/// # Safety
+/// `value` is writable.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetIntegerStatus(
+    c: fmi2Component,
+    _s: fmi2StatusKind,
+    _value: *mut fmi2Integer,
+) -> fmi2Status {
+    call(c, "fmi2GetIntegerStatus", |inst| {
+        Err(inst.unsupported("fmi2GetIntegerStatus", "FMI 2.0 defines no Integer status"))
+    })
+}
+const _: fmi2GetIntegerStatusTYPE = Some(fmi2GetIntegerStatus);
+
+/// # Safety
+/// `value` is writable.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetBooleanStatus(
+    c: fmi2Component,
+    s: fmi2StatusKind,
+    value: *mut fmi2Boolean,
+) -> fmi2Status {
+    call(c, "fmi2GetBooleanStatus", |inst| {
+        if s != fmi2StatusKind_fmi2Terminated {
+            return Err(inst.unsupported(
+                "fmi2GetBooleanStatus",
+                "only fmi2Terminated is a Boolean status",
+            ));
+        }
+        let terminated = inst.terminated()?;
+        // SAFETY: value is a valid out-pointer per the standard.
+        unsafe { output(value, 1) }?[0] = fmi2Boolean::from(terminated);
+        Ok(())
+    })
+}
+const _: fmi2GetBooleanStatusTYPE = Some(fmi2GetBooleanStatus);
+
+/// # Safety
+/// `value` is writable.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetStringStatus(
+    c: fmi2Component,
+    _s: fmi2StatusKind,
+    _value: *mut fmi2String,
+) -> fmi2Status {
+    call(c, "fmi2GetStringStatus", |inst| {
+        Err(inst.unsupported(
+            "fmi2GetStringStatus",
+            "steps are synchronous and never pending",
+        ))
+    })
+}
+const _: fmi2GetStringStatusTYPE = Some(fmi2GetStringStatus);

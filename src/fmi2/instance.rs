@@ -1,0 +1,830 @@
+//! One FMU instance in safe Rust: values, the state machine, stepping, the
+//! running RMS and FMU states. The C shims in `ffi` only translate pointers.
+//!
+//! A refused call (illegal sequence, unknown value reference, bad value)
+//! changes nothing and returns an error; the instance stays in its phase.
+
+use std::f64::consts::TAU;
+
+use crate::fmi2::machine::{Call, Phase};
+use crate::fmi2::snapshot::Snapshot;
+use crate::fmi2::variables::{
+    self, Causality, Derived, Setting, Signal, Source, ValueType, Variability, Variable,
+};
+use crate::model::params::{check_value, Param, Parameters};
+use crate::model::{Integrator, Model, ModelError, Outputs, State};
+
+/// FMI status values, in the standard's order.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
+pub enum Status {
+    /// `fmi2OK`.
+    Ok,
+    /// `fmi2Warning`.
+    Warning,
+    /// `fmi2Discard`.
+    Discard,
+    /// `fmi2Error`.
+    Error,
+    /// `fmi2Fatal`.
+    Fatal,
+}
+
+/// A refused or failed call: its status and the message for the logger.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Refusal {
+    /// Status to return.
+    pub status: Status,
+    /// What went wrong, naming the value and what is valid.
+    pub message: String,
+}
+
+/// Result of an FMI call.
+pub type CallResult<T = ()> = Result<T, Refusal>;
+
+fn error(message: impl Into<String>) -> Refusal {
+    Refusal {
+        status: Status::Error,
+        message: message.into(),
+    }
+}
+
+impl From<ModelError> for Refusal {
+    fn from(e: ModelError) -> Self {
+        error(e.to_string())
+    }
+}
+
+/// Log categories, in the order of `variables::LOG_CATEGORIES`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Category {
+    /// Errors.
+    Error = 0,
+    /// Warnings.
+    Warning = 1,
+    /// Calls (debug).
+    Calls = 2,
+}
+
+/// Receives `(status, category, message)`.
+pub type LogSink = Box<dyn Fn(Status, &str, &str)>;
+
+/// Everything that `fmi2Reset` restores and an FMU state saves.
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct Simulation {
+    /// Where the instance is.
+    pub phase: Phase,
+    /// Model parameters and the crank-speed input.
+    pub params: Parameters,
+    /// `start.mode`: 1 rest, 2 periodic.
+    pub start_mode: i32,
+    /// `rms.startTime` [s].
+    pub rms_start: f64,
+    /// Crank-speed derivative for the next step [Hz/s].
+    pub speed_rate: f64,
+    /// From `fmi2SetupExperiment`.
+    pub start_time: f64,
+    /// From `fmi2SetupExperiment`, if defined.
+    pub stop_time: Option<f64>,
+    /// Current time [s], a compensated sum of the steps.
+    pub time: f64,
+    /// Kahan compensation of `time`.
+    pub time_error: f64,
+    /// Body motion and crank angle.
+    pub motion: MotionState,
+    /// Sum of squared sensor accelerations over counted samples.
+    pub rms_sum: [f64; 3],
+    /// Number of counted samples.
+    pub rms_count: u64,
+    /// End time of the last successful step.
+    pub last_successful_time: f64,
+    /// Whether `fmi2Terminate` was called.
+    pub terminated: bool,
+}
+
+/// The serialisable part of a [`State`].
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct MotionState {
+    q: [f64; 6],
+    v: [f64; 6],
+    angle: f64,
+}
+
+impl From<&State> for MotionState {
+    fn from(s: &State) -> Self {
+        MotionState {
+            q: s.q.into(),
+            v: s.v.into(),
+            angle: s.angle,
+        }
+    }
+}
+
+impl MotionState {
+    fn state(&self, time: f64) -> State {
+        State {
+            q: self.q.into(),
+            v: self.v.into(),
+            angle: self.angle,
+            time,
+        }
+    }
+}
+
+impl Simulation {
+    /// Whether the motion is finite and the crank angle passes `angle_ok`.
+    pub fn motion_is_valid(&self, angle_ok: impl Fn(f64) -> bool) -> bool {
+        let m = &self.motion;
+        m.q.iter().chain(&m.v).all(|x| x.is_finite()) && angle_ok(m.angle)
+    }
+
+    fn fresh() -> Simulation {
+        Simulation {
+            phase: Phase::Instantiated,
+            params: Parameters::default(),
+            start_mode: 2,
+            rms_start: 0.0,
+            speed_rate: 0.0,
+            start_time: 0.0,
+            stop_time: None,
+            time: 0.0,
+            time_error: 0.0,
+            motion: MotionState::from(&State::rest(0.0)),
+            rms_sum: [0.0; 3],
+            rms_count: 0,
+            last_successful_time: 0.0,
+            terminated: false,
+        }
+    }
+}
+
+/// One instance of the FMU.
+pub struct Instance {
+    name: String,
+    log: LogSink,
+    logging: [bool; 3],
+    initial_logging: [bool; 3],
+    sim: Simulation,
+    /// The assembled model for `sim.params`, rebuilt after a parameter change.
+    integrator: Option<Integrator>,
+}
+
+impl Instance {
+    /// A freshly instantiated instance; `logging_on` enables the debug category.
+    pub fn new(name: &str, log: LogSink, logging_on: bool) -> Instance {
+        let logging = [true, true, logging_on];
+        Instance {
+            name: name.to_string(),
+            log,
+            logging,
+            initial_logging: logging,
+            sim: Simulation::fresh(),
+            integrator: None,
+        }
+    }
+
+    /// The instance name given at instantiation.
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+
+    /// Current phase.
+    pub fn phase(&self) -> Phase {
+        self.sim.phase
+    }
+
+    /// Sends a message to the importer's logger when its category is on.
+    pub fn log(&self, status: Status, category: Category, message: &str) {
+        if self.logging[category as usize] {
+            let name = variables::LOG_CATEGORIES[category as usize].0;
+            (self.log)(status, name, message);
+        }
+    }
+
+    /// Whether debug logging of calls is on (to skip formatting when off).
+    pub fn logs_calls(&self) -> bool {
+        self.logging[Category::Calls as usize]
+    }
+
+    /// Moves to Fatal after a panic; nothing but freeing is allowed afterwards.
+    pub fn set_fatal(&mut self) {
+        self.sim.phase = Phase::Fatal;
+    }
+
+    /// Checks that `call` (named `function`) is legal now.
+    pub fn check_phase(&self, call: Call, function: &str) -> CallResult {
+        if call.is_allowed_in(self.sim.phase) {
+            Ok(())
+        } else if self.sim.phase == Phase::Fatal {
+            Err(Refusal {
+                status: Status::Fatal,
+                message: format!(
+                    "{function}: the instance is in state Fatal; only fmi2FreeInstance is allowed"
+                ),
+            })
+        } else {
+            Err(error(format!(
+                "{function}: illegal call sequence: not allowed in state {}",
+                self.sim.phase.name()
+            )))
+        }
+    }
+
+    /// `fmi2SetDebugLogging`.
+    pub fn set_debug_logging(&mut self, on: bool, categories: &[String]) -> CallResult {
+        self.check_phase(Call::SetDebugLogging, "fmi2SetDebugLogging")?;
+        let mut indices = Vec::with_capacity(categories.len());
+        for name in categories {
+            let index = variables::LOG_CATEGORIES
+                .iter()
+                .position(|(known, _)| known == name)
+                .ok_or_else(|| {
+                    let known: Vec<&str> =
+                        variables::LOG_CATEGORIES.iter().map(|(n, _)| *n).collect();
+                    error(format!(
+                        "fmi2SetDebugLogging: unknown log category '{name}'; the categories are {}",
+                        known.join(", ")
+                    ))
+                })?;
+            indices.push(index);
+        }
+        if indices.is_empty() {
+            self.logging = [on; 3];
+        } else {
+            for index in indices {
+                self.logging[index] = on;
+            }
+        }
+        Ok(())
+    }
+
+    /// `fmi2SetupExperiment`. The tolerance is not used: the solver is exact
+    /// at constant speed and within 4e-13 per step while the speed changes.
+    pub fn setup_experiment(
+        &mut self,
+        tolerance: Option<f64>,
+        start: f64,
+        stop: Option<f64>,
+    ) -> CallResult {
+        self.check_phase(Call::SetupExperiment, "fmi2SetupExperiment")?;
+        if !start.is_finite() {
+            return Err(error(format!(
+                "fmi2SetupExperiment: startTime = {start} must be finite"
+            )));
+        }
+        if let Some(stop) = stop {
+            if !(stop.is_finite() && stop >= start) {
+                return Err(error(format!(
+                    "fmi2SetupExperiment: stopTime = {stop} must be finite and not before startTime = {start}"
+                )));
+            }
+        }
+        if let Some(tol) = tolerance {
+            if !(tol.is_finite() && tol > 0.0) {
+                return Err(error(format!(
+                    "fmi2SetupExperiment: tolerance = {tol} must be positive and finite"
+                )));
+            }
+        }
+        self.sim.start_time = start;
+        self.sim.stop_time = stop;
+        self.sim.time = start;
+        self.sim.time_error = 0.0;
+        self.sim.last_successful_time = start;
+        Ok(())
+    }
+
+    /// `fmi2EnterInitializationMode`.
+    pub fn enter_initialization_mode(&mut self) -> CallResult {
+        self.check_phase(Call::EnterInitializationMode, "fmi2EnterInitializationMode")?;
+        self.sim.phase = Phase::InitializationMode;
+        Ok(())
+    }
+
+    /// `fmi2ExitInitializationMode`: checks the parameters together and places
+    /// the body at rest or on the periodic steady state of the start speed.
+    pub fn exit_initialization_mode(&mut self) -> CallResult {
+        self.check_phase(Call::ExitInitializationMode, "fmi2ExitInitializationMode")?;
+        let start = self
+            .initial_state()
+            .map_err(|e| error(format!("fmi2ExitInitializationMode: {}", e.message)))?;
+        self.sim.motion = MotionState::from(&start);
+        self.sim.time = self.sim.start_time;
+        self.sim.time_error = 0.0;
+        self.sim.last_successful_time = self.sim.start_time;
+        self.sim.rms_sum = [0.0; 3];
+        self.sim.rms_count = 0;
+        self.sim.phase = Phase::StepComplete;
+        Ok(())
+    }
+
+    /// `fmi2Terminate`.
+    pub fn terminate(&mut self) -> CallResult {
+        self.check_phase(Call::Terminate, "fmi2Terminate")?;
+        self.sim.phase = Phase::Terminated;
+        self.sim.terminated = true;
+        Ok(())
+    }
+
+    /// `fmi2Reset`: back to the freshly instantiated instance.
+    pub fn reset(&mut self) -> CallResult {
+        self.check_phase(Call::Reset, "fmi2Reset")?;
+        self.sim = Simulation::fresh();
+        self.integrator = None;
+        self.logging = self.initial_logging;
+        Ok(())
+    }
+
+    fn variable(&self, vr: u32, function: &str) -> CallResult<&'static Variable> {
+        let table = variables::table();
+        table.get(vr as usize).ok_or_else(|| {
+            error(format!(
+                "{function}: value reference {vr} is not a variable of this FMU (valid: 0 to {})",
+                table.len() - 1
+            ))
+        })
+    }
+
+    fn expect_type(
+        v: &Variable,
+        vr: u32,
+        function: &str,
+        integer_like: bool,
+        wanted: &str,
+    ) -> CallResult {
+        let matches = match v.value_type {
+            ValueType::Real => wanted == "Real",
+            ValueType::Integer | ValueType::Enumeration(_) => integer_like,
+            ValueType::Boolean => wanted == "Boolean",
+        };
+        if matches {
+            Ok(())
+        } else {
+            let actual = match v.value_type {
+                ValueType::Real => "Real",
+                ValueType::Integer => "Integer",
+                ValueType::Boolean => "Boolean",
+                ValueType::Enumeration(_) => "Enumeration (use fmi2GetInteger/fmi2SetInteger)",
+            };
+            Err(error(format!(
+                "{function}: value reference {vr} ({}) is of type {actual}, not {wanted}",
+                v.name
+            )))
+        }
+    }
+
+    /// The model for the current parameters, built when missing.
+    fn integrator(&mut self) -> CallResult<&mut Integrator> {
+        if self.integrator.is_none() {
+            let model = Model::new(&self.sim.params)?;
+            self.integrator = Some(Integrator::new(&model)?);
+        }
+        // Just built or already present.
+        self.integrator
+            .as_mut()
+            .ok_or_else(|| error("model unavailable"))
+    }
+
+    fn omega(&self) -> f64 {
+        TAU * self.sim.params[Param::CrankSpeed]
+    }
+
+    /// The state the run starts from with the current values.
+    fn initial_state(&mut self) -> CallResult<State> {
+        let start = self.sim.start_time;
+        let omega = self.omega();
+        let mode = self.sim.start_mode;
+        let integrator = self.integrator()?;
+        if mode == 1 {
+            Ok(State::rest(start))
+        } else {
+            Ok(State::periodic(integrator.model(), omega, start)?)
+        }
+    }
+
+    /// The body's state now: the initial state before initialisation is done.
+    fn current_state(&mut self) -> CallResult<State> {
+        match self.sim.phase {
+            Phase::Instantiated | Phase::InitializationMode => self.initial_state(),
+            _ => Ok(self.sim.motion.state(self.sim.time)),
+        }
+    }
+
+    fn outputs(&mut self) -> CallResult<Outputs> {
+        let state = self.current_state()?;
+        let omega = self.omega();
+        Ok(self.integrator()?.outputs(&state, omega, 0.0))
+    }
+
+    fn derived(&mut self, which: Derived) -> CallResult<f64> {
+        let integrator = self.integrator()?;
+        let spring = &integrator.model().spring;
+        let design = spring.design;
+        Ok(match which {
+            Derived::AxialRate => spring.axial_rate,
+            Derived::LateralRate => spring.lateral_rate,
+            Derived::LoadedLength => spring.loaded_length.unwrap_or(0.0),
+            Derived::FreeLength => design.map_or(0.0, |d| d.free_length),
+            Derived::SpringIndex => design.map_or(0.0, |d| d.index),
+            Derived::SafetyFactor => design.map_or(0.0, |d| d.safety_factor),
+            Derived::BucklingMargin => design.map_or(0.0, |d| d.buckling_margin),
+            Derived::StaticSag => spring.static_sag,
+            Derived::NaturalFrequency(k) => {
+                let found = crate::model::modes(integrator.model());
+                found.get(k as usize).map_or(0.0, |m| m.frequency)
+            }
+        })
+    }
+
+    fn rms(&self, axis: usize) -> f64 {
+        if self.sim.rms_count == 0 {
+            0.0
+        } else {
+            (self.sim.rms_sum[axis] / self.sim.rms_count as f64).sqrt()
+        }
+    }
+
+    /// Reads any variable as `f64` (integers and booleans as whole numbers).
+    fn read(&mut self, v: &Variable, outputs: &mut Option<Outputs>) -> CallResult<f64> {
+        Ok(match v.source {
+            Source::Time => self.sim.time,
+            Source::Parameter(p) => self.sim.params[p],
+            Source::Setting(Setting::StartMode) => f64::from(self.sim.start_mode),
+            Source::Setting(Setting::RmsStartTime) => self.sim.rms_start,
+            Source::Derived(d) => self.derived(d)?,
+            Source::Signal(Signal::Rms(axis)) => self.rms(axis as usize),
+            Source::Signal(Signal::Objective) => {
+                (0..3).map(|a| self.rms(a).powi(2)).sum::<f64>().sqrt()
+            }
+            Source::Signal(Signal::CrankAngle) => self.current_state()?.angle,
+            Source::Signal(signal) => {
+                if outputs.is_none() {
+                    *outputs = Some(self.outputs()?);
+                }
+                let o = outputs
+                    .as_ref()
+                    .ok_or_else(|| error("outputs unavailable"))?;
+                match signal {
+                    Signal::SensorAcceleration(i) => o.sensor_acc[i as usize],
+                    Signal::CgAcceleration(i) => o.cg_acc[i as usize],
+                    Signal::CgDisplacement(i) => o.q[i as usize],
+                    Signal::CgVelocity(i) => o.v[i as usize],
+                    Signal::BaseLoad(i) => o.base[i as usize],
+                    Signal::Rms(_) | Signal::Objective | Signal::CrankAngle => 0.0,
+                }
+            }
+        })
+    }
+
+    /// `fmi2GetReal` / `fmi2GetInteger` / `fmi2GetBoolean` into `f64`s.
+    pub fn get(
+        &mut self,
+        function: &str,
+        wanted: &str,
+        vrs: &[u32],
+        values: &mut [f64],
+    ) -> CallResult {
+        self.check_phase(Call::GetValues, function)?;
+        let integer_like = wanted == "Integer";
+        let mut outputs = None;
+        for (vr, value) in vrs.iter().zip(values.iter_mut()) {
+            let v = self.variable(*vr, function)?;
+            Self::expect_type(v, *vr, function, integer_like, wanted)?;
+            *value = self
+                .read(v, &mut outputs)
+                .map_err(|e| error(format!("{function}: {}: {}", v.name, e.message)))?;
+        }
+        Ok(())
+    }
+
+    /// Whether `v` may be set now; the message says why not.
+    fn check_settable(&self, v: &Variable, function: &str) -> CallResult {
+        let phase = self.sim.phase;
+        let ok = match (v.causality, v.variability) {
+            (Causality::Input, _) => true,
+            (Causality::Parameter, Variability::Tunable) => true,
+            (Causality::Parameter, Variability::Fixed) => {
+                matches!(phase, Phase::Instantiated | Phase::InitializationMode)
+            }
+            _ => false,
+        };
+        if ok {
+            return Ok(());
+        }
+        let what = match (v.causality, v.variability) {
+            (Causality::Parameter, Variability::Fixed) => {
+                "is a fixed parameter and cannot be set after fmi2ExitInitializationMode"
+            }
+            (Causality::CalculatedParameter, _) => "is a calculated parameter and cannot be set",
+            (Causality::Output, _) => "is an output and cannot be set",
+            _ => "is the independent variable and cannot be set",
+        };
+        Err(error(format!("{function}: {} {what}", v.name)))
+    }
+
+    /// Checks one value for `v` and returns where it goes.
+    fn validate(v: &Variable, value: f64, function: &str) -> CallResult<Source> {
+        match v.source {
+            Source::Parameter(p) => {
+                check_value(p, value).map_err(|e| error(format!("{function}: {e}")))?;
+            }
+            Source::Setting(Setting::StartMode) => {
+                if value != 1.0 && value != 2.0 {
+                    return Err(error(format!(
+                        "{function}: start.mode = {value} is not one of 1 (rest), 2 (periodic)"
+                    )));
+                }
+            }
+            Source::Setting(Setting::RmsStartTime) => {
+                if !(value.is_finite() && value.abs() <= 1e9) {
+                    return Err(error(format!(
+                        "{function}: rms.startTime = {value} is out of range: valid is [-1e9, 1e9] s"
+                    )));
+                }
+            }
+            _ => return Err(error(format!("{function}: {} cannot be set", v.name))),
+        }
+        Ok(v.source)
+    }
+
+    /// `fmi2SetReal` / `fmi2SetInteger` / `fmi2SetBoolean` from `f64`s: all
+    /// values are checked before any is applied.
+    pub fn set(&mut self, function: &str, wanted: &str, vrs: &[u32], values: &[f64]) -> CallResult {
+        self.check_phase(Call::SetValues, function)?;
+        let integer_like = wanted == "Integer";
+        let mut checked = Vec::with_capacity(vrs.len());
+        for (vr, value) in vrs.iter().zip(values) {
+            let v = self.variable(*vr, function)?;
+            Self::expect_type(v, *vr, function, integer_like, wanted)?;
+            self.check_settable(v, function)?;
+            checked.push((Self::validate(v, *value, function)?, *value));
+        }
+        let mut model_changed = false;
+        for (source, value) in checked {
+            match source {
+                Source::Parameter(p) => {
+                    if self.sim.params[p] != value {
+                        self.sim
+                            .params
+                            .set(p, value)
+                            .map_err(|e| error(format!("{function}: {e}")))?;
+                        model_changed |= p != Param::CrankSpeed;
+                    }
+                }
+                Source::Setting(Setting::StartMode) => self.sim.start_mode = value as i32,
+                Source::Setting(Setting::RmsStartTime) => self.sim.rms_start = value,
+                _ => {}
+            }
+        }
+        if model_changed {
+            self.integrator = None;
+        }
+        Ok(())
+    }
+
+    /// `fmi2SetRealInputDerivatives`: the first derivative of `crank.speed`
+    /// [Hz/s] for the next step only (the speed then ramps linearly).
+    pub fn set_input_derivatives(
+        &mut self,
+        vrs: &[u32],
+        orders: &[i32],
+        values: &[f64],
+    ) -> CallResult {
+        let function = "fmi2SetRealInputDerivatives";
+        self.check_phase(Call::SetInputDerivatives, function)?;
+        for ((vr, order), value) in vrs.iter().zip(orders).zip(values) {
+            let v = self.variable(*vr, function)?;
+            if v.causality != Causality::Input {
+                return Err(error(format!("{function}: {} is not an input", v.name)));
+            }
+            if *order != 1 {
+                return Err(error(format!(
+                    "{function}: derivative order {order} of {} is not supported (only 1)",
+                    v.name
+                )));
+            }
+            if !value.is_finite() {
+                return Err(error(format!(
+                    "{function}: d({})/dt = {value} must be finite",
+                    v.name
+                )));
+            }
+        }
+        if let Some(value) = values.get(..vrs.len()).and_then(|v| v.last()) {
+            self.sim.speed_rate = *value;
+        }
+        Ok(())
+    }
+
+    /// `fmi2DoStep` from `t` over `h`.
+    pub fn do_step(&mut self, t: f64, h: f64) -> CallResult {
+        let function = "fmi2DoStep";
+        self.check_phase(Call::DoStep, function)?;
+        if !(h > 0.0 && h.is_finite()) {
+            return Err(error(format!(
+                "{function}: communicationStepSize = {h} must be positive and finite"
+            )));
+        }
+        let now = self.sim.time;
+        let slack = 1e-9 * h + 8.0 * f64::EPSILON * now.abs().max(t.abs());
+        if !t.is_finite() || (t - now).abs() > slack {
+            return Err(error(format!(
+                "{function}: currentCommunicationPoint = {t} does not match the FMU's time {now}"
+            )));
+        }
+        if let Some(stop) = self.sim.stop_time {
+            if now + h > stop + 1e3 * f64::EPSILON * stop.abs().max(1.0) {
+                return Err(error(format!(
+                    "{function}: a step from {now} by {h} ends past stopTime = {stop}"
+                )));
+            }
+        }
+        let speed = self.sim.params[Param::CrankSpeed];
+        let rate = self.sim.speed_rate;
+        let end_speed = speed + rate * h;
+        let valid = Param::CrankSpeed.spec().range;
+        if !valid.contains(end_speed) {
+            return Err(error(format!(
+                "{function}: crank.speed ramps from {speed} Hz at {rate} Hz/s to {end_speed} Hz, outside {valid} Hz"
+            )));
+        }
+        let mut state = self.sim.motion.state(now);
+        let integrator = self
+            .integrator()
+            .map_err(|e| error(format!("{function}: {}", e.message)))?;
+        integrator
+            .step(&mut state, h, TAU * speed, TAU * rate)
+            .map_err(|e| error(format!("{function}: {e}")))?;
+        // Compensated summation keeps start + sum of h exact to rounding.
+        let y = h - self.sim.time_error;
+        let sum = now + y;
+        self.sim.time_error = (sum - now) - y;
+        self.sim.time = sum;
+        self.sim.motion = MotionState::from(&state);
+        self.sim.speed_rate = 0.0;
+        self.sim.last_successful_time = sum;
+        if sum > self.sim.rms_start + 1e-6 * h {
+            let omega = self.omega();
+            let acc = self.integrator()?.outputs(&state, omega, 0.0).sensor_acc;
+            for (total, a) in self.sim.rms_sum.iter_mut().zip(acc.iter()) {
+                *total += a * a;
+            }
+            self.sim.rms_count += 1;
+        }
+        Ok(())
+    }
+
+    /// `fmi2GetRealStatus(fmi2LastSuccessfulTime)`.
+    pub fn last_successful_time(&self) -> CallResult<f64> {
+        self.check_phase(Call::GetStatus, "fmi2GetRealStatus")?;
+        Ok(self.sim.last_successful_time)
+    }
+
+    /// `fmi2GetBooleanStatus(fmi2Terminated)`: whether the FMU asks to stop.
+    pub fn terminated(&self) -> CallResult<bool> {
+        self.check_phase(Call::GetStatus, "fmi2GetBooleanStatus")?;
+        Ok(self.sim.terminated)
+    }
+
+    /// `fmi2GetFMUstate` and serialisation: the instance as bytes.
+    pub fn save(&self) -> CallResult<Vec<u8>> {
+        self.check_phase(Call::SaveState, "fmi2GetFMUstate")?;
+        Snapshot::encode(&self.sim).map_err(|e| error(format!("fmi2GetFMUstate: {e}")))
+    }
+
+    /// `fmi2SetFMUstate`: restores bytes made by [`Instance::save`], in this
+    /// or another instance, in this or another process.
+    pub fn restore(&mut self, bytes: &[u8]) -> CallResult {
+        self.check_phase(Call::RestoreState, "fmi2SetFMUstate")?;
+        let sim = Snapshot::decode(bytes).map_err(|e| error(format!("fmi2SetFMUstate: {e}")))?;
+        self.sim = sim;
+        self.integrator = None;
+        Ok(())
+    }
+
+    /// `fmi2DeSerializeFMUstate`: checks that bytes restore, without applying them.
+    pub fn check_state_bytes(&self, bytes: &[u8]) -> CallResult {
+        self.check_phase(Call::SaveState, "fmi2DeSerializeFMUstate")?;
+        Snapshot::decode(bytes)
+            .map(|_| ())
+            .map_err(|e| error(format!("fmi2DeSerializeFMUstate: {e}")))
+    }
+
+    /// A refused call for a function the FMU does not provide.
+    pub fn unsupported(&self, function: &str, why: &str) -> Refusal {
+        if self.sim.phase == Phase::Fatal {
+            return Refusal {
+                status: Status::Fatal,
+                message: format!("{function}: the instance is in state Fatal"),
+            };
+        }
+        error(format!("{function}: not supported: {why}"))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use std::cell::RefCell;
+    use std::rc::Rc;
+
+    use super::*;
+
+    fn instance() -> (Instance, Rc<RefCell<Vec<String>>>) {
+        let messages = Rc::new(RefCell::new(Vec::new()));
+        let sink = messages.clone();
+        let log: LogSink = Box::new(move |_, _, m| sink.borrow_mut().push(m.to_string()));
+        (Instance::new("test", log, false), messages)
+    }
+
+    fn vr(name: &str) -> u32 {
+        variables::value_reference(name).unwrap()
+    }
+
+    fn started() -> Instance {
+        let (mut i, _) = instance();
+        i.setup_experiment(None, 0.0, None).unwrap();
+        i.enter_initialization_mode().unwrap();
+        i.exit_initialization_mode().unwrap();
+        i
+    }
+
+    #[test]
+    fn fixed_parameter_cannot_be_set_after_initialization() {
+        let mut i = started();
+        let err = i
+            .set("fmi2SetReal", "Real", &[vr("body.mass")], &[6.0])
+            .unwrap_err();
+        assert!(err.message.contains("fixed parameter"), "{}", err.message);
+        assert_eq!(i.phase(), Phase::StepComplete);
+        i.set("fmi2SetReal", "Real", &[vr("spring.K")], &[5000.0])
+            .unwrap();
+        i.set("fmi2SetReal", "Real", &[vr("crank.speed")], &[40.0])
+            .unwrap();
+    }
+
+    #[test]
+    fn a_rejected_value_changes_nothing() {
+        let mut i = started();
+        let vrs = [vr("spring.K"), vr("damping.beta")];
+        let err = i
+            .set("fmi2SetReal", "Real", &vrs, &[4000.0, f64::NAN])
+            .unwrap_err();
+        assert!(err.message.contains("damping.beta"), "{}", err.message);
+        let mut out = [0.0; 2];
+        i.get("fmi2GetReal", "Real", &vrs, &mut out).unwrap();
+        assert_eq!(out, [4838.0, 0.0015]);
+    }
+
+    #[test]
+    fn do_step_checks_time_and_step_size() {
+        let mut i = started();
+        assert!(i
+            .do_step(0.0, 0.0)
+            .unwrap_err()
+            .message
+            .contains("communicationStepSize"));
+        assert!(i
+            .do_step(0.5, 1e-3)
+            .unwrap_err()
+            .message
+            .contains("does not match"));
+        i.do_step(0.0, 1e-3).unwrap();
+        assert_eq!(i.last_successful_time().unwrap(), 1e-3);
+    }
+
+    #[test]
+    fn illegal_sequence_names_the_function_and_state() {
+        let (mut i, _) = instance();
+        let err = i.do_step(0.0, 1e-3).unwrap_err();
+        assert_eq!(
+            err.message,
+            "fmi2DoStep: illegal call sequence: not allowed in state Instantiated"
+        );
+    }
+
+    #[test]
+    fn saved_state_restores_bit_identical_continuation() {
+        let mut a = started();
+        for n in 0..100 {
+            a.do_step(n as f64 * 1e-3, 1e-3).unwrap();
+        }
+        let saved = a.save().unwrap();
+        let outputs: Vec<u32> = (0..3)
+            .map(|k| vr(["sensor.ax", "sensor.ay", "sensor.az"][k]))
+            .collect();
+        let mut expected = Vec::new();
+        for n in 100..200 {
+            a.do_step(n as f64 * 1e-3, 1e-3).unwrap();
+            let mut v = [0.0; 3];
+            a.get("fmi2GetReal", "Real", &outputs, &mut v).unwrap();
+            expected.push(v);
+        }
+        let (mut b, _) = instance();
+        b.restore(&saved).unwrap();
+        for (k, n) in (100..200).enumerate() {
+            b.do_step(n as f64 * 1e-3, 1e-3).unwrap();
+            let mut v = [0.0; 3];
+            b.get("fmi2GetReal", "Real", &outputs, &mut v).unwrap();
+            assert_eq!(v.map(f64::to_bits), expected[k].map(f64::to_bits));
+        }
+    }
+}
