@@ -9,6 +9,8 @@
 
 #[path = "src/fmi2/description.rs"]
 mod fmi2_description;
+#[path = "src/fmi2/fingerprint.rs"]
+mod fmi2_fingerprint;
 #[path = "src/fmi2/variables.rs"]
 mod fmi2_variables;
 #[path = "src/model/error.rs"]
@@ -27,6 +29,7 @@ mod model {
 
 mod fmi2 {
     pub(crate) use crate::fmi2_description as description;
+    pub(crate) use crate::fmi2_fingerprint as fingerprint;
     pub(crate) use crate::fmi2_variables as variables;
 }
 
@@ -40,6 +43,7 @@ fn main() {
         "src/model/presets/paper.toml",
         "src/model/presets/paper-design.toml",
         "src/fmi2/description.rs",
+        "src/fmi2/fingerprint.rs",
         "src/fmi2/variables.rs",
     ] {
         println!("cargo:rerun-if-changed={path}");

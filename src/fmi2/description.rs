@@ -5,8 +5,8 @@ use std::io;
 
 use quick_xml::events::{BytesDecl, Event};
 use quick_xml::Writer;
-use sha2::{Digest, Sha256};
 
+use crate::fmi2::fingerprint::{guid_of, GUID_PLACEHOLDER};
 use crate::fmi2::variables::{
     table, Causality, Source, ValueType, Variability, Variable, LOG_CATEGORIES, MODEL_IDENTIFIER,
     START_MODE, UNITS,
@@ -14,9 +14,6 @@ use crate::fmi2::variables::{
 use crate::model::params::{
     Enumeration, ARRANGEMENT, DAMPING_MODEL, EXCITATION, MATERIAL, SPRING_MODE,
 };
-
-/// Placeholder the GUID replaces; the fingerprint is taken over the text with it.
-const GUID_PLACEHOLDER: &str = "{00000000-0000-0000-0000-000000000000}";
 
 /// Enumeration types declared in `<TypeDefinitions>`.
 const ENUMERATIONS: [&Enumeration; 6] = [
@@ -31,16 +28,7 @@ const ENUMERATIONS: [&Enumeration; 6] = [
 /// The model description and its GUID.
 pub fn model_description() -> io::Result<(String, String)> {
     let text = write_with_guid(GUID_PLACEHOLDER)?;
-    let digest = Sha256::digest(text.as_bytes());
-    let hex: String = digest[..16].iter().map(|b| format!("{b:02x}")).collect();
-    let guid = format!(
-        "{{{}-{}-{}-{}-{}}}",
-        &hex[0..8],
-        &hex[8..12],
-        &hex[12..16],
-        &hex[16..20],
-        &hex[20..32]
-    );
+    let guid = guid_of(&text);
     Ok((text.replacen(GUID_PLACEHOLDER, &guid, 1), guid))
 }
 

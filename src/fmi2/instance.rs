@@ -79,8 +79,11 @@ pub struct Simulation {
     pub start_mode: i32,
     /// `rms.startTime` [s].
     pub rms_start: f64,
-    /// Crank-speed derivative for the next step [Hz/s].
+    /// Crank-speed derivative for the next step [Hz/s] (reset after it).
     pub speed_rate: f64,
+    /// Crank-speed derivative now, for the outputs [Hz/s]: the one the last
+    /// step ramped with, or the one set for the coming step.
+    pub speed_rate_now: f64,
     /// From `fmi2SetupExperiment`.
     pub start_time: f64,
     /// From `fmi2SetupExperiment`, if defined.
@@ -144,6 +147,7 @@ impl Simulation {
             start_mode: 2,
             rms_start: 0.0,
             speed_rate: 0.0,
+            speed_rate_now: 0.0,
             start_time: 0.0,
             stop_time: None,
             time: 0.0,
@@ -388,6 +392,10 @@ impl Instance {
         TAU * self.sim.params[Param::CrankSpeed]
     }
 
+    fn alpha_now(&self) -> f64 {
+        TAU * self.sim.speed_rate_now
+    }
+
     /// The state the run starts from with the current values.
     fn initial_state(&mut self) -> CallResult<State> {
         let start = self.sim.start_time;
@@ -411,8 +419,8 @@ impl Instance {
 
     fn outputs(&mut self) -> CallResult<Outputs> {
         let state = self.current_state()?;
-        let omega = self.omega();
-        Ok(self.integrator()?.outputs(&state, omega, 0.0))
+        let (omega, alpha) = (self.omega(), self.alpha_now());
+        Ok(self.integrator()?.outputs(&state, omega, alpha))
     }
 
     fn derived(&mut self, which: Derived) -> CallResult<f64> {
@@ -560,15 +568,17 @@ impl Instance {
         }
         let mut model_changed = false;
         for (source, value) in checked {
+            if source == Source::Parameter(Param::CrankSpeed) {
+                // A new input value: the speed holds unless a derivative is set.
+                self.sim.speed_rate_now = self.sim.speed_rate;
+            }
             match source {
-                Source::Parameter(p) => {
-                    if self.sim.params[p] != value {
-                        self.sim
-                            .params
-                            .set(p, value)
-                            .map_err(|e| error(format!("{function}: {e}")))?;
-                        model_changed |= p != Param::CrankSpeed;
-                    }
+                Source::Parameter(p) if self.sim.params[p] != value => {
+                    self.sim
+                        .params
+                        .set(p, value)
+                        .map_err(|e| error(format!("{function}: {e}")))?;
+                    model_changed |= p != Param::CrankSpeed;
                 }
                 Source::Setting(Setting::StartMode) => self.sim.start_mode = value as i32,
                 Source::Setting(Setting::RmsStartTime) => self.sim.rms_start = value,
@@ -582,7 +592,9 @@ impl Instance {
     }
 
     /// `fmi2SetRealInputDerivatives`: the first derivative of `crank.speed`
-    /// [Hz/s] for the next step only (the speed then ramps linearly).
+    /// [Hz/s] for the next step only. The speed ramps linearly over that step;
+    /// afterwards `crank.speed` reads the ramp's end value and the outputs use
+    /// the ramp's rate, until the importer sets the input again.
     pub fn set_input_derivatives(
         &mut self,
         vrs: &[u32],
@@ -611,6 +623,7 @@ impl Instance {
         }
         if let Some(value) = values.get(..vrs.len()).and_then(|v| v.last()) {
             self.sim.speed_rate = *value;
+            self.sim.speed_rate_now = *value;
         }
         Ok(())
     }
@@ -660,11 +673,20 @@ impl Instance {
         self.sim.time_error = (sum - now) - y;
         self.sim.time = sum;
         self.sim.motion = MotionState::from(&state);
+        // The input followed its derivative over the step: the FMU's value of
+        // crank.speed is now the ramp's end, until the importer sets it again.
+        if rate != 0.0 {
+            self.sim
+                .params
+                .set(Param::CrankSpeed, end_speed)
+                .map_err(|e| error(format!("{function}: {e}")))?;
+        }
+        self.sim.speed_rate_now = rate;
         self.sim.speed_rate = 0.0;
         self.sim.last_successful_time = sum;
         if sum > self.sim.rms_start + 1e-6 * h {
-            let omega = self.omega();
-            let acc = self.integrator()?.outputs(&state, omega, 0.0).sensor_acc;
+            let (omega, alpha) = (self.omega(), self.alpha_now());
+            let acc = self.integrator()?.outputs(&state, omega, alpha).sensor_acc;
             for (total, a) in self.sim.rms_sum.iter_mut().zip(acc.iter()) {
                 *total += a * a;
             }
@@ -799,6 +821,38 @@ mod tests {
             err.message,
             "fmi2DoStep: illegal call sequence: not allowed in state Instantiated"
         );
+    }
+
+    #[test]
+    fn input_derivative_ramps_the_speed_over_one_step() {
+        let mut i = started();
+        let speed = vr("crank.speed");
+        i.set("fmi2SetReal", "Real", &[speed], &[20.0]).unwrap();
+        i.set_input_derivatives(&[speed], &[1], &[100.0]).unwrap();
+        let before = i.sim.motion.state(0.0);
+        i.do_step(0.0, 1e-3).unwrap();
+        // The library's step with the same linear speed law.
+        let model = Model::new(&i.sim.params).unwrap();
+        let mut reference = Integrator::new(&model).unwrap();
+        let mut state = before;
+        reference
+            .step(&mut state, 1e-3, TAU * 20.0, TAU * 100.0)
+            .unwrap();
+        let want = reference
+            .outputs(&state, TAU * 20.1, TAU * 100.0)
+            .sensor_acc;
+        let mut got = [0.0; 4];
+        let names = ["sensor.ax", "sensor.ay", "sensor.az", "crank.speed"];
+        let vrs: Vec<u32> = names.iter().map(|n| vr(n)).collect();
+        i.get("fmi2GetReal", "Real", &vrs, &mut got).unwrap();
+        for axis in 0..3 {
+            assert!((got[axis] - want[axis]).abs() < 1e-12, "{got:?} {want:?}");
+        }
+        assert!((got[3] - 20.1).abs() < 1e-12);
+        // The next step holds the speed: no derivative was set for it.
+        i.do_step(1e-3, 1e-3).unwrap();
+        i.get("fmi2GetReal", "Real", &vrs, &mut got).unwrap();
+        assert!((got[3] - 20.1).abs() < 1e-12);
     }
 
     #[test]

@@ -11,6 +11,7 @@ pub const MODEL_DESCRIPTION: &str = include_str!(concat!(env!("OUT_DIR"), "/mode
 /// The GUID of [`MODEL_DESCRIPTION`], checked by `fmi2Instantiate`.
 pub const GUID: &str = include_str!(concat!(env!("OUT_DIR"), "/guid.txt"));
 
+pub mod fingerprint;
 pub mod instance;
 pub mod machine;
 pub mod snapshot;

@@ -162,8 +162,11 @@ pub static START_MODE: Enumeration = Enumeration {
 /// The FMU's model identifier (library and archive name).
 pub const MODEL_IDENTIFIER: &str = "CompressorSuspension";
 
-/// Units: name, SI base-unit exponents (kg, m, s, rad), display units (name, factor).
-pub const UNITS: &[(&str, [i32; 4], &[(&str, f64)])] = &[
+/// A unit: name, SI base-unit exponents (kg, m, s, rad), display units (name, factor).
+pub type UnitDefinition = (&'static str, [i32; 4], &'static [(&'static str, f64)]);
+
+/// The units the variables use.
+pub const UNITS: &[UnitDefinition] = &[
     ("kg", [1, 0, 0, 0], &[("g", 1e3)]),
     ("kg.m2", [1, 2, 0, 0], &[("kg.cm2", 1e4)]),
     ("kg.m", [1, 1, 0, 0], &[("g.mm", 1e6)]),

@@ -12,6 +12,10 @@
 //!   the highest force frequency plus the highest natural frequency [rad/s];
 //!   the quadrature's relative error per substep is then below
 //!   `(5!)^4 / (11 (10!)^3) (Omega h)^10 < 4e-13`.
+//!
+//! Transition matrices are cached per step length, rounded to 40 mantissa
+//! bits so that steps differing only by rounding share them; the transient
+//! then moves by a step that differs from `h` by at most 5e-13 relative.
 
 use std::f64::consts::TAU;
 
@@ -326,7 +330,14 @@ impl Integrator {
     }
 
     /// Index of the cached propagator for `h`, computing it when missing.
+    ///
+    /// Importers often compute steps as differences of times (`t_{n+1} - t_n`),
+    /// which vary in their last bits. Step lengths are therefore rounded to 40
+    /// mantissa bits (relative 5e-13) before the transition matrices are
+    /// computed, so that such steps share one set of matrices. The rounding is a
+    /// pure function of `h`, so results stay reproducible bit for bit.
     fn propagator(&mut self, h: f64) -> usize {
+        let h = quantized(h);
         if let Some(i) = self.propagators.iter().rposition(|p| p.h == h) {
             return i;
         }
@@ -370,6 +381,14 @@ impl Integrator {
         });
         Ok(())
     }
+}
+
+/// `h` rounded to 40 mantissa bits (12 dropped): relative change below 2^-41.
+fn quantized(h: f64) -> f64 {
+    const DROPPED: u32 = 12;
+    let bits = h.to_bits();
+    let half = 1u64 << (DROPPED - 1);
+    f64::from_bits((bits + half) & !((1u64 << DROPPED) - 1))
 }
 
 /// Reduces an angle to [0, 2 pi).

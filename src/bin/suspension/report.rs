@@ -1,7 +1,7 @@
 //! `suspension report`: what the model says about one parameter set.
 
 use compressor_suspension::model::{
-    modes, simulate, steady_rms, Model, Param, SpeedProfile, StartMode,
+    modes, simulate, Model, Param, PeriodicSolution, SpeedProfile, StartMode,
 };
 use serde::Serialize;
 
@@ -47,6 +47,17 @@ struct RunUp {
     final_rms: Axes,
 }
 
+/// One harmonic of the steady sensor acceleration:
+/// `a(t) = Re((re + i im) exp(i order w t))` per axis, crank angle 0 at t = 0.
+#[derive(Serialize)]
+struct SensorHarmonic {
+    order: u32,
+    frequency_hz: f64,
+    x: [f64; 2],
+    y: [f64; 2],
+    z: [f64; 2],
+}
+
 #[derive(Serialize)]
 struct Report {
     preset: String,
@@ -56,6 +67,7 @@ struct Report {
     objective: f64,
     transmitted_force_rms: Axes,
     transmitted_moment_rms: Axes,
+    sensor_harmonics: Vec<SensorHarmonic>,
     spring: compressor_suspension::model::spring::SpringSummary,
     run_up: RunUp,
     parameters: serde_json::Map<String, serde_json::Value>,
@@ -69,7 +81,24 @@ pub fn run(args: &Args) -> Result<(), String> {
     let params = args.params.parameters()?;
     let model = Model::new(&params).map_err(|e| e.to_string())?;
     let found = modes(&model);
-    let steady = steady_rms(&model).map_err(|e| e.to_string())?;
+    let periodic = PeriodicSolution::solve(&model, model.omega).map_err(|e| e.to_string())?;
+    let steady = periodic.rms(&model);
+    let sensor_harmonics = periodic
+        .harmonics
+        .iter()
+        .map(|h| {
+            let w2 = h.frequency * h.frequency;
+            let re = model.sensor_map * h.displacement.map(|c| -w2 * c.re);
+            let im = model.sensor_map * h.displacement.map(|c| -w2 * c.im);
+            SensorHarmonic {
+                order: h.order,
+                frequency_hz: h.frequency / std::f64::consts::TAU,
+                x: [re.x, im.x],
+                y: [re.y, im.y],
+                z: [re.z, im.z],
+            }
+        })
+        .collect();
     let speed = params[Param::CrankSpeed];
     let simulated = args.run_up + 3.0;
     let run = simulate(
@@ -99,6 +128,7 @@ pub fn run(args: &Args) -> Result<(), String> {
         objective: steady.objective,
         transmitted_force_rms: steady.base_force.into(),
         transmitted_moment_rms: steady.base_moment.into(),
+        sensor_harmonics,
         spring: model.spring,
         run_up,
         parameters: Param::ALL

@@ -1,0 +1,173 @@
+//! The FMU archive and its model description.
+
+mod common;
+
+use std::io::Read;
+use std::process::Command;
+
+use compressor_suspension::fmi2::fingerprint::{guid_of, GUID_PLACEHOLDER};
+use compressor_suspension::fmi2::variables::table;
+use compressor_suspension::fmi2::{GUID, MODEL_DESCRIPTION};
+
+fn entries() -> Vec<(String, Vec<u8>)> {
+    let bytes = std::fs::read(common::fmu()).unwrap();
+    let mut archive = zip::ZipArchive::new(std::io::Cursor::new(bytes)).unwrap();
+    (0..archive.len())
+        .map(|i| {
+            let mut file = archive.by_index(i).unwrap();
+            let mut content = Vec::new();
+            file.read_to_end(&mut content).unwrap();
+            (file.name().to_string(), content)
+        })
+        .collect()
+}
+
+#[test]
+fn committed_model_description_is_not_stale() {
+    let committed = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/modelDescription/modelDescription.xml"
+    ))
+    .unwrap();
+    assert!(
+        committed == MODEL_DESCRIPTION,
+        "modelDescription/modelDescription.xml is stale: run \
+         `cargo run --release -- build-fmu --write-description modelDescription/modelDescription.xml`"
+    );
+}
+
+#[test]
+fn guid_is_the_fingerprint_of_the_description() {
+    let text = MODEL_DESCRIPTION.replacen(GUID, GUID_PLACEHOLDER, 1);
+    assert_eq!(GUID, guid_of(&text));
+    assert_eq!(MODEL_DESCRIPTION.matches(GUID).count(), 1);
+    // One more character anywhere gives another GUID.
+    assert_ne!(guid_of(&text.replacen("spring.d", "spring.dd", 1)), GUID);
+}
+
+#[test]
+fn archive_holds_description_binary_and_documentation() {
+    let entries = entries();
+    let names: Vec<&str> = entries.iter().map(|(n, _)| n.as_str()).collect();
+    assert_eq!(
+        names,
+        [
+            "modelDescription.xml",
+            "binaries/linux64/CompressorSuspension.so",
+            "documentation/index.html"
+        ]
+    );
+    assert!(names.iter().all(|n| !n.contains('\\')));
+    assert_eq!(entries[0].1, MODEL_DESCRIPTION.as_bytes());
+    let html = String::from_utf8(entries[2].1.clone()).unwrap();
+    for v in table() {
+        assert!(
+            html.contains(&format!("<code>{}</code>", v.name)),
+            "{} undocumented",
+            v.name
+        );
+    }
+    assert!(html.contains("simulate_fmu"));
+}
+
+#[test]
+fn library_exports_only_fmi2_functions_and_needs_only_system_libraries() {
+    let entries = entries();
+    let path =
+        std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("CompressorSuspension.so");
+    std::fs::write(&path, &entries[1].1).unwrap();
+    let nm = Command::new("nm")
+        .args(["-D", "--defined-only"])
+        .arg(&path)
+        .output()
+        .unwrap();
+    let symbols: Vec<String> = String::from_utf8_lossy(&nm.stdout)
+        .lines()
+        .filter_map(|l| l.split_whitespace().nth(2).map(str::to_string))
+        .collect();
+    assert!(!symbols.is_empty());
+    let foreign: Vec<&String> = symbols.iter().filter(|s| !s.starts_with("fmi2")).collect();
+    assert!(foreign.is_empty(), "exported beyond fmi2*: {foreign:?}");
+    // FMI 2.0: 25 common functions and 9 co-simulation functions.
+    let mut expected = vec![
+        "fmi2GetTypesPlatform",
+        "fmi2GetVersion",
+        "fmi2SetDebugLogging",
+        "fmi2Instantiate",
+        "fmi2FreeInstance",
+        "fmi2SetupExperiment",
+        "fmi2EnterInitializationMode",
+        "fmi2ExitInitializationMode",
+        "fmi2Terminate",
+        "fmi2Reset",
+        "fmi2GetReal",
+        "fmi2GetInteger",
+        "fmi2GetBoolean",
+        "fmi2GetString",
+        "fmi2SetReal",
+        "fmi2SetInteger",
+        "fmi2SetBoolean",
+        "fmi2SetString",
+        "fmi2GetFMUstate",
+        "fmi2SetFMUstate",
+        "fmi2FreeFMUstate",
+        "fmi2SerializedFMUstateSize",
+        "fmi2SerializeFMUstate",
+        "fmi2DeSerializeFMUstate",
+        "fmi2GetDirectionalDerivative",
+        "fmi2SetRealInputDerivatives",
+        "fmi2GetRealOutputDerivatives",
+        "fmi2DoStep",
+        "fmi2CancelStep",
+        "fmi2GetStatus",
+        "fmi2GetRealStatus",
+        "fmi2GetIntegerStatus",
+        "fmi2GetBooleanStatus",
+        "fmi2GetStringStatus",
+    ];
+    expected.sort_unstable();
+    let mut found: Vec<&str> = symbols.iter().map(String::as_str).collect();
+    found.sort_unstable();
+    assert_eq!(found, expected);
+    let readelf = Command::new("readelf")
+        .arg("-d")
+        .arg(&path)
+        .output()
+        .unwrap();
+    let needed: Vec<String> = String::from_utf8_lossy(&readelf.stdout)
+        .lines()
+        .filter(|l| l.contains("(NEEDED)"))
+        .filter_map(|l| {
+            l.split('[')
+                .nth(1)
+                .map(|s| s.trim_end_matches(']').to_string())
+        })
+        .collect();
+    let base = [
+        "libc.so.6",
+        "libm.so.6",
+        "libgcc_s.so.1",
+        "ld-linux-x86-64.so.2",
+        "libpthread.so.0",
+        "libdl.so.2",
+    ];
+    assert!(
+        needed.iter().all(|n| base.contains(&n.as_str())),
+        "{needed:?}"
+    );
+}
+
+#[test]
+fn packaging_is_deterministic() {
+    let out = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("again.fmu");
+    let status = Command::new(env!("CARGO_BIN_EXE_suspension"))
+        .args(["build-fmu", "--output"])
+        .arg(&out)
+        .status()
+        .unwrap();
+    assert!(status.success());
+    assert_eq!(
+        std::fs::read(&out).unwrap(),
+        std::fs::read(common::fmu()).unwrap()
+    );
+}
