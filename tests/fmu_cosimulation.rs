@@ -367,3 +367,45 @@ fn a_different_guid_is_refused_at_instantiation() {
         .iter()
         .any(|m| m.contains("does not match this FMU's")));
 }
+
+#[test]
+fn a_last_step_a_rounding_error_past_stop_time_is_accepted() {
+    // fmi-sim style: t += 0.1 thirty times ends at 3.0000000000000004.
+    let import = import();
+    let mut inst = import.instantiate_cs("stop-time", false, false).unwrap();
+    inst.setup_experiment(None, 0.0, Some(3.0)).unwrap();
+    Common::enter_initialization_mode(&mut inst).unwrap();
+    Common::exit_initialization_mode(&mut inst).unwrap();
+    let mut t = 0.0;
+    for _ in 0..30 {
+        inst.do_step(t, 0.1, true).unwrap();
+        t += 0.1;
+    }
+    assert!(t > 3.0);
+    assert!(
+        inst.do_step(t, 0.1, true).is_err(),
+        "a whole step past the stop time"
+    );
+}
+
+#[test]
+fn call_logging_follows_the_categories() {
+    let import = import();
+    let mut quiet = started(&import, "quiet", &[]);
+    quiet.do_step(0.0, H, true).unwrap();
+    assert!(
+        messages_of("quiet").is_empty(),
+        "{:?}",
+        messages_of("quiet")
+    );
+    Common::set_debug_logging(&mut quiet, true, &["logCalls"]).unwrap();
+    quiet.do_step(H, H, true).unwrap();
+    assert_eq!(messages_of("quiet"), ["fmi2DoStep"]);
+    Common::set_debug_logging(&mut quiet, false, &[]).unwrap();
+    assert!(quiet.do_step(0.0, H, true).is_err());
+    assert_eq!(
+        messages_of("quiet").len(),
+        1,
+        "errors are off too after switching all off"
+    );
+}
