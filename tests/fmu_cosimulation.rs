@@ -403,9 +403,6 @@ fn call_logging_follows_the_categories() {
     assert_eq!(messages_of("quiet"), ["fmi2DoStep"]);
     Common::set_debug_logging(&mut quiet, false, &[]).unwrap();
     assert!(quiet.do_step(0.0, H, true).is_err());
-    assert_eq!(
-        messages_of("quiet").len(),
-        1,
-        "errors are off too after switching all off"
-    );
+    // The switch-off call is still logged (on entry); the refused step is not.
+    assert_eq!(messages_of("quiet"), ["fmi2DoStep", "fmi2SetDebugLogging"]);
 }
