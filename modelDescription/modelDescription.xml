@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="CompressorSuspension" guid="{2ec4f37c-621a-71a0-d174-6b2b12a7648b}" description="Hermetic refrigerator compressor on four helical springs: 6-DoF rigid body, slider-crank and unbalance excitation, exact linear time integration" generationTool="compressor-suspension build.rs" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="CompressorSuspension" guid="{e4c93738-295b-5419-f947-3546b33c68b1}" description="Hermetic refrigerator compressor on four helical springs: 6-DoF rigid body, slider-crank and unbalance excitation, exact linear time integration" generationTool="compressor-suspension build.rs" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="CompressorSuspension" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="kg">
@@ -368,6 +368,9 @@
     <ScalarVariable name="crank.angle" valueReference="86" description="Crank angle, in [0, 2 pi)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
+    <ScalarVariable name="mount.excursion" valueReference="87" description="Largest displacement of a spring top from static equilibrium (compare with the clearance to the shell)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -403,6 +406,7 @@
       <Unknown index="85" dependencies=""/>
       <Unknown index="86" dependencies=""/>
       <Unknown index="87" dependencies=""/>
+      <Unknown index="88" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="42"/>
@@ -451,6 +455,7 @@
       <Unknown index="85"/>
       <Unknown index="86"/>
       <Unknown index="87"/>
+      <Unknown index="88"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

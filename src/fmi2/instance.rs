@@ -477,6 +477,7 @@ impl Instance {
                     Signal::CgDisplacement(i) => o.q[i as usize],
                     Signal::CgVelocity(i) => o.v[i as usize],
                     Signal::BaseLoad(i) => o.base[i as usize],
+                    Signal::MountExcursion => self.integrator()?.model().mount_excursion(&o.q),
                     Signal::Rms(_) | Signal::Objective | Signal::CrankAngle => 0.0,
                 }
             }

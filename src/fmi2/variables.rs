@@ -102,6 +102,8 @@ pub enum Signal {
     Objective,
     /// Crank angle in [0, 2 pi) [rad].
     CrankAngle,
+    /// Largest spring-top displacement from equilibrium [m].
+    MountExcursion,
 }
 
 /// What a variable reads or writes.
@@ -612,6 +614,14 @@ fn build_table() -> Vec<Variable> {
             "rad",
             Some("deg"),
             S::CrankAngle,
+            false,
+        ),
+        signal(
+            "mount.excursion",
+            "Largest displacement of a spring top from static equilibrium (compare with the clearance to the shell)",
+            "m",
+            mm,
+            S::MountExcursion,
             false,
         ),
     ]);

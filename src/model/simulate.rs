@@ -181,15 +181,9 @@ impl Run {
 
     /// Largest displacement of any spring top from equilibrium [m].
     pub fn peak_mount_excursion(&self, model: &Model) -> f64 {
-        let maps: Vec<_> = model
-            .layout
-            .mount_points()
-            .iter()
-            .map(crate::model::geometry::point_map)
-            .collect();
         self.outputs
             .iter()
-            .flat_map(|o| maps.iter().map(move |t| (t * o.q).norm()))
+            .map(|o| model.mount_excursion(&o.q))
             .fold(0.0, f64::max)
     }
 }

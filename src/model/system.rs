@@ -42,6 +42,8 @@ pub struct Model {
     pub beta: f64,
     /// Crank speed [rad/s] from `crank.speed`.
     pub omega: f64,
+    /// `T(r_i)` of the four spring tops.
+    pub mount_maps: [PointMap; 4],
 }
 
 impl Model {
@@ -146,7 +148,17 @@ impl Model {
             base_damping,
             beta,
             omega: 2.0 * std::f64::consts::PI * p[CrankSpeed],
+            mount_maps: layout.mount_points().map(|r| point_map(&r)),
         })
+    }
+
+    /// The largest displacement of a spring top from equilibrium for `q` [m]:
+    /// what must stay below the clearance to the shell.
+    pub fn mount_excursion(&self, q: &nalgebra::Vector6<f64>) -> f64 {
+        self.mount_maps
+            .iter()
+            .map(|t| (t * q).norm())
+            .fold(0.0, f64::max)
     }
 
     /// The same model with another crank speed [rad/s] (no re-assembly).

@@ -32,7 +32,7 @@ def test_dump_lists_every_variable(fmu):
     md = read_model_description(fmu)
     assert f"Variables          {len(md.modelVariables)}" in listing
     shown = [v for v in md.modelVariables if v.causality in ("input", "output")]
-    assert len(shown) == 33
+    assert len(shown) == 34
     for v in shown:
         assert v.name in listing and v.description in listing, v.name
     assert "Co-Simulation" in listing and "CompressorSuspension" in listing

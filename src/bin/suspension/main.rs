@@ -2,9 +2,19 @@
 //! and drives FMUs. Nothing in this directory is linked into the FMU library.
 
 mod build_fmu;
+mod designs;
 mod fmu_docs;
+mod importer;
+mod inspect;
+mod modes;
+mod paper;
+mod plot;
 mod report;
+mod run;
 mod settings;
+mod simulate;
+mod spectrum;
+mod sweep;
 
 use std::process::ExitCode;
 
@@ -25,6 +35,20 @@ enum Command {
     Report(report::Args),
     /// Build fmu/CompressorSuspension.fmu from the FMU library cargo built.
     BuildFmu(build_fmu::Args),
+    /// Model info, capabilities and the variables of an FMI 2.0 FMU.
+    Inspect(inspect::Args),
+    /// Simulate an FMI 2.0 Co-Simulation FMU and write its outputs as CSV.
+    Simulate(simulate::Args),
+    /// Run many designs through an FMU on all cores: grids, Latin hypercubes or a CSV of designs.
+    Sweep(sweep::Args),
+    /// Join the chunk results of a sweep split with --chunk.
+    Merge(sweep::MergeArgs),
+    /// Power spectra of FMU outputs with their peaks (the paper's Fig. 5 and 11).
+    Spectrum(spectrum::Args),
+    /// Natural frequencies and mode labels of a parameter set.
+    Modes(modes::Args),
+    /// Reproduce the paper's tables through the FMU and write out/paper/report.md.
+    Paper(paper::Args),
 }
 
 fn main() -> ExitCode {
@@ -32,6 +56,13 @@ fn main() -> ExitCode {
     let result = match cli.command {
         Command::Report(args) => report::run(&args),
         Command::BuildFmu(args) => build_fmu::run(&args),
+        Command::Inspect(args) => inspect::run(&args),
+        Command::Simulate(args) => simulate::run(&args),
+        Command::Sweep(args) => sweep::run(&args),
+        Command::Merge(args) => sweep::merge(&args),
+        Command::Spectrum(args) => spectrum::run(&args),
+        Command::Modes(args) => modes::run(&args),
+        Command::Paper(args) => paper::run(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

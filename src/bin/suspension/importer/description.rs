@@ -1,0 +1,253 @@
+//! A tolerant reader of FMI 2.0 `modelDescription.xml` for what the master
+//! shows and needs: model info, capabilities, variables with units and ranges,
+//! enumeration items. (The `fmi` crate's reader drops units and ranges.)
+
+use quick_xml::events::{BytesStart, Event};
+use quick_xml::Reader;
+
+/// One scalar variable.
+#[derive(Clone, Debug, Default)]
+pub struct VariableInfo {
+    /// Name.
+    pub name: String,
+    /// Value reference.
+    pub value_reference: u32,
+    /// `Real`, `Integer`, `Boolean`, `String` or `Enumeration`.
+    pub kind: String,
+    /// Causality (default `local`).
+    pub causality: String,
+    /// Variability (default `continuous`).
+    pub variability: String,
+    /// Start value as written, if any.
+    pub start: Option<String>,
+    /// Unit, if any (from the variable or its declared type).
+    pub unit: Option<String>,
+    /// Minimum, if declared.
+    pub min: Option<f64>,
+    /// Maximum, if declared.
+    pub max: Option<f64>,
+    /// Description.
+    pub description: String,
+    /// Declared type name (enumerations).
+    pub declared_type: Option<String>,
+}
+
+/// An enumeration type: items as (name, value).
+#[derive(Clone, Debug, Default)]
+pub struct EnumerationInfo {
+    /// Type name.
+    pub name: String,
+    /// Items.
+    pub items: Vec<(String, i32)>,
+}
+
+/// What the master knows about an FMU.
+#[derive(Clone, Debug, Default)]
+pub struct ModelInfo {
+    /// `fmiVersion`.
+    pub fmi_version: String,
+    /// `modelName`.
+    pub model_name: String,
+    /// `guid`.
+    pub guid: String,
+    /// `description`.
+    pub description: String,
+    /// `generationTool`.
+    pub generation_tool: String,
+    /// Co-Simulation `modelIdentifier`, if the FMU supports Co-Simulation.
+    pub cs_identifier: Option<String>,
+    /// Co-Simulation capability flags as written.
+    pub capabilities: Vec<(String, String)>,
+    /// Default experiment (start, stop, step) if given.
+    pub default_experiment: (Option<f64>, Option<f64>, Option<f64>),
+    /// Variables in file order.
+    pub variables: Vec<VariableInfo>,
+    /// Enumeration types.
+    pub enumerations: Vec<EnumerationInfo>,
+}
+
+fn attributes(e: &BytesStart) -> Result<Vec<(String, String)>, String> {
+    e.attributes()
+        .map(|a| {
+            let a = a.map_err(|e| format!("malformed attribute: {e}"))?;
+            let key = String::from_utf8_lossy(a.key.as_ref()).to_string();
+            let value = a
+                .normalized_value(quick_xml::XmlVersion::Implicit1_0)
+                .map_err(|e| format!("malformed attribute value: {e}"))?
+                .to_string();
+            Ok((key, value))
+        })
+        .collect()
+}
+
+fn get(attrs: &[(String, String)], key: &str) -> Option<String> {
+    attrs.iter().find(|(k, _)| k == key).map(|(_, v)| v.clone())
+}
+
+impl ModelInfo {
+    /// Reads a model description.
+    pub fn parse(xml: &str) -> Result<ModelInfo, String> {
+        let mut reader = Reader::from_str(xml);
+        let mut info = ModelInfo::default();
+        let mut current: Option<VariableInfo> = None;
+        let mut enumeration: Option<EnumerationInfo> = None;
+        let mut type_units: Vec<(String, String)> = Vec::new();
+        let mut simple_type: Option<String> = None;
+        let mut seen_root = false;
+        loop {
+            let event = reader
+                .read_event()
+                .map_err(|e| format!("modelDescription.xml is not well-formed XML: {e}"))?;
+            let (element, is_empty) = match &event {
+                Event::Start(e) => (Some(e.clone()), false),
+                Event::Empty(e) => (Some(e.clone()), true),
+                Event::End(e) => {
+                    match e.name().as_ref() {
+                        b"ScalarVariable" => {
+                            if let Some(v) = current.take() {
+                                info.variables.push(v);
+                            }
+                        }
+                        b"SimpleType" => {
+                            if let Some(en) = enumeration.take() {
+                                info.enumerations.push(en);
+                            }
+                            simple_type = None;
+                        }
+                        _ => {}
+                    }
+                    (None, false)
+                }
+                Event::Eof => break,
+                _ => (None, false),
+            };
+            let Some(e) = element else { continue };
+            let attrs = attributes(&e)?;
+            match e.name().as_ref() {
+                b"fmiModelDescription" => {
+                    seen_root = true;
+                    info.fmi_version = get(&attrs, "fmiVersion").unwrap_or_default();
+                    info.model_name = get(&attrs, "modelName").unwrap_or_default();
+                    info.guid = get(&attrs, "guid")
+                        .or_else(|| get(&attrs, "instantiationToken"))
+                        .unwrap_or_default();
+                    info.description = get(&attrs, "description").unwrap_or_default();
+                    info.generation_tool = get(&attrs, "generationTool").unwrap_or_default();
+                }
+                b"CoSimulation" => {
+                    info.cs_identifier = get(&attrs, "modelIdentifier");
+                    info.capabilities = attrs
+                        .iter()
+                        .filter(|(k, _)| k != "modelIdentifier")
+                        .cloned()
+                        .collect();
+                }
+                b"DefaultExperiment" => {
+                    let number = |k: &str| get(&attrs, k).and_then(|v| v.parse().ok());
+                    info.default_experiment =
+                        (number("startTime"), number("stopTime"), number("stepSize"));
+                }
+                b"SimpleType" => {
+                    simple_type = get(&attrs, "name");
+                }
+                b"Enumeration" if current.is_none() => {
+                    enumeration = Some(EnumerationInfo {
+                        name: simple_type.clone().unwrap_or_default(),
+                        items: Vec::new(),
+                    });
+                }
+                b"Real" if current.is_none() => {
+                    if let (Some(name), Some(unit)) = (simple_type.clone(), get(&attrs, "unit")) {
+                        type_units.push((name, unit));
+                    }
+                }
+                b"Item" => {
+                    if let Some(en) = enumeration.as_mut() {
+                        let value = get(&attrs, "value")
+                            .and_then(|v| v.parse().ok())
+                            .unwrap_or(0);
+                        en.items
+                            .push((get(&attrs, "name").unwrap_or_default(), value));
+                    }
+                }
+                b"ScalarVariable" => {
+                    let v = VariableInfo {
+                        name: get(&attrs, "name").unwrap_or_default(),
+                        value_reference: get(&attrs, "valueReference")
+                            .and_then(|v| v.parse().ok())
+                            .ok_or_else(|| {
+                                "a ScalarVariable has no valid valueReference".to_string()
+                            })?,
+                        causality: get(&attrs, "causality").unwrap_or_else(|| "local".to_string()),
+                        variability: get(&attrs, "variability")
+                            .unwrap_or_else(|| "continuous".to_string()),
+                        description: get(&attrs, "description").unwrap_or_default(),
+                        ..VariableInfo::default()
+                    };
+                    if is_empty {
+                        info.variables.push(v);
+                    } else {
+                        current = Some(v);
+                    }
+                }
+                kind @ (b"Real" | b"Integer" | b"Boolean" | b"String" | b"Enumeration") => {
+                    if let Some(v) = current.as_mut() {
+                        v.kind = String::from_utf8_lossy(kind).to_string();
+                        v.start = get(&attrs, "start");
+                        v.declared_type = get(&attrs, "declaredType");
+                        v.unit = get(&attrs, "unit").or_else(|| {
+                            v.declared_type.as_ref().and_then(|t| {
+                                type_units
+                                    .iter()
+                                    .find(|(n, _)| n == t)
+                                    .map(|(_, u)| u.clone())
+                            })
+                        });
+                        v.min = get(&attrs, "min").and_then(|x| x.parse().ok());
+                        v.max = get(&attrs, "max").and_then(|x| x.parse().ok());
+                    }
+                }
+                _ => {}
+            }
+        }
+        if !seen_root {
+            return Err("modelDescription.xml has no fmiModelDescription element".to_string());
+        }
+        Ok(info)
+    }
+
+    /// The variable named `name`.
+    pub fn variable(&self, name: &str) -> Option<&VariableInfo> {
+        self.variables.iter().find(|v| v.name == name)
+    }
+
+    /// The variable named `name`, or an error with the closest name.
+    pub fn require(&self, name: &str) -> Result<&VariableInfo, String> {
+        self.variable(name).ok_or_else(|| {
+            let best = self
+                .variables
+                .iter()
+                .map(|v| (strsim::levenshtein(name, &v.name), &v.name))
+                .min_by_key(|(d, _)| *d)
+                .filter(|(d, _)| *d <= name.len().max(4) / 2);
+            match best {
+                Some((_, b)) => format!("unknown variable '{name}', did you mean '{b}'?"),
+                None => format!("unknown variable '{name}' (see `suspension inspect`)"),
+            }
+        })
+    }
+
+    /// The enumeration type named `name`.
+    pub fn enumeration(&self, name: &str) -> Option<&EnumerationInfo> {
+        self.enumerations.iter().find(|e| e.name == name)
+    }
+
+    /// Names of the outputs, in file order.
+    pub fn outputs(&self) -> Vec<String> {
+        self.variables
+            .iter()
+            .filter(|v| v.causality == "output")
+            .map(|v| v.name.clone())
+            .collect()
+    }
+}

@@ -1,0 +1,390 @@
+//! `suspension paper`: the paper's tables reproduced through the FMU, side by
+//! side with the paper's numbers, and `out/paper/report.md` with the plots.
+
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+
+use compressor_suspension::model::spectrum::{Peak, Window};
+
+use crate::importer::session::assignment;
+use crate::importer::{Fmu, Session};
+use crate::run::{self, write_text, RunSpec, Series};
+use crate::spectrum::{plot_spectra, spectra};
+
+/// Options of `suspension paper`.
+#[derive(clap::Args, Debug)]
+pub struct Args {
+    /// The FMU; built from the library next to this program when missing or stale.
+    #[arg(long, default_value = "fmu/CompressorSuspension.fmu")]
+    fmu: PathBuf,
+    /// Where report.md and the plots go.
+    #[arg(long, default_value = "out/paper")]
+    out: PathBuf,
+}
+
+/// The paper's optimum spring (Table 5) and arrangement.
+const OPTIMUM: [&str; 7] = [
+    "spring.mode=design",
+    "spring.d=1.8e-3",
+    "spring.D=16.8e-3",
+    "spring.Na=4",
+    "spring.xi=6.55",
+    "spring.material=chromeSilicon",
+    "mount.arrangement=narrowY",
+];
+
+/// The Table 5 initial spring designed from its wire.
+const INITIAL_DESIGN: [&str; 6] = [
+    "spring.mode=design",
+    "spring.d=1.7e-3",
+    "spring.D=13.9e-3",
+    "spring.Na=8",
+    "spring.xi=1.28",
+    "spring.material=hardDrawn",
+];
+
+/// One line of the comparison.
+struct Row {
+    quantity: String,
+    paper: Option<f64>,
+    ours: f64,
+    note: &'static str,
+}
+
+fn ensure_fmu(path: &Path) -> Result<(), String> {
+    let fresh = Fmu::open(path)
+        .ok()
+        .is_some_and(|f| f.info.guid == compressor_suspension::fmi2::GUID);
+    if fresh {
+        return Ok(());
+    }
+    let exe = std::env::current_exe().map_err(|e| format!("cannot locate this program: {e}"))?;
+    let library = exe.with_file_name("libcompressor_suspension.so");
+    let binary = std::fs::read(&library).map_err(|e| {
+        format!(
+            "cannot read the FMU library {}: {e} (run scripts/build)",
+            library.display()
+        )
+    })?;
+    let archive = crate::build_fmu::package(&binary)?;
+    if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
+        std::fs::create_dir_all(dir)
+            .map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
+    }
+    std::fs::write(path, archive).map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+    eprintln!("built {}", path.display());
+    Ok(())
+}
+
+fn simulate(
+    fmu: &Fmu,
+    name: &str,
+    sets: &[&str],
+    stop: f64,
+    outputs: &[&str],
+) -> Result<Series, String> {
+    let assignments = sets
+        .iter()
+        .map(|s| assignment(fmu, s))
+        .collect::<Result<Vec<_>, _>>()?;
+    let spec = RunSpec {
+        start: 0.0,
+        stop,
+        step: 1e-3,
+        assignments,
+        inputs: Vec::new(),
+        outputs: run::outputs(fmu, Some(&outputs.join(",")))?,
+    };
+    let mut session = Session::new(fmu, name)?;
+    run::run(&mut session, &spec, false)
+}
+
+fn last(series: &Series, name: &str) -> Result<f64, String> {
+    series
+        .column(name)
+        .and_then(|c| c.last().copied())
+        .ok_or_else(|| format!("{name} was not recorded"))
+}
+
+/// RMS of a recorded output over the samples after t = 0.
+fn rms_of(series: &Series, name: &str) -> Result<f64, String> {
+    let c = series
+        .column(name)
+        .ok_or_else(|| format!("{name} was not recorded"))?;
+    let samples = &c[1..];
+    Ok((samples.iter().map(|x| x * x).sum::<f64>() / samples.len().max(1) as f64).sqrt())
+}
+
+/// The strongest peak within [lo, hi) Hz.
+fn peak_in(peaks: &[Peak], lo: f64, hi: f64) -> f64 {
+    peaks
+        .iter()
+        .filter(|p| p.frequency >= lo && p.frequency < hi)
+        .max_by(|a, b| a.power.total_cmp(&b.power))
+        .map_or(f64::NAN, |p| p.frequency)
+}
+
+const RMS: [&str; 4] = ["rms.x", "rms.y", "rms.z", "rms.objective"];
+
+/// Runs `suspension paper`.
+pub fn run(args: &Args) -> Result<(), String> {
+    ensure_fmu(&args.fmu)?;
+    let fmu = Fmu::open(&args.fmu)?;
+    let mut rows = Vec::new();
+
+    // Table 2: the 20 N quadrature test from rest, spectra of the CG accelerations.
+    let test = simulate(
+        &fmu,
+        "paper-table2",
+        &[
+            "excitation.type=quadrature",
+            "excitation.amplitude=20",
+            "start.mode=rest",
+        ],
+        20.0,
+        &["cg.ax", "cg.alphaY"],
+    )?;
+    let names = ["cg.ax".to_string(), "cg.alphaY".to_string()];
+    let test_spectra = spectra(&test, &names, 0.0, Window::Hann)?;
+    let test_peaks: Vec<Vec<Peak>> = test_spectra.iter().map(|s| s.peaks(1e-14)).collect();
+    let theta = &test_peaks[1];
+    for (label, paper, lo, hi, note) in [
+        (
+            "Table 2 first peak [Hz]",
+            4.301,
+            2.0,
+            8.0,
+            "d fitted to it; with damping the transient rings at 4.300 Hz",
+        ),
+        (
+            "Table 2 second peak [Hz]",
+            10.0,
+            8.0,
+            30.0,
+            "Table 3's rates force f1 f2 = 53.9 Hz^2; 10 Hz needs k' = 1400 N/m",
+        ),
+        ("Table 2 third peak [Hz]", 50.0, 30.0, 80.0, "the drive"),
+    ] {
+        rows.push(Row {
+            quantity: label.to_string(),
+            paper: Some(paper),
+            ours: peak_in(theta, lo, hi),
+            note,
+        });
+    }
+
+    // Table 6, initial: the steady state over one second.
+    let initial = simulate(
+        &fmu,
+        "paper-initial",
+        &[],
+        1.0,
+        &[&RMS[..], &["base.Fx", "base.Fy"]].concat(),
+    )?;
+    let paper_initial = [4.02, 6.42, 1.72, 7.77];
+    for (k, name) in RMS.iter().enumerate() {
+        rows.push(Row {
+            quantity: format!("Table 6 initial {name} [m/s2]"),
+            paper: Some(paper_initial[k]),
+            ours: last(&initial, name)?,
+            note: "calibrated: m_p, m_u e and the sensor offset were fitted to these",
+        });
+    }
+
+    // Table 9: power at 50 Hz over a 10 s record.
+    let record = simulate(
+        &fmu,
+        "paper-table9",
+        &[],
+        10.0,
+        &["sensor.ax", "sensor.ay", "sensor.az"],
+    )?;
+    let sensor_names: Vec<String> = ["sensor.ax", "sensor.ay", "sensor.az"]
+        .map(String::from)
+        .to_vec();
+    let record_spectra = spectra(&record, &sensor_names, 1e-3, Window::Rectangular)?;
+    let paper_power = [6309.6, 11389.0, 1983.8];
+    for (k, s) in record_spectra.iter().enumerate() {
+        let bin = (50.0 / s.resolution).round() as usize;
+        rows.push(Row {
+            quantity: format!(
+                "Table 9 initial {} power at 50 Hz [(m/s2)^2]",
+                sensor_names[k]
+            ),
+            paper: Some(paper_power[k]),
+            ours: s.power[bin],
+            note: "one-sided, A^2/2 per tone; the paper's scaling fits no standard one",
+        });
+    }
+
+    // Table 5's optimum evaluated in this model.
+    let optimum = simulate(
+        &fmu,
+        "paper-optimum",
+        &OPTIMUM,
+        1.0,
+        &[&RMS[..], &["base.Fx", "base.Fy", "derived.spring.L0"]].concat(),
+    )?;
+    let paper_optimum = [3.04, 5.78, 1.70, 6.75];
+    for (k, name) in RMS.iter().enumerate() {
+        rows.push(Row {
+            quantity: format!("Table 6 optimum {name} [m/s2]"),
+            paper: Some(paper_optimum[k]),
+            ours: last(&optimum, name)?,
+            note: "mass-controlled at 50 Hz: springs move Eq. 17 by about (f_n/f)^2",
+        });
+    }
+    let reduction = |a: f64, b: f64| 100.0 * (1.0 - b / a);
+    rows.push(Row {
+        quantity: "Table 6 objective reduction [%]".to_string(),
+        paper: Some(13.07),
+        ours: reduction(
+            last(&initial, "rms.objective")?,
+            last(&optimum, "rms.objective")?,
+        ),
+        note: "the model cannot give 13 %: all modes lie below 13 Hz",
+    });
+    for axis in ["base.Fx", "base.Fy"] {
+        rows.push(Row {
+            quantity: format!("force on the shell, RMS {axis}: optimum / initial"),
+            paper: None,
+            ours: rms_of(&optimum, axis)? / rms_of(&initial, axis)?,
+            note: "not in the paper: where spring design has leverage (stiffness at 50 Hz)",
+        });
+    }
+    let designed = simulate(
+        &fmu,
+        "paper-initial-design",
+        &INITIAL_DESIGN,
+        0.01,
+        &["derived.spring.K"],
+    )?;
+    rows.push(Row {
+        quantity: "Table 3 K from Table 5's initial wire [N/m]".to_string(),
+        paper: Some(4838.0),
+        ours: last(&designed, "derived.spring.K")?,
+        note: "d 1.7, D 13.9, Na 8 in hard-drawn wire; d = 1.8 mm would give 4843",
+    });
+    rows.push(Row {
+        quantity: "Table 5 optimum free length L0 [mm]".to_string(),
+        paper: None,
+        ours: 1e3 * last(&optimum, "derived.spring.L0")?,
+        note: "buckling limit 2.63 D / 0.5 = 88.4 mm: on the limit",
+    });
+
+    let table = render(&rows);
+    print!("{table}");
+
+    // The report with its plots.
+    std::fs::create_dir_all(&args.out)
+        .map_err(|e| format!("cannot create {}: {e}", args.out.display()))?;
+    plot_spectra(
+        &args.out.join("table2-spectra.svg"),
+        "Table 2 test (20 N, 50 Hz, from rest)",
+        &names,
+        &test_spectra,
+        &test_peaks,
+        100.0,
+    )?;
+    let optimum_record = simulate(
+        &fmu,
+        "paper-fig11",
+        &OPTIMUM,
+        10.0,
+        &["sensor.ax", "sensor.ay", "sensor.az"],
+    )?;
+    let optimum_spectra = spectra(&optimum_record, &sensor_names, 1e-3, Window::Hann)?;
+    let initial_spectra = spectra(&record, &sensor_names, 1e-3, Window::Hann)?;
+    let fig11_peaks: Vec<Vec<Peak>> = initial_spectra
+        .iter()
+        .map(|s| s.peaks(1e-3).into_iter().take(2).collect())
+        .collect();
+    plot_spectra(
+        &args.out.join("fig11-initial.svg"),
+        "Fig. 11 initial design",
+        &sensor_names,
+        &initial_spectra,
+        &fig11_peaks,
+        250.0,
+    )?;
+    let fig11_opt: Vec<Vec<Peak>> = optimum_spectra
+        .iter()
+        .map(|s| s.peaks(1e-3).into_iter().take(2).collect())
+        .collect();
+    plot_spectra(
+        &args.out.join("fig11-optimum.svg"),
+        "Fig. 11 Table 5 optimum",
+        &sensor_names,
+        &optimum_spectra,
+        &fig11_opt,
+        250.0,
+    )?;
+    let force_ratio = rms_of(&optimum, "base.Fx")? / rms_of(&initial, "base.Fx")?;
+    let mut md = String::new();
+    let _ = writeln!(md, "# The paper reproduced through the FMU\n");
+    let _ = writeln!(
+        md,
+        "Generated by `suspension paper` from `{}` (GUID {}). Every number in the",
+        args.fmu.display(),
+        fmu.info.guid
+    );
+    let _ = writeln!(
+        md,
+        "\"ours\" column is a time-domain run of the FMU through the `fmi` crate at a 1 ms step.\n"
+    );
+    md += &markdown(&rows);
+    let _ = writeln!(md, "\n## Why some numbers cannot agree\n");
+    let _ = writeln!(md, "* **Table 2's second peak.** With Table 3's spring rates the X-theta pair obeys f1 f2 = f_X0 f_theta0 = 53.9 Hz^2 for any CG height; 4.301 Hz x 10 Hz = 43.0 Hz^2. Matching both peaks needs k' of about 1400 N/m (C1 of about 1.97) or another I_theta. The model keeps Table 3 and shows 12.5 Hz.");
+    let _ = writeln!(md, "* **Table 6's optimum.** All six modes lie between 4 and 13 Hz, far below the 50 Hz drive, so the sensor acceleration is mass-controlled: spring and arrangement changes move the Eq. 17 objective by about (f_n/f)^2, a few per cent at most, not 13 %. What the springs do change is the force on the shell (the optimum's RMS base.Fx is {force_ratio:.2} times the initial design's) and the excursion while the motor runs up through the low modes.");
+    let _ = writeln!(md, "* **Table 9.** Its powers fit no standard spectrum scaling (ours: one-sided, a tone of amplitude A shows A^2/2), and its Z \"reduction 4.9 %\" contradicts its own numbers (-28.5 %).");
+    let _ = writeln!(md, "* **Table 3's K** does not follow from Table 5's initial wire with any steel; d = 1.8 mm would give it. Table 3's D = 12.2 mm is 13.9 - 1.7: one of them is an inner diameter.");
+    let _ = writeln!(md, "* **The Table 6 initial RMS** agree by construction: three unknowns (piston mass, unbalance, sensor offset) were fitted to those three numbers. That is a calibration, not a validation.\n");
+    let _ = writeln!(md, "## Plots\n\n![Table 2 spectra](table2-spectra.svg)\n\n![Fig. 11 initial](fig11-initial.svg)\n\n![Fig. 11 optimum](fig11-optimum.svg)");
+    write_text(&args.out.join("report.md"), &md)?;
+    println!("\nwrote {}", args.out.join("report.md").display());
+    Ok(())
+}
+
+fn difference(r: &Row) -> String {
+    match r.paper {
+        Some(p) if p != 0.0 && r.ours.is_finite() => format!("{:+.1} %", 100.0 * (r.ours - p) / p),
+        _ => String::new(),
+    }
+}
+
+fn render(rows: &[Row]) -> String {
+    let width = rows.iter().map(|r| r.quantity.len()).max().unwrap_or(10);
+    let mut out = format!(
+        "{:<width$}  {:>10}  {:>12}  {:>9}  note\n",
+        "quantity", "paper", "ours", "diff"
+    );
+    for r in rows {
+        let paper = r.paper.map_or("-".to_string(), |p| format!("{p}"));
+        out += &format!(
+            "{:<width$}  {:>10}  {:>12.4}  {:>9}  {}\n",
+            r.quantity,
+            paper,
+            r.ours,
+            difference(r),
+            r.note
+        );
+    }
+    out
+}
+
+fn markdown(rows: &[Row]) -> String {
+    let mut out =
+        String::from("| quantity | paper | ours | difference | note |\n|---|---|---|---|---|\n");
+    for r in rows {
+        let paper = r.paper.map_or("-".to_string(), |p| format!("{p}"));
+        out += &format!(
+            "| {} | {} | {:.4} | {} | {} |\n",
+            r.quantity,
+            paper,
+            r.ours,
+            difference(r),
+            r.note
+        );
+    }
+    out
+}
