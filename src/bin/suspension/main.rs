@@ -20,9 +20,32 @@ use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
 
+const EXAMPLES: &str = r"EXAMPLES:
+  suspension paper                                   reproduce the paper's tables
+  suspension report --preset paper-design --json     the library's report
+  suspension inspect fmu/CompressorSuspension.fmu    variables and capabilities
+  suspension simulate fmu/CompressorSuspension.fmu --set spring.d=1.8e-3 --stop 2 -o run.csv --plot run.svg
+  suspension simulate fmu/CompressorSuspension.fmu --set start.mode=rest --input crank.speed=runup.csv --stop 5
+  suspension sweep fmu/CompressorSuspension.fmu --set spring.mode=design \
+      --grid spring.D=8e-3:20e-3:13 --grid spring.Na=3:15:13 --plot map.svg
+  suspension sweep fmu/CompressorSuspension.fmu --lhs 1000 --seed 7 --range spring.K=2000:9000 \
+      --chunk 0/4 -o part0.csv            (one slice per batch job; then:)
+  suspension merge part*.csv -o all.csv
+  suspension spectrum fmu/CompressorSuspension.fmu --stop 10 --plot spectrum.svg";
+
 /// A hermetic compressor on four helical springs: model report, FMU and master.
 #[derive(Parser)]
-#[command(name = "suspension", version, about, long_about = None)]
+#[command(
+    name = "suspension",
+    version,
+    about,
+    long_about = "A hermetic refrigerator compressor on four helical springs, as a 6-DoF model, \
+an FMI 2.0 Co-Simulation FMU (fmu/CompressorSuspension.fmu) and this master, which drives any \
+FMI 2.0 Co-Simulation FMU through the fmi crate.\n\n\
+Every command ends with one readable error line and a non-zero exit on bad input. Results are \
+deterministic: the same inputs and seed give the same bytes.",
+    after_long_help = EXAMPLES
+)]
 struct Cli {
     #[command(subcommand)]
     command: Command,

@@ -106,8 +106,13 @@ pub fn assignment(fmu: &Fmu, item: &str) -> Result<Assignment, String> {
         .ok_or_else(|| format!("--set {item}: expected NAME=VALUE"))?;
     let variable = fmu.info.require(name.trim())?;
     if !matches!(variable.causality.as_str(), "parameter" | "input") {
+        let article = if variable.causality.starts_with(['a', 'e', 'i', 'o', 'u']) {
+            "an"
+        } else {
+            "a"
+        };
         return Err(format!(
-            "{} is a {} ({}), not a parameter or input",
+            "{} is {article} {} ({}), not a parameter or input",
             variable.name, variable.causality, variable.variability
         ));
     }
