@@ -7,6 +7,7 @@ mod fmu_docs;
 mod importer;
 mod inspect;
 mod modes;
+mod optimize;
 mod paper;
 mod plot;
 mod report;
@@ -72,6 +73,8 @@ enum Command {
     Modes(modes::Args),
     /// Reproduce the paper's tables through the FMU and write out/paper/report.md.
     Paper(paper::Args),
+    /// Optimise the springs with a mixed-integer genetic algorithm under spring constraints.
+    Optimize(optimize::Args),
 }
 
 fn main() -> ExitCode {
@@ -86,6 +89,7 @@ fn main() -> ExitCode {
         Command::Spectrum(args) => spectrum::run(&args),
         Command::Modes(args) => modes::run(&args),
         Command::Paper(args) => paper::run(&args),
+        Command::Optimize(args) => optimize::run(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

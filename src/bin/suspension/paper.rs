@@ -252,6 +252,44 @@ pub fn run(args: &Args) -> Result<(), String> {
             note: "not in the paper: where spring design has leverage (stiffness at 50 Hz)",
         });
     }
+    // The GA: the paper's setting (bounds only), then with spring constraints.
+    for (objective, constraints, label, note) in [
+        (
+            "eq17",
+            "none",
+            "GA on Eq. 17, bounds only (as the paper)",
+            "a stiff spring puts modes near 50 Hz: less sensor RMS, far more force on the shell",
+        ),
+        (
+            "force",
+            "index,buckling,safety,sag",
+            "GA on shell force, spring constraints",
+            "index 4-12, buckling, safety >= 1 at solid, sag <= 10 mm",
+        ),
+    ] {
+        let (problem, outcome) = crate::optimize::optimise(
+            &crate::optimize::Args::paper(objective, constraints),
+            false,
+        )?;
+        let best = outcome
+            .best
+            .ok_or_else(|| format!("{label}: no feasible design"))?;
+        let (objective, _, force) = crate::optimize::summary(&problem, &best.genes)?;
+        let (_, _, initial_force) =
+            crate::optimize::summary(&problem, &crate::optimize::PAPER_INITIAL)?;
+        rows.push(Row {
+            quantity: format!("{label}: Eq. 17 [m/s2]"),
+            paper: Some(6.75),
+            ours: objective,
+            note,
+        });
+        rows.push(Row {
+            quantity: format!("{label}: force RMS x, optimum / initial"),
+            paper: None,
+            ours: force[0] / initial_force[0],
+            note: "force on the shell relative to the Table 5 initial spring",
+        });
+    }
     let designed = simulate(
         &fmu,
         "paper-initial-design",
