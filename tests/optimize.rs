@@ -208,3 +208,66 @@ fn bad_options_are_one_line_errors() {
         assert_eq!(err.lines().count(), 1, "{err}");
     }
 }
+
+#[test]
+fn the_run_up_excursion_constraint_keeps_the_optimum_inside_the_clearance() {
+    use compressor_suspension::model::{simulate, SpeedProfile, StartMode};
+    let clearance = 0.15e-3;
+    let text = clearance.to_string();
+    let args = [
+        "--constraints",
+        "excursion",
+        "--clearance",
+        text.as_str(),
+        "--population",
+        "12",
+        "--generations",
+        "6",
+        "--json",
+    ];
+    let v = optimize(&args).unwrap();
+    let o = &v["optimum"]["variables"];
+    let mut p = presets::load("paper-design").unwrap();
+    p.set(Param::SpringWireDiameter, o["spring.d"].as_f64().unwrap())
+        .unwrap();
+    p.set(Param::SpringCoilDiameter, o["spring.D"].as_f64().unwrap())
+        .unwrap();
+    p.set(Param::SpringActiveCoils, o["spring.Na"].as_f64().unwrap())
+        .unwrap();
+    p.set(Param::SpringClosingIndex, o["spring.xi"].as_f64().unwrap())
+        .unwrap();
+    p.set_text(
+        Param::SpringMaterial,
+        o["spring.material"].as_str().unwrap(),
+    )
+    .unwrap();
+    p.set_text(
+        Param::MountArrangement,
+        o["mount.arrangement"].as_str().unwrap(),
+    )
+    .unwrap();
+    let model = Model::new(&p).unwrap();
+    let run = simulate(
+        &model,
+        SpeedProfile::run_up(50.0, 1.0),
+        StartMode::Rest,
+        1e-3,
+        2.0,
+    )
+    .unwrap();
+    let peak = run.peak_mount_excursion(&model);
+    assert!(peak <= clearance, "{peak} > {clearance}");
+    let err = optimize(&[
+        "--constraints",
+        "excursion",
+        "--clearance",
+        "1e-7",
+        "--population",
+        "8",
+        "--generations",
+        "2",
+        "--json",
+    ])
+    .unwrap_err();
+    assert!(err.contains("no feasible design"), "{err}");
+}

@@ -274,7 +274,15 @@ pub fn optimise(args: &Args, show_progress: bool) -> Result<(Problem, Outcome), 
         .threads
         .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()))
         .clamp(1, 256);
-    let bar = show_progress.then(|| ProgressBar::new(settings.generations as u64));
+    let bar = show_progress.then(|| {
+        let bar = ProgressBar::new(settings.generations as u64);
+        if let Ok(style) =
+            indicatif::ProgressStyle::with_template("generation {pos}/{len} {bar:30} {msg}")
+        {
+            bar.set_style(style);
+        }
+        bar
+    });
     let progress = |g: &ga::Generation| {
         if let Some(b) = &bar {
             b.set_position(g.number as u64);
