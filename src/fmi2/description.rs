@@ -8,8 +8,8 @@ use quick_xml::Writer;
 
 use crate::fmi2::fingerprint::{guid_of, GUID_PLACEHOLDER};
 use crate::fmi2::variables::{
-    table, Causality, Source, ValueType, Variability, Variable, LOG_CATEGORIES, MODEL_IDENTIFIER,
-    START_MODE, UNITS,
+    table, Causality, Source, ValueType, Variable, LOG_CATEGORIES, MODEL_IDENTIFIER, START_MODE,
+    UNITS,
 };
 use crate::model::params::{
     Enumeration, ARRANGEMENT, DAMPING_MODEL, EXCITATION, MATERIAL, SPRING_MODE,
@@ -34,24 +34,6 @@ pub fn model_description() -> io::Result<(String, String)> {
 
 fn number(value: f64) -> String {
     format!("{value}")
-}
-
-fn causality(c: Causality) -> &'static str {
-    match c {
-        Causality::Parameter => "parameter",
-        Causality::CalculatedParameter => "calculatedParameter",
-        Causality::Input => "input",
-        Causality::Output => "output",
-        Causality::Independent => "independent",
-    }
-}
-
-fn variability(v: Variability) -> &'static str {
-    match v {
-        Variability::Fixed => "fixed",
-        Variability::Tunable => "tunable",
-        Variability::Continuous => "continuous",
-    }
 }
 
 /// `initial` as the standard's defaults would give it, written out explicitly.
@@ -185,8 +167,8 @@ fn write_variable(w: &mut Writer<Vec<u8>>, index: usize, v: &Variable) -> io::Re
         .with_attribute(("name", v.name))
         .with_attribute(("valueReference", reference.as_str()))
         .with_attribute(("description", v.description))
-        .with_attribute(("causality", causality(v.causality)))
-        .with_attribute(("variability", variability(v.variability)));
+        .with_attribute(("causality", v.causality.as_str()))
+        .with_attribute(("variability", v.variability.as_str()));
     if let Some(initial) = initial(v) {
         element = element.with_attribute(("initial", initial));
     }

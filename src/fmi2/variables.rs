@@ -27,6 +27,19 @@ pub enum Causality {
     Independent,
 }
 
+impl Causality {
+    /// The attribute value in `modelDescription.xml`.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Causality::Parameter => "parameter",
+            Causality::CalculatedParameter => "calculatedParameter",
+            Causality::Input => "input",
+            Causality::Output => "output",
+            Causality::Independent => "independent",
+        }
+    }
+}
+
 /// FMI variability.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Variability {
@@ -36,6 +49,17 @@ pub enum Variability {
     Tunable,
     /// Changes continuously.
     Continuous,
+}
+
+impl Variability {
+    /// The attribute value in `modelDescription.xml`.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Variability::Fixed => "fixed",
+            Variability::Tunable => "tunable",
+            Variability::Continuous => "continuous",
+        }
+    }
 }
 
 /// FMI type of a variable.

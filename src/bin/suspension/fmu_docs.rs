@@ -1,30 +1,12 @@
 //! `documentation/index.html` of the FMU, generated from the variable table.
 
-use compressor_suspension::fmi2::variables::{table, Causality, ValueType, Variability};
+use compressor_suspension::fmi2::variables::{table, ValueType};
 use compressor_suspension::fmi2::GUID;
 
 fn escape(text: &str) -> String {
     text.replace('&', "&amp;")
         .replace('<', "&lt;")
         .replace('>', "&gt;")
-}
-
-fn causality(c: Causality) -> &'static str {
-    match c {
-        Causality::Parameter => "parameter",
-        Causality::CalculatedParameter => "calculatedParameter",
-        Causality::Input => "input",
-        Causality::Output => "output",
-        Causality::Independent => "independent",
-    }
-}
-
-fn variability(v: Variability) -> &'static str {
-    match v {
-        Variability::Fixed => "fixed",
-        Variability::Tunable => "tunable",
-        Variability::Continuous => "continuous",
-    }
 }
 
 fn variable_rows() -> String {
@@ -43,8 +25,8 @@ fn variable_rows() -> String {
         rows += &format!(
             "<tr><td><code>{}</code></td><td>{vr}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
             v.name,
-            causality(v.causality),
-            variability(v.variability),
+            v.causality.as_str(),
+            v.variability.as_str(),
             escape(&kind),
             start,
             escape(v.unit),

@@ -207,6 +207,32 @@ impl Cached<'_, '_> {
     }
 }
 
+/// The seeded generator, the evaluation cache and the random initial population.
+fn start<'a, 'b>(
+    problem: &'a Problem,
+    s: &Settings,
+    evaluate: &'a mut BatchEvaluator<'b>,
+) -> (ChaCha8Rng, Cached<'a, 'b>, Vec<Individual>) {
+    let mut rng = ChaCha8Rng::seed_from_u64(s.seed);
+    let mut cached = Cached {
+        problem,
+        evaluate,
+        cache: HashMap::new(),
+        evaluations: 0,
+    };
+    let initial: Vec<Vec<f64>> = (0..s.population)
+        .map(|_| {
+            problem
+                .variables
+                .iter()
+                .map(|v| random_gene(v, &mut rng))
+                .collect()
+        })
+        .collect();
+    let pop = cached.individuals(initial);
+    (rng, cached, pop)
+}
+
 fn record(number: usize, pop: &[Individual]) -> Generation {
     let feasible: Vec<f64> = pop
         .iter()
@@ -237,17 +263,7 @@ pub fn minimise(
     mut progress: impl FnMut(&Generation),
 ) -> Outcome {
     let vars = &problem.variables;
-    let mut rng = ChaCha8Rng::seed_from_u64(s.seed);
-    let mut cached = Cached {
-        problem,
-        evaluate,
-        cache: HashMap::new(),
-        evaluations: 0,
-    };
-    let initial: Vec<Vec<f64>> = (0..s.population)
-        .map(|_| vars.iter().map(|v| random_gene(v, &mut rng)).collect())
-        .collect();
-    let mut pop = cached.individuals(initial);
+    let (mut rng, mut cached, mut pop) = start(problem, s, evaluate);
     pop.sort_by(better);
     let mut history = vec![record(0, &pop)];
     progress(&history[0]);
@@ -370,17 +386,7 @@ pub fn pareto(
     mut progress: impl FnMut(&Generation),
 ) -> Outcome {
     let vars = &problem.variables;
-    let mut rng = ChaCha8Rng::seed_from_u64(s.seed);
-    let mut cached = Cached {
-        problem,
-        evaluate,
-        cache: HashMap::new(),
-        evaluations: 0,
-    };
-    let initial: Vec<Vec<f64>> = (0..s.population)
-        .map(|_| vars.iter().map(|v| random_gene(v, &mut rng)).collect())
-        .collect();
-    let mut pop = cached.individuals(initial);
+    let (mut rng, mut cached, mut pop) = start(problem, s, evaluate);
     let mut history = Vec::new();
     for generation in 1..=s.generations {
         let keys = rank_and_crowd(&pop);
