@@ -54,8 +54,12 @@ pub fn grid_axis(item: &str) -> Result<(String, Vec<f64>), String> {
     let values = if n == 1 {
         vec![lo]
     } else {
+        // lo (1 - t) + hi t hits both ends exactly, so no value leaves the bounds.
         (0..n)
-            .map(|k| lo + (hi - lo) * k as f64 / (n - 1) as f64)
+            .map(|k| {
+                let t = k as f64 / (n - 1) as f64;
+                lo * (1.0 - t) + hi * t
+            })
             .collect()
     };
     Ok((name.trim().to_string(), values))
@@ -220,6 +224,9 @@ mod tests {
         assert!(grid(&["a=0:1".to_string()])
             .unwrap_err()
             .contains("LO:HI:N"));
+        // The ends are the bounds exactly, even where lo + (hi - lo) rounds past hi.
+        let (_, values) = grid_axis("d=8e-3:20e-3:7").unwrap();
+        assert_eq!((values[0], values[6]), (8e-3, 20e-3));
     }
 
     #[test]

@@ -185,9 +185,19 @@ where
             .y_label_area_size(70)
             .build_cartesian_2d(x0..x1, (lo - pad)..(hi + pad))
             .map_err(e)?;
+        // Small or large magnitudes read better in scientific notation.
+        let magnitude = lo.abs().max(hi.abs());
+        let scientific = magnitude < 1e-2 || magnitude >= 1e5;
         ctx.configure_mesh()
             .x_desc(&chart.x_label)
             .y_desc(&chart.y_label)
+            .y_label_formatter(&|v| {
+                if scientific {
+                    format!("{v:.2e}")
+                } else {
+                    format!("{v:.3}")
+                }
+            })
             .draw()
             .map_err(e)?;
         for (k, c) in chart.curves.iter().enumerate() {
