@@ -187,7 +187,7 @@ where
             .map_err(e)?;
         // Small or large magnitudes read better in scientific notation.
         let magnitude = lo.abs().max(hi.abs());
-        let scientific = magnitude < 1e-2 || magnitude >= 1e5;
+        let scientific = !(1e-2..1e5).contains(&magnitude);
         ctx.configure_mesh()
             .x_desc(&chart.x_label)
             .y_desc(&chart.y_label)
