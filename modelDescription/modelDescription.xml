@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="CompressorSuspension" guid="{e4c93738-295b-5419-f947-3546b33c68b1}" description="Hermetic refrigerator compressor on four helical springs: 6-DoF rigid body, slider-crank and unbalance excitation, exact linear time integration" generationTool="compressor-suspension build.rs" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="CompressorSuspension" guid="{317587b2-0eaf-12c3-db08-6f0b8ca5f451}" description="Hermetic refrigerator compressor on four helical springs: 6-DoF rigid body, slider-crank and unbalance excitation, exact linear time integration" generationTool="compressor-suspension build.rs" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="CompressorSuspension" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="kg">
@@ -103,7 +103,7 @@
   <LogCategories>
     <Category name="logStatusError" description="errors: refused calls and values, failed steps"/>
     <Category name="logStatusWarning" description="warnings"/>
-    <Category name="logCalls" description="every FMI call with its arguments (debug)"/>
+    <Category name="logCalls" description="the name of every FMI call on an instance (debug)"/>
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="1" stepSize="0.001"/>
   <ModelVariables>
@@ -218,7 +218,7 @@
     <ScalarVariable name="sensor.z" valueReference="36" description="Accelerometer position z relative to the CG" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="-1" max="1" start="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="crank.speed" valueReference="37" description="Crank speed (rotations per second)" causality="input" variability="continuous" initial="exact">
+    <ScalarVariable name="crank.speed" valueReference="37" description="Crank speed (rotations per second)" causality="input" variability="continuous">
       <Real unit="Hz" min="0" max="500" start="50"/>
     </ScalarVariable>
     <ScalarVariable name="env.gravity" valueReference="38" description="Gravitational acceleration, for the static spring load m g" causality="parameter" variability="fixed" initial="exact">

@@ -308,6 +308,12 @@ fn bad_calls_return_errors_with_messages_and_never_crash() {
     assert!(Common::set_debug_logging(&mut inst, true, &["noSuchCategory"]).is_err());
     // Still usable after all of that.
     inst.do_step(0.0, H, true).unwrap();
+    // A tunable change that makes an impossible combination is refused when set.
+    assert!(
+        inst.set_real(&[vr("spring.K")], &[1.0]).is_ok(),
+        "without gravity stiffness a soft spring is fine"
+    );
+    inst.set_real(&[vr("spring.K")], &[4838.0]).unwrap();
     assert_eq!(get(&mut inst, &["body.mass"]), vec![5.49]);
     let messages = messages_of(name);
     for needle in [
@@ -366,6 +372,41 @@ fn a_different_guid_is_refused_at_instantiation() {
     assert!(messages_of("wrong-guid")
         .iter()
         .any(|m| m.contains("does not match this FMU's")));
+}
+
+#[test]
+fn masters_that_sum_their_time_naively_are_accepted() {
+    // t += h drifts from the FMU's compensated time by rounding.
+    let import = import();
+    let mut inst = started(&import, "naive-time", &[]);
+    let mut t = 0.0;
+    for _ in 0..1_000_000 {
+        inst.do_step(t, H, true).unwrap();
+        t += H;
+    }
+    assert!((get(&mut inst, &["time"])[0] - 1000.0).abs() < 1e-9);
+}
+
+#[test]
+fn an_unstable_tunable_combination_is_refused_when_set() {
+    let import = import();
+    let name = "unstable";
+    let mut inst = import.instantiate_cs(name, false, false).unwrap();
+    inst.setup_experiment(None, 0.0, None).unwrap();
+    Common::enter_initialization_mode(&mut inst).unwrap();
+    inst.set_boolean(&[vr("mount.gravityStiffness")], &[1])
+        .unwrap();
+    Common::exit_initialization_mode(&mut inst).unwrap();
+    inst.do_step(0.0, H, true).unwrap();
+    // So soft that m g d outweighs the springs' tilt stiffness.
+    assert!(inst.set_real(&[vr("spring.K")], &[10.0]).is_err());
+    assert!(
+        messages_of(name).iter().any(|m| m.contains("unstable")),
+        "{:?}",
+        messages_of(name)
+    );
+    assert_eq!(get(&mut inst, &["spring.K"]), vec![4838.0]);
+    inst.do_step(H, H, true).unwrap();
 }
 
 #[test]

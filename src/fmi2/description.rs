@@ -39,9 +39,10 @@ fn number(value: f64) -> String {
 /// `initial` as the standard's defaults would give it, written out explicitly.
 fn initial(v: &Variable) -> Option<&'static str> {
     match v.causality {
-        Causality::Parameter | Causality::Input => Some("exact"),
+        Causality::Parameter => Some("exact"),
         Causality::CalculatedParameter | Causality::Output => Some("calculated"),
-        Causality::Independent => None,
+        // FMI 2.0.2 §2.2.7: no initial attribute on inputs and the independent variable.
+        Causality::Input | Causality::Independent => None,
     }
 }
 

@@ -15,6 +15,7 @@ use std::sync::Once;
 use fmi_sys::fmi2::*;
 
 use crate::fmi2::instance::{CallResult, Category, Instance, LogSink, Refusal, Status};
+use crate::fmi2::machine::Call;
 use crate::fmi2::uri;
 
 fn status_code(status: Status) -> fmi2Status {
@@ -47,11 +48,33 @@ fn panic_text(payload: &(dyn std::any::Any + Send)) -> String {
         .unwrap_or_else(|| "unknown panic".to_string())
 }
 
+/// Tag at the start of every component, cleared when it is freed.
+const COMPONENT_TAG: u64 = 0x4353_5553_5045_4e44;
+
+/// What an `fmi2Component` points to: a tag that catches freed or foreign
+/// pointers, then the instance.
+#[repr(C)]
+struct Component {
+    tag: u64,
+    instance: Instance,
+}
+
+/// Whether `p` points to a `u64` equal to `tag` (read without making a reference).
+///
 /// # Safety
-/// `c` is null or a pointer returned by `fmi2Instantiate` and not yet freed.
+/// `p` is NULL or points to at least 8 readable bytes.
+unsafe fn tagged(p: *const std::ffi::c_void, tag: u64) -> bool {
+    // SAFETY: per the contract, a non-null p has 8 readable bytes; read_unaligned
+    // creates no reference and needs no alignment.
+    !p.is_null() && unsafe { ptr::read_unaligned(p.cast::<u64>()) } == tag
+}
+
+/// # Safety
+/// `c` is null or a pointer returned by `fmi2Instantiate`. Callbacks must not
+/// re-enter the FMU with the same component while a call is running.
 unsafe fn instance<'a>(c: fmi2Component) -> Option<&'a mut Instance> {
-    // SAFETY: per the contract above, a non-null c points to a live Instance.
-    unsafe { c.cast::<Instance>().as_mut() }
+    // SAFETY: checked to carry our tag first; then it is a live Component.
+    unsafe { tagged(c, COMPONENT_TAG).then(|| &mut (*c.cast::<Component>()).instance) }
 }
 
 /// Runs `body` on the instance behind `c`, turning refusals and panics into
@@ -90,12 +113,24 @@ fn call(
     }
 }
 
+/// Refuses array lengths no real array can have.
+fn check_length<T>(n: usize) -> Result<(), Refusal> {
+    if n > (isize::MAX as usize) / std::mem::size_of::<T>().max(1) || n > 1 << 32 {
+        return Err(Refusal {
+            status: Status::Error,
+            message: format!("an array length of {n} values is impossible"),
+        });
+    }
+    Ok(())
+}
+
 /// # Safety
 /// `data` is null only when `n` is 0, else points to `n` readable values.
 unsafe fn input<'a, T>(data: *const T, n: usize) -> Result<&'a [T], Refusal> {
     if n == 0 {
         return Ok(&[]);
     }
+    check_length::<T>(n)?;
     if data.is_null() {
         return Err(Refusal {
             status: Status::Error,
@@ -112,6 +147,7 @@ unsafe fn output<'a, T>(data: *mut T, n: usize) -> Result<&'a mut [T], Refusal> 
     if n == 0 {
         return Ok(&mut []);
     }
+    check_length::<T>(n)?;
     if data.is_null() {
         return Err(Refusal {
             status: Status::Error,
@@ -242,7 +278,11 @@ pub unsafe extern "C" fn fmi2Instantiate(
                 &format!("fmi2Instantiate: resources at {location}"),
             );
         }
-        Some(Box::into_raw(Box::new(instance)).cast::<std::ffi::c_void>())
+        let component = Component {
+            tag: COMPONENT_TAG,
+            instance,
+        };
+        Some(Box::into_raw(Box::new(component)).cast::<std::ffi::c_void>())
     });
     created.ok().flatten().unwrap_or(ptr::null_mut())
 }
@@ -254,11 +294,13 @@ const _: fmi2InstantiateTYPE = Some(fmi2Instantiate);
 /// `c` is NULL or an instance from `fmi2Instantiate`, not used afterwards.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
-    if c.is_null() {
+    // SAFETY: the importer passes NULL or a component; a freed one has lost its tag.
+    if !unsafe { tagged(c, COMPONENT_TAG) } {
         return;
     }
-    // SAFETY: c came from Box::into_raw in fmi2Instantiate and is freed once.
-    let boxed = unsafe { Box::from_raw(c.cast::<Instance>()) };
+    // SAFETY: c came from Box::into_raw in fmi2Instantiate and carries its tag.
+    let mut boxed = unsafe { Box::from_raw(c.cast::<Component>()) };
+    boxed.tag = 0;
     let _ = panic::catch_unwind(AssertUnwindSafe(move || drop(boxed)));
 }
 const _: fmi2FreeInstanceTYPE = Some(fmi2FreeInstance);
@@ -507,27 +549,52 @@ const _: fmi2SetStringTYPE = Some(fmi2SetString);
 const STATE_TAG: u64 = 0x4353_464d_5553_5431;
 
 /// What an `fmi2FMUstate` points to: the instance's bytes behind a tag that
-/// catches pointers that are not ours.
+/// catches pointers that are not ours (a best effort: a pointer to freed
+/// memory is still the importer's error).
+#[repr(C)]
 struct SavedState {
     tag: u64,
     bytes: Vec<u8>,
 }
 
+/// Checks the tag of `state` before any reference to it is made.
+///
 /// # Safety
-/// `state` is NULL or a pointer made by this library and not yet freed.
-unsafe fn saved<'a>(state: fmi2FMUstate) -> Result<&'a mut SavedState, Refusal> {
-    // SAFETY: per the contract, a non-null state points to a live SavedState.
-    match unsafe { state.cast::<SavedState>().as_mut() } {
-        Some(s) if s.tag == STATE_TAG => Ok(s),
-        Some(_) => Err(Refusal {
-            status: Status::Error,
-            message: "the FMU state was not made by this FMU".to_string(),
-        }),
-        None => Err(Refusal {
+/// `state` is NULL or points to at least 8 readable bytes.
+unsafe fn check_state(state: fmi2FMUstate) -> Result<(), Refusal> {
+    if state.is_null() {
+        return Err(Refusal {
             status: Status::Error,
             message: "the FMU state is NULL".to_string(),
-        }),
+        });
     }
+    // SAFETY: non-null with 8 readable bytes per the contract.
+    if unsafe { tagged(state, STATE_TAG) } {
+        Ok(())
+    } else {
+        Err(Refusal {
+            status: Status::Error,
+            message: "the FMU state was not made by this FMU, or was freed".to_string(),
+        })
+    }
+}
+
+/// # Safety
+/// `state` is NULL or a pointer made by this library.
+unsafe fn saved<'a>(state: fmi2FMUstate) -> Result<&'a SavedState, Refusal> {
+    // SAFETY: forwarded contract.
+    unsafe { check_state(state) }?;
+    // SAFETY: it carries our tag, so it is a live SavedState from new_state.
+    Ok(unsafe { &*state.cast::<SavedState>() })
+}
+
+/// # Safety
+/// As [`saved`]; no other reference to the state is alive.
+unsafe fn saved_mut<'a>(state: fmi2FMUstate) -> Result<&'a mut SavedState, Refusal> {
+    // SAFETY: forwarded contract.
+    unsafe { check_state(state) }?;
+    // SAFETY: it carries our tag, so it is a live SavedState from new_state.
+    Ok(unsafe { &mut *state.cast::<SavedState>() })
 }
 
 fn new_state(bytes: Vec<u8>) -> fmi2FMUstate {
@@ -556,7 +623,7 @@ pub unsafe extern "C" fn fmi2GetFMUstate(
             *slot = new_state(bytes);
         } else {
             // SAFETY: a non-null *FMUstate is a state returned earlier (reuse).
-            unsafe { saved(*slot) }?.bytes = bytes;
+            unsafe { saved_mut(*slot) }?.bytes = bytes;
         }
         Ok(())
     })
@@ -582,16 +649,19 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(
     c: fmi2Component,
     FMUstate: *mut fmi2FMUstate,
 ) -> fmi2Status {
+    // Freeing states stays allowed in every phase, Fatal included.
     call(c, "fmi2FreeFMUstate", |_| {
         // SAFETY: FMUstate is NULL or a valid pointer to a state pointer.
         let Some(slot) = (unsafe { FMUstate.as_mut() }) else {
             return Ok(());
         };
         if !slot.is_null() {
-            // SAFETY: the state was made by new_state and is freed once.
-            unsafe { saved(*slot) }?;
-            // SAFETY: checked above to be a live SavedState from Box::into_raw.
-            drop(unsafe { Box::from_raw(slot.cast::<SavedState>()) });
+            // SAFETY: refuses anything without our tag (foreign or already freed).
+            unsafe { check_state(*slot) }?;
+            // SAFETY: a live SavedState from Box::into_raw, freed once: its tag is cleared.
+            let mut state = unsafe { Box::from_raw(slot.cast::<SavedState>()) };
+            state.tag = 0;
+            drop(state);
             *slot = ptr::null_mut();
         }
         Ok(())
@@ -607,7 +677,8 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
     FMUstate: fmi2FMUstate,
     size: *mut usize,
 ) -> fmi2Status {
-    call(c, "fmi2SerializedFMUstateSize", |_| {
+    call(c, "fmi2SerializedFMUstateSize", |inst| {
+        inst.check_phase(Call::SaveState, "fmi2SerializedFMUstateSize")?;
         // SAFETY: the importer passes a state from this library.
         let state = unsafe { saved(FMUstate) }?;
         // SAFETY: size is a valid out-pointer per the standard.
@@ -627,7 +698,8 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
     serializedState: *mut fmi2Byte,
     size: usize,
 ) -> fmi2Status {
-    call(c, "fmi2SerializeFMUstate", |_| {
+    call(c, "fmi2SerializeFMUstate", |inst| {
+        inst.check_phase(Call::SaveState, "fmi2SerializeFMUstate")?;
         // SAFETY: the importer passes a state from this library.
         let state = unsafe { saved(FMUstate) }?;
         if size < state.bytes.len() {
@@ -665,7 +737,12 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
             status: Status::Error,
             message: "fmi2DeSerializeFMUstate: FMUstate is NULL".to_string(),
         })?;
-        *slot = new_state(bytes);
+        if slot.is_null() {
+            *slot = new_state(bytes);
+        } else {
+            // SAFETY: a non-null *FMUstate is a state returned earlier (reuse).
+            unsafe { saved_mut(*slot) }?.bytes = bytes;
+        }
         Ok(())
     })
 }

@@ -100,7 +100,8 @@ pub struct Simulation {
     pub rms_count: u64,
     /// End time of the last successful step.
     pub last_successful_time: f64,
-    /// Whether `fmi2Terminate` was called.
+    /// Whether the FMU asks the master to end the run (`fmi2Terminated`);
+    /// this model never does.
     pub terminated: bool,
 }
 
@@ -325,7 +326,6 @@ impl Instance {
     pub fn terminate(&mut self) -> CallResult {
         self.check_phase(Call::Terminate, "fmi2Terminate")?;
         self.sim.phase = Phase::Terminated;
-        self.sim.terminated = true;
         Ok(())
     }
 
@@ -567,6 +567,23 @@ impl Instance {
             self.check_settable(v, function)?;
             checked.push((Self::validate(v, *value, function)?, *value));
         }
+        // Between steps, a tunable change that makes an impossible combination
+        // is refused here, with the values it names, and nothing is applied.
+        if self.sim.phase == Phase::StepComplete {
+            let mut candidate = self.sim.params.clone();
+            let mut touches_model = false;
+            for (source, value) in &checked {
+                if let Source::Parameter(p) = source {
+                    candidate
+                        .set(*p, *value)
+                        .map_err(|e| error(format!("{function}: {e}")))?;
+                    touches_model |= *p != Param::CrankSpeed;
+                }
+            }
+            if touches_model {
+                Model::new(&candidate).map_err(|e| error(format!("{function}: {e}")))?;
+            }
+        }
         let mut model_changed = false;
         for (source, value) in checked {
             if source == Source::Parameter(Param::CrankSpeed) {
@@ -639,7 +656,9 @@ impl Instance {
             )));
         }
         let now = self.sim.time;
-        let slack = 1e-9 * h + 8.0 * f64::EPSILON * now.abs().max(t.abs());
+        // Masters that sum t += h drift from the compensated time by rounding
+        // (1.6e-6 s after 1e7 steps of 1 ms): accept 1 % of a step.
+        let slack = 1e-2 * h + 64.0 * f64::EPSILON * now.abs().max(t.abs());
         if !t.is_finite() || (t - now).abs() > slack {
             return Err(error(format!(
                 "{function}: currentCommunicationPoint = {t} does not match the FMU's time {now}"

@@ -72,6 +72,7 @@ fn check(sim: &Simulation) -> Result<(), String> {
     let finite = [
         sim.rms_start,
         sim.speed_rate,
+        sim.speed_rate_now,
         sim.start_time,
         sim.time,
         sim.time_error,
@@ -82,7 +83,16 @@ fn check(sim: &Simulation) -> Result<(), String> {
     .chain(sim.stop_time.iter())
     .all(|x| x.is_finite());
     let motion = sim.motion_is_valid(|angle| (0.0..TAU).contains(&angle));
-    if !finite || !motion || !(1..=2).contains(&sim.start_mode) || sim.phase == Phase::Fatal {
+    let consistent = sim.rms_sum.iter().all(|x| *x >= 0.0)
+        && sim.rms_start.abs() <= 1e9
+        && sim.stop_time.is_none_or(|stop| stop >= sim.start_time)
+        && !sim.terminated;
+    if !finite
+        || !motion
+        || !consistent
+        || !(1..=2).contains(&sim.start_mode)
+        || sim.phase == Phase::Fatal
+    {
         return Err("corrupted FMU state: a value is out of range".to_string());
     }
     Ok(())

@@ -217,7 +217,10 @@ pub const LOG_CATEGORIES: &[(&str, &str)] = &[
         "errors: refused calls and values, failed steps",
     ),
     ("logStatusWarning", "warnings"),
-    ("logCalls", "every FMI call with its arguments (debug)"),
+    (
+        "logCalls",
+        "the name of every FMI call on an instance (debug)",
+    ),
 ];
 
 /// Model parameters that may change between steps.
