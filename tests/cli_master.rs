@@ -262,6 +262,13 @@ fn bad_inputs_end_in_one_readable_line() {
         !Path::new("/tmp/evil.txt").exists()
             || std::fs::read_to_string("/tmp/evil.txt").unwrap() != "x"
     );
+    // A model description that is not the one the library was built with.
+    let wrong = common::fmu_with_guid(
+        "wrong-guid-cli.fmu",
+        "{99999999-2222-3333-4444-555555555555}",
+    );
+    let line = fails(&["simulate", p(&wrong), "--stop", "0.01"]);
+    assert!(line.contains("does not match this FMU's"), "{line}");
 }
 
 fn sweep_rows(text: &str) -> Vec<Vec<String>> {

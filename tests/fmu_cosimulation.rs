@@ -343,29 +343,7 @@ fn bad_calls_return_errors_with_messages_and_never_crash() {
 
 #[test]
 fn a_different_guid_is_refused_at_instantiation() {
-    // Repackage the FMU with a model description whose GUID differs.
-    let bytes = std::fs::read(common::fmu()).unwrap();
-    let mut archive = zip::ZipArchive::new(std::io::Cursor::new(bytes)).unwrap();
-    let path = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("wrong-guid.fmu");
-    let mut writer = zip::ZipWriter::new(std::fs::File::create(&path).unwrap());
-    for i in 0..archive.len() {
-        let mut file = archive.by_index(i).unwrap();
-        let name = file.name().to_string();
-        let mut content = Vec::new();
-        std::io::Read::read_to_end(&mut file, &mut content).unwrap();
-        if name == "modelDescription.xml" {
-            let text = String::from_utf8(content).unwrap();
-            let guid = compressor_suspension::fmi2::GUID;
-            content = text
-                .replace(guid, "{11111111-2222-3333-4444-555555555555}")
-                .into_bytes();
-        }
-        writer
-            .start_file(name, zip::write::SimpleFileOptions::default())
-            .unwrap();
-        std::io::Write::write_all(&mut writer, &content).unwrap();
-    }
-    writer.finish().unwrap();
+    let path = common::fmu_with_guid("wrong-guid.fmu", "{11111111-2222-3333-4444-555555555555}");
     common::capture_logs();
     let import: fmi::fmi2::import::Fmi2Import = fmi::import::from_path(&path).unwrap();
     assert!(import.instantiate_cs("wrong-guid", false, false).is_err());

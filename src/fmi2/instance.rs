@@ -171,6 +171,8 @@ pub struct Instance {
     sim: Simulation,
     /// The assembled model for `sim.params`, rebuilt after a parameter change.
     integrator: Option<Integrator>,
+    /// Natural frequencies of that model [Hz], computed on first use.
+    frequencies: Option<Vec<f64>>,
 }
 
 impl Instance {
@@ -184,6 +186,7 @@ impl Instance {
             initial_logging: logging,
             sim: Simulation::fresh(),
             integrator: None,
+            frequencies: None,
         }
     }
 
@@ -334,6 +337,7 @@ impl Instance {
         self.check_phase(Call::Reset, "fmi2Reset")?;
         self.sim = Simulation::fresh();
         self.integrator = None;
+        self.frequencies = None;
         self.logging = self.initial_logging;
         Ok(())
     }
@@ -424,6 +428,22 @@ impl Instance {
     }
 
     fn derived(&mut self, which: Derived) -> CallResult<f64> {
+        if let Derived::NaturalFrequency(k) = which {
+            if self.frequencies.is_none() {
+                let model = self.integrator()?.model();
+                self.frequencies = Some(
+                    crate::model::modes(model)
+                        .iter()
+                        .map(|m| m.frequency)
+                        .collect(),
+                );
+            }
+            return Ok(self
+                .frequencies
+                .as_ref()
+                .and_then(|f| f.get(k as usize).copied())
+                .unwrap_or(0.0));
+        }
         let integrator = self.integrator()?;
         let spring = &integrator.model().spring;
         let design = spring.design;
@@ -436,10 +456,8 @@ impl Instance {
             Derived::SafetyFactor => design.map_or(0.0, |d| d.safety_factor),
             Derived::BucklingMargin => design.map_or(0.0, |d| d.buckling_margin),
             Derived::StaticSag => spring.static_sag,
-            Derived::NaturalFrequency(k) => {
-                let found = crate::model::modes(integrator.model());
-                found.get(k as usize).map_or(0.0, |m| m.frequency)
-            }
+            // Answered above from the cache.
+            Derived::NaturalFrequency(_) => 0.0,
         })
     }
 
@@ -605,6 +623,7 @@ impl Instance {
         }
         if model_changed {
             self.integrator = None;
+            self.frequencies = None;
         }
         Ok(())
     }
@@ -740,6 +759,7 @@ impl Instance {
         let sim = Snapshot::decode(bytes).map_err(|e| error(format!("fmi2SetFMUstate: {e}")))?;
         self.sim = sim;
         self.integrator = None;
+        self.frequencies = None;
         Ok(())
     }
 

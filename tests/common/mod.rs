@@ -105,3 +105,30 @@ pub fn get(inst: &mut InstanceCS, names: &[&str]) -> Vec<f64> {
     inst.get_real(&vrs, &mut values).unwrap();
     values
 }
+
+/// A copy of the FMU whose model description carries another GUID.
+pub fn fmu_with_guid(file_name: &str, guid: &str) -> PathBuf {
+    use std::io::{Read, Write};
+    let bytes = std::fs::read(fmu()).unwrap();
+    let mut archive = zip::ZipArchive::new(std::io::Cursor::new(bytes)).unwrap();
+    let path = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(file_name);
+    let mut writer = zip::ZipWriter::new(std::fs::File::create(&path).unwrap());
+    for i in 0..archive.len() {
+        let mut file = archive.by_index(i).unwrap();
+        let name = file.name().to_string();
+        let mut content = Vec::new();
+        file.read_to_end(&mut content).unwrap();
+        if name == "modelDescription.xml" {
+            let text = String::from_utf8(content).unwrap();
+            content = text
+                .replace(compressor_suspension::fmi2::GUID, guid)
+                .into_bytes();
+        }
+        writer
+            .start_file(name, zip::write::SimpleFileOptions::default())
+            .unwrap();
+        writer.write_all(&content).unwrap();
+    }
+    writer.finish().unwrap();
+    path
+}

@@ -390,22 +390,25 @@ fn difference(r: &Row) -> String {
     }
 }
 
+/// The printed cells of a row: quantity, paper, ours, difference, note.
+fn cells(r: &Row) -> [String; 5] {
+    [
+        r.quantity.clone(),
+        r.paper.map_or("-".to_string(), |p| format!("{p}")),
+        format!("{:.4}", r.ours),
+        difference(r),
+        r.note.to_string(),
+    ]
+}
+
 fn render(rows: &[Row]) -> String {
     let width = rows.iter().map(|r| r.quantity.len()).max().unwrap_or(10);
     let mut out = format!(
         "{:<width$}  {:>10}  {:>12}  {:>9}  note\n",
         "quantity", "paper", "ours", "diff"
     );
-    for r in rows {
-        let paper = r.paper.map_or("-".to_string(), |p| format!("{p}"));
-        out += &format!(
-            "{:<width$}  {:>10}  {:>12.4}  {:>9}  {}\n",
-            r.quantity,
-            paper,
-            r.ours,
-            difference(r),
-            r.note
-        );
+    for [quantity, paper, ours, diff, note] in rows.iter().map(cells) {
+        out += &format!("{quantity:<width$}  {paper:>10}  {ours:>12}  {diff:>9}  {note}\n");
     }
     out
 }
@@ -413,16 +416,8 @@ fn render(rows: &[Row]) -> String {
 fn markdown(rows: &[Row]) -> String {
     let mut out =
         String::from("| quantity | paper | ours | difference | note |\n|---|---|---|---|---|\n");
-    for r in rows {
-        let paper = r.paper.map_or("-".to_string(), |p| format!("{p}"));
-        out += &format!(
-            "| {} | {} | {:.4} | {} | {} |\n",
-            r.quantity,
-            paper,
-            r.ours,
-            difference(r),
-            r.note
-        );
+    for row in rows.iter().map(cells) {
+        out += &format!("| {} |\n", row.join(" | "));
     }
     out
 }
