@@ -5,6 +5,7 @@
 use std::path::Path;
 use std::sync::OnceLock;
 
+use plotters::coord::types::RangedCoordf64;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
@@ -121,6 +122,42 @@ where
     area.present().map_err(e)
 }
 
+/// The curves, notes and legend of `chart`; on a log axis (`floor` set) only
+/// positive values are drawn and notes are held above the floor.
+fn draw_curves<'a, DB, Y>(
+    ctx: &mut ChartContext<'a, DB, Cartesian2d<RangedCoordf64, Y>>,
+    chart: &Chart,
+    floor: Option<f64>,
+) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>>
+where
+    DB: DrawingBackend + 'a,
+    Y: Ranged<ValueType = f64>,
+{
+    let palette = [&BLUE, &RED, &GREEN, &MAGENTA, &CYAN, &BLACK];
+    let lift = |y: f64| floor.map_or(y, |lo| y.max(lo));
+    for (k, c) in chart.curves.iter().enumerate() {
+        let color = palette[k % palette.len()];
+        let points =
+            c.x.iter()
+                .zip(c.y)
+                .filter(|(_, y)| floor.is_none() || **y > 0.0);
+        ctx.draw_series(LineSeries::new(points.map(|(x, y)| (*x, lift(*y))), color))?
+            .label(c.label.clone())
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], color));
+    }
+    for n in &chart.notes {
+        ctx.draw_series(std::iter::once(Text::new(
+            n.text.clone(),
+            (n.x, lift(n.y)),
+            ("sans-serif", 13),
+        )))?;
+    }
+    ctx.configure_series_labels()
+        .background_style(WHITE)
+        .border_style(BLACK)
+        .draw()
+}
+
 fn draw_chart<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     chart: &Chart,
@@ -131,7 +168,6 @@ where
     let e = |e: DrawingAreaErrorKind<DB::ErrorType>| format!("cannot draw the plot: {e}");
     let (x0, x1) = bounds(chart.curves.iter().flat_map(|c| c.x.iter().copied()));
     let ys = chart.curves.iter().flat_map(|c| c.y.iter().copied());
-    let palette = [&BLUE, &RED, &GREEN, &MAGENTA, &CYAN, &BLACK];
     if chart.log_y {
         let positive: Vec<f64> = ys.filter(|v| *v > 0.0).collect();
         let (lo, hi) = bounds(positive.iter().copied());
@@ -149,32 +185,7 @@ where
             .y_label_formatter(&|v| format!("{v:.0e}"))
             .draw()
             .map_err(e)?;
-        for (k, c) in chart.curves.iter().enumerate() {
-            let color = palette[k % palette.len()];
-            ctx.draw_series(LineSeries::new(
-                c.x.iter()
-                    .zip(c.y)
-                    .filter(|(_, y)| **y > 0.0)
-                    .map(|(x, y)| (*x, y.max(lo))),
-                color,
-            ))
-            .map_err(e)?
-            .label(c.label.clone())
-            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], color));
-        }
-        for n in &chart.notes {
-            ctx.draw_series(std::iter::once(Text::new(
-                n.text.clone(),
-                (n.x, n.y.max(lo)),
-                ("sans-serif", 13),
-            )))
-            .map_err(e)?;
-        }
-        ctx.configure_series_labels()
-            .background_style(WHITE)
-            .border_style(BLACK)
-            .draw()
-            .map_err(e)?;
+        draw_curves(&mut ctx, chart, Some(lo)).map_err(e)?;
     } else {
         let (lo, hi) = bounds(ys);
         let pad = 0.05 * (hi - lo);
@@ -200,29 +211,7 @@ where
             })
             .draw()
             .map_err(e)?;
-        for (k, c) in chart.curves.iter().enumerate() {
-            let color = palette[k % palette.len()];
-            ctx.draw_series(LineSeries::new(
-                c.x.iter().zip(c.y).map(|(x, y)| (*x, *y)),
-                color,
-            ))
-            .map_err(e)?
-            .label(c.label.clone())
-            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], color));
-        }
-        for n in &chart.notes {
-            ctx.draw_series(std::iter::once(Text::new(
-                n.text.clone(),
-                (n.x, n.y),
-                ("sans-serif", 13),
-            )))
-            .map_err(e)?;
-        }
-        ctx.configure_series_labels()
-            .background_style(WHITE)
-            .border_style(BLACK)
-            .draw()
-            .map_err(e)?;
+        draw_curves(&mut ctx, chart, None).map_err(e)?;
     }
     Ok(())
 }
