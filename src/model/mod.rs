@@ -1,7 +1,9 @@
-//! The physics of a compressor on four helical springs (docs/model.md): no FMI here.
+//! The physics of a compressor on four helical springs, its shell on grommets
+//! and the coupled system (docs/model.md): no FMI here.
 
 pub mod choices;
 pub mod conditioning;
+pub mod coupled;
 pub mod error;
 pub mod excitation;
 pub mod geometry;
@@ -12,6 +14,8 @@ pub mod paper;
 pub mod params;
 pub mod presets;
 pub mod range;
+pub mod second_order;
+pub mod shell;
 pub mod simulate;
 pub mod spectrum;
 pub mod spring;
@@ -19,10 +23,13 @@ pub mod steady;
 pub mod system;
 
 pub use choices::{Arrangement, DampingModel, ExcitationType, Material, SpringMode, StartMode};
+pub use coupled::Coupled;
 pub use error::ModelError;
 pub use integrate::{Integrator, Outputs, State};
 pub use modes::{modes, Mode};
 pub use params::{Param, Parameters};
+pub use second_order::SecondOrder;
+pub use shell::Shell;
 pub use simulate::{simulate, Run, SpeedProfile};
 pub use steady::{steady_rms, PeriodicSolution, SteadyRms};
 pub use system::Model;

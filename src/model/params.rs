@@ -156,6 +156,46 @@ parameter_table! {
         "Crank speed (rotations per second)";
     Gravity => "env.gravity", Kind::Real, "m/s2", None, Range::closed(0.0, 100.0),
         "Gravitational acceleration, for the static spring load m g";
+    ShellMass => "shell.mass", Kind::Real, "kg", None, Range::closed(1.0e-3, 1000.0),
+        "Mass m_s of the shell body on the grommets (shell, oil, stator parts not on the springs)";
+    ShellCgX => "shell.cgX", Kind::Real, "m", Some("mm"), Range::closed(-METRE, METRE),
+        "Shell CG position x relative to the base centre B";
+    ShellCgY => "shell.cgY", Kind::Real, "m", Some("mm"), Range::closed(-METRE, METRE),
+        "Shell CG position y relative to the base centre B";
+    ShellCgZ => "shell.cgZ", Kind::Real, "m", Some("mm"), Range::closed(-METRE, METRE),
+        "Shell CG position z relative to the base centre B";
+    ShellIxx => "shell.Ixx", Kind::Real, "kg.m2", None, Range::closed(1.0e-9, 100.0),
+        "Shell moment of inertia about the X axis through the shell CG";
+    ShellIyy => "shell.Iyy", Kind::Real, "kg.m2", None, Range::closed(1.0e-9, 100.0),
+        "Shell moment of inertia about the Y axis through the shell CG";
+    ShellIzz => "shell.Izz", Kind::Real, "kg.m2", None, Range::closed(1.0e-9, 100.0),
+        "Shell moment of inertia about the Z axis through the shell CG";
+    ShellIxy => "shell.Ixy", Kind::Real, "kg.m2", None, Range::closed(-100.0, 100.0),
+        "Shell product of inertia integral of x*y dm about its CG (the tensor holds -Ixy)";
+    ShellIxz => "shell.Ixz", Kind::Real, "kg.m2", None, Range::closed(-100.0, 100.0),
+        "Shell product of inertia integral of x*z dm about its CG (the tensor holds -Ixz)";
+    ShellIyz => "shell.Iyz", Kind::Real, "kg.m2", None, Range::closed(-100.0, 100.0),
+        "Shell product of inertia integral of y*z dm about its CG (the tensor holds -Iyz)";
+    GrommetX => "grommet.x", Kind::Real, "m", Some("mm"), Range::closed(MILLIMETRE, METRE),
+        "X distance of the four grommets from B (grommets at (+-x, +-y, z))";
+    GrommetY => "grommet.y", Kind::Real, "m", Some("mm"), Range::closed(MILLIMETRE, METRE),
+        "Y distance of the four grommets from B";
+    GrommetZ => "grommet.z", Kind::Real, "m", Some("mm"), Range::closed(-METRE, METRE),
+        "Height z of the grommets relative to B (negative: below the spring tops)";
+    GrommetKx => "grommet.kx", Kind::Real, "N/m", None, Range::closed(1.0, 1.0e9),
+        "Rate of one grommet along X";
+    GrommetKy => "grommet.ky", Kind::Real, "N/m", None, Range::closed(1.0, 1.0e9),
+        "Rate of one grommet along Y";
+    GrommetKz => "grommet.kz", Kind::Real, "N/m", None, Range::closed(1.0, 1.0e9),
+        "Rate of one grommet along Z";
+    GrommetBeta => "grommet.beta", Kind::Real, "s", Some("ms"), Range::closed(0.0, 1.0),
+        "Stiffness-proportional grommet damping c_g = beta_g k_g (loss factor about 2 pi f beta_g)";
+    ShellSensorX => "shellSensor.x", Kind::Real, "m", Some("mm"), Range::closed(-METRE, METRE),
+        "Shell accelerometer position x relative to B";
+    ShellSensorY => "shellSensor.y", Kind::Real, "m", Some("mm"), Range::closed(-METRE, METRE),
+        "Shell accelerometer position y relative to B";
+    ShellSensorZ => "shellSensor.z", Kind::Real, "m", Some("mm"), Range::closed(-METRE, METRE),
+        "Shell accelerometer position z relative to B";
 }
 
 impl Param {

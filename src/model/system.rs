@@ -1,7 +1,7 @@
 //! Assembly of the equations of motion `M q'' + C q' + K q = f(t)`
 //! (docs/model.md §5-7) from a checked parameter set.
 
-use nalgebra::{Matrix6, SMatrix, Vector3};
+use nalgebra::{Matrix6, SMatrix, Vector3, Vector6};
 
 use crate::model::choices;
 use crate::model::conditioning;
@@ -10,6 +10,7 @@ use crate::model::excitation::Excitation;
 use crate::model::geometry::{point_map, Layout, PointMap};
 use crate::model::mass::Body;
 use crate::model::params::{Param, Parameters};
+use crate::model::second_order::SecondOrder;
 use crate::model::spring::{self, SpringDesign, SpringSummary};
 
 /// Names of the generalised coordinates, in order.
@@ -46,6 +47,19 @@ pub struct Model {
     pub omega: f64,
     /// `T(r_i)` of the four spring tops.
     pub mount_maps: [PointMap; 4],
+    /// `K_cs = sum_i T(r_i)^T k_i T(rho_i)` (docs/model.md §11.2): the spring
+    /// force on the compressor per unit shell motion q_s at B, so that
+    /// `M q'' + C q' + K q = f(t) + K_cs q_s + C_cs q_s'`. Equals `base_stiffness^T`.
+    pub coupling_stiffness: Matrix6<f64>,
+    /// `C_cs = beta K_cs`: the same for the shell velocity (mount dampers only;
+    /// Rayleigh's `alpha M` stays absolute, docs/model.md §11.2).
+    pub coupling_damping: Matrix6<f64>,
+    /// `K_ss = sum_i T(rho_i)^T k_i T(rho_i)`: the springs' load on the shell at
+    /// B per unit q_s, entering with a minus sign:
+    /// `f_B = base_stiffness q + base_damping q' - K_ss q_s - C_ss q_s'`.
+    pub shell_stiffness: Matrix6<f64>,
+    /// `C_ss = beta K_ss`.
+    pub shell_damping: Matrix6<f64>,
 }
 
 impl Model {
@@ -74,12 +88,19 @@ impl Model {
         // k_j t_j^T q per axis and its moment (r_i - base centre) x force.
         let mut spring_stiffness = Matrix6::zeros();
         let mut base_stiffness = Matrix6::zeros();
+        let mut coupling_stiffness = Matrix6::zeros();
+        let mut shell_stiffness = Matrix6::zeros();
         for r in layout.mount_points() {
             let t = point_map(&r);
             let arm = r - base_centre;
+            // rho_i = r_i - r_B: the shell point the spring bottom sits on.
+            let t_shell = point_map(&arm);
             for (axis, rate) in rates.iter().enumerate() {
                 let row = t.row(axis).transpose();
                 spring_stiffness += row * row.transpose() * *rate;
+                let row_shell = t_shell.row(axis).transpose();
+                coupling_stiffness += row * row_shell.transpose() * *rate;
+                shell_stiffness += row_shell * row_shell.transpose() * *rate;
                 let mut unit = Vector3::zeros();
                 unit[axis] = *rate;
                 let moment = arm.cross(&unit);
@@ -152,6 +173,10 @@ impl Model {
             beta,
             omega: 2.0 * std::f64::consts::PI * p[CrankSpeed],
             mount_maps: layout.mount_points().map(|r| point_map(&r)),
+            coupling_stiffness,
+            coupling_damping: coupling_stiffness * beta,
+            shell_stiffness,
+            shell_damping: shell_stiffness * beta,
         };
         conditioning::check(&model)?;
         Ok(model)
@@ -166,12 +191,48 @@ impl Model {
             .fold(0.0, f64::max)
     }
 
+    /// The generalised force and moment on the shell at B through the springs,
+    /// `f_B = base_stiffness q + base_damping q' - K_ss q_s - C_ss q_s'`
+    /// (docs/model.md §11.2); with `q_s = 0` it is today's `base.*` load.
+    pub fn shell_load(
+        &self,
+        q: &Vector6<f64>,
+        v: &Vector6<f64>,
+        shell_q: &Vector6<f64>,
+        shell_v: &Vector6<f64>,
+    ) -> Vector6<f64> {
+        self.base_stiffness * q + self.base_damping * v
+            - self.shell_stiffness * shell_q
+            - self.shell_damping * shell_v
+    }
+
     /// The same model with another crank speed [rad/s] (no re-assembly).
     pub fn with_omega(&self, omega: f64) -> Model {
         Model {
             omega,
             ..self.clone()
         }
+    }
+}
+
+impl SecondOrder<6> for Model {
+    fn mass(&self) -> &Matrix6<f64> {
+        &self.mass
+    }
+    fn damping(&self) -> &Matrix6<f64> {
+        &self.damping
+    }
+    fn stiffness(&self) -> &Matrix6<f64> {
+        &self.stiffness
+    }
+    fn force_map(&self) -> &SMatrix<f64, 6, 2> {
+        &self.force_map
+    }
+    fn excitation(&self) -> &Excitation {
+        &self.excitation
+    }
+    fn coordinate_names(&self) -> &'static [&'static str; 6] {
+        &DOF_NAMES
     }
 }
 

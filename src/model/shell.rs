@@ -1,0 +1,109 @@
+//! The shell body on four rubber grommets to the cabinet (docs/model.md §11.3):
+//! `M_s q_s'' + C_g q_s' + K_g q_s = f_B`, with `q_s = [X_s, Y_s, Z_s, phi_s,
+//! theta_s, psi_s]` the motion of the shell point B (the base centre at rest)
+//! and `f_B` the force and moment the springs put on the shell at B.
+
+use nalgebra::{Matrix6, Vector3, Vector6};
+
+use crate::model::conditioning;
+use crate::model::error::ModelError;
+use crate::model::geometry::{point_map, PointMap};
+use crate::model::mass::Body;
+use crate::model::params::{Param, Parameters};
+
+/// The shell's matrices about B, ready for the solvers.
+#[derive(Clone, Debug)]
+pub struct Shell {
+    /// `M_s = m_s T(c_s)^T T(c_s) + [0, 0; 0, J_s]`
+    /// `= [m_s I, -m_s [c_s]x; m_s [c_s]x, J_s - m_s [c_s]x [c_s]x]`: the mass
+    /// matrix about B, `c_s` the shell CG relative to B, `J_s` its inertia
+    /// tensor about the shell CG.
+    pub mass: Matrix6<f64>,
+    /// `K_g = sum_j T(g_j)^T k_g T(g_j)`, `k_g = diag(k_gx, k_gy, k_gz)`, `g_j`
+    /// the grommet points relative to B.
+    pub stiffness: Matrix6<f64>,
+    /// `C_g = beta_g K_g` (grommet dampers `c_g = beta_g k_g`).
+    pub damping: Matrix6<f64>,
+    /// `T(r_S)`: shell sensor-point motion from `q_s` (`r_S` relative to B).
+    pub sensor_map: PointMap,
+    /// `T(g_j)` of the four grommets.
+    pub grommet_maps: [PointMap; 4],
+    /// Grommet points `g_j` relative to B: (+x,+y), (+x,-y), (-x,-y), (-x,+y) at height z.
+    pub grommet_points: [Vector3<f64>; 4],
+    /// Shell CG `c_s` relative to B [m].
+    pub cg: Vector3<f64>,
+    /// Grommet damping coefficient beta_g [s].
+    pub beta: f64,
+}
+
+impl Shell {
+    /// Assembles the shell from the `shell.*`, `grommet.*` and `shellSensor.*`
+    /// parameters; refuses an inertia tensor that is not positive definite and
+    /// a shell the solvers cannot handle ([`conditioning::check_shell`]).
+    pub fn new(params: &Parameters) -> Result<Shell, ModelError> {
+        use Param::*;
+        let p = params;
+        let body = Body {
+            mass: p[ShellMass],
+            moments: [p[ShellIxx], p[ShellIyy], p[ShellIzz]],
+            products: [p[ShellIxy], p[ShellIxz], p[ShellIyz]],
+        };
+        let tensor = body.inertia_tensor();
+        if tensor.cholesky().is_none() {
+            return Err(ModelError::Inconsistent(format!(
+                "shell.Ixx, shell.Iyy, shell.Izz = {:?} with products shell.Ixy, shell.Ixz, shell.Iyz = {:?} \
+                 do not form a positive definite inertia tensor (products too large)",
+                body.moments, body.products
+            )));
+        }
+        let cg = Vector3::new(p[ShellCgX], p[ShellCgY], p[ShellCgZ]);
+        let to_cg = point_map(&cg);
+        let mut mass = to_cg.transpose() * to_cg * body.mass;
+        let rotational = mass.fixed_view::<3, 3>(3, 3) + tensor;
+        mass.fixed_view_mut::<3, 3>(3, 3).copy_from(&rotational);
+
+        let (x, y, z) = (p[GrommetX], p[GrommetY], p[GrommetZ]);
+        let grommet_points = [
+            Vector3::new(x, y, z),
+            Vector3::new(x, -y, z),
+            Vector3::new(-x, -y, z),
+            Vector3::new(-x, y, z),
+        ];
+        let grommet_maps = grommet_points.map(|g| point_map(&g));
+        let rates = Matrix6::from_diagonal(&Vector6::new(
+            p[GrommetKx],
+            p[GrommetKy],
+            p[GrommetKz],
+            0.0,
+            0.0,
+            0.0,
+        ));
+        let rates = rates.fixed_view::<3, 3>(0, 0).into_owned();
+        let stiffness = grommet_maps
+            .iter()
+            .fold(Matrix6::zeros(), |k, t| k + t.transpose() * rates * t);
+        let beta = p[GrommetBeta];
+        let shell = Shell {
+            mass,
+            stiffness,
+            damping: stiffness * beta,
+            sensor_map: point_map(&Vector3::new(
+                p[ShellSensorX],
+                p[ShellSensorY],
+                p[ShellSensorZ],
+            )),
+            grommet_maps,
+            grommet_points,
+            cg,
+            beta,
+        };
+        conditioning::check_shell(&shell, p)?;
+        Ok(shell)
+    }
+
+    /// Force [N] and moment about B's rest position [N m] into the cabinet,
+    /// `f_cab = K_g q_s + C_g q_s'`.
+    pub fn cabinet_load(&self, q: &Vector6<f64>, v: &Vector6<f64>) -> Vector6<f64> {
+        self.stiffness * q + self.damping * v
+    }
+}
