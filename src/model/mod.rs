@@ -31,5 +31,5 @@ pub use params::{Param, Parameters};
 pub use second_order::SecondOrder;
 pub use shell::Shell;
 pub use simulate::{simulate, Run, SpeedProfile};
-pub use steady::{steady_rms, PeriodicSolution, SteadyRms};
+pub use steady::{steady_rms, CoupledRms, CoupledSteady, PeriodicSolution, SteadyRms};
 pub use system::Model;

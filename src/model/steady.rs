@@ -1,31 +1,58 @@
 //! The exact periodic steady state at constant speed by harmonic
 //! superposition (docs/model.md §8.2): for each force harmonic of order h,
-//! `Q_h = (K - (h w)^2 M + i h w C)^-1 T_F^T F_h`.
+//! `Q_h = (K - (h w)^2 M + i h w C)^-1 F_map F_h`, for any [`SecondOrder`]
+//! system: the compressor (6 coordinates) and the compressor in its shell (12,
+//! docs/model.md §11.4, [`CoupledSteady`]).
 
-use nalgebra::{Matrix6, SMatrix, Vector3, Vector6};
+use nalgebra::{Const, DimMin, SMatrix, SVector, Vector3, Vector6};
 use num_complex::Complex64;
 
+use crate::model::coupled::{Coupled, COUPLED_DOF};
 use crate::model::error::ModelError;
+use crate::model::second_order::SecondOrder;
 use crate::model::system::Model;
 
-/// The response to one force harmonic: `q(t) = Re(displacement e^{i h angle})`.
+/// The response to one force harmonic: `x(t) = Re(displacement e^{i h angle})`.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct ResponseHarmonic {
+pub struct ResponseHarmonic<const N: usize = 6> {
     /// Multiple of the crank frequency.
     pub order: u32,
     /// Angular frequency h w [rad/s].
     pub frequency: f64,
-    /// Complex amplitude of q.
-    pub displacement: Vector6<Complex64>,
+    /// Complex amplitude of the coordinates.
+    pub displacement: SVector<Complex64, N>,
 }
 
-/// The periodic response to the model's excitation at one constant speed.
+impl<const N: usize> ResponseHarmonic<N> {
+    /// Complex amplitude of the output `y = S x + D x'`: `(S + i h w D) X_h`.
+    pub fn output<const R: usize>(
+        &self,
+        of_displacement: &SMatrix<f64, R, N>,
+        of_velocity: &SMatrix<f64, R, N>,
+    ) -> SVector<Complex64, R> {
+        let (re, im) = split(&self.displacement);
+        let w = self.frequency;
+        let out_re = of_displacement * re - of_velocity * im * w;
+        let out_im = of_displacement * im + of_velocity * re * w;
+        SVector::from_fn(|i, _| Complex64::new(out_re[i], out_im[i]))
+    }
+
+    /// Complex amplitude of the acceleration of `y = T x`: `-(h w)^2 T X_h`.
+    pub fn acceleration<const R: usize>(&self, map: &SMatrix<f64, R, N>) -> SVector<Complex64, R> {
+        let w2 = self.frequency * self.frequency;
+        let (re, im) = split(&self.displacement);
+        let (re, im) = (map * re * -w2, map * im * -w2);
+        SVector::from_fn(|i, _| Complex64::new(re[i], im[i]))
+    }
+}
+
+/// The periodic response to a system's excitation at one constant speed.
 #[derive(Clone, Debug, PartialEq)]
-pub struct PeriodicSolution {
+pub struct PeriodicSolution<const N: usize = 6> {
     /// Crank speed [rad/s].
     pub omega: f64,
     /// One entry per force harmonic.
-    pub harmonics: Vec<ResponseHarmonic>,
+    pub harmonics: Vec<ResponseHarmonic<N>>,
 }
 
 /// Root-mean-square values of the periodic steady state.
@@ -41,22 +68,29 @@ pub struct SteadyRms {
     pub base_moment: [f64; 3],
 }
 
-impl PeriodicSolution {
+impl<const N: usize> PeriodicSolution<N>
+where
+    Const<N>: DimMin<Const<N>, Output = Const<N>>,
+{
     /// Solves the harmonic balance at speed `omega` [rad/s].
-    pub fn solve(model: &Model, omega: f64) -> Result<PeriodicSolution, ModelError> {
-        let harmonics = model
-            .excitation
+    pub fn solve<S: SecondOrder<N>>(
+        system: &S,
+        omega: f64,
+    ) -> Result<PeriodicSolution<N>, ModelError> {
+        let (mass, stiffness, damping) = (system.mass(), system.stiffness(), system.damping());
+        let harmonics = system
+            .excitation()
             .harmonics(omega)
             .into_iter()
             .map(|force| {
                 let frequency = f64::from(force.order) * omega;
-                let dynamic: Matrix6<Complex64> = Matrix6::from_fn(|i, j| {
+                let dynamic: SMatrix<Complex64, N, N> = SMatrix::from_fn(|i, j| {
                     Complex64::new(
-                        model.stiffness[(i, j)] - frequency * frequency * model.mass[(i, j)],
-                        frequency * model.damping[(i, j)],
+                        stiffness[(i, j)] - frequency * frequency * mass[(i, j)],
+                        frequency * damping[(i, j)],
                     )
                 });
-                let load = real_times_complex(&model.force_map, &force.amplitude);
+                let load = real_times_complex(system.force_map(), &force.amplitude);
                 let displacement = dynamic.lu().solve(&load).ok_or_else(|| {
                     ModelError::InvalidRequest(format!(
                         "undamped resonance: harmonic {} of crank.speed = {} Hz coincides with a natural frequency",
@@ -83,11 +117,13 @@ impl PeriodicSolution {
         }
         Ok(PeriodicSolution { omega, harmonics })
     }
+}
 
+impl<const N: usize> PeriodicSolution<N> {
     /// Displacement and velocity at crank angle `angle` [rad].
-    pub fn state_at(&self, angle: f64) -> (Vector6<f64>, Vector6<f64>) {
-        let mut q = Vector6::zeros();
-        let mut v = Vector6::zeros();
+    pub fn state_at(&self, angle: f64) -> (SVector<f64, N>, SVector<f64, N>) {
+        let mut q = SVector::<f64, N>::zeros();
+        let mut v = SVector::<f64, N>::zeros();
         for h in &self.harmonics {
             let phasor = Complex64::from_polar(1.0, f64::from(h.order) * angle);
             let iw = Complex64::new(0.0, h.frequency);
@@ -97,22 +133,39 @@ impl PeriodicSolution {
         (q, v)
     }
 
-    /// The state as 12 x 2n real coefficients `[Re_1, -Im_1, Re_2, -Im_2, ...]`
-    /// of `x = [q; q']` against `[cos h angle, sin h angle]`.
-    pub fn state_coefficients(&self) -> Vec<SMatrix<f64, 12, 2>> {
+    /// Per harmonic, the real coefficients of displacement and velocity against
+    /// `[cos h angle, sin h angle]`: columns `[Re, -Im]` of `X_h` and of `i h w X_h`.
+    pub fn coefficients(&self) -> Vec<(SMatrix<f64, N, 2>, SMatrix<f64, N, 2>)> {
         self.harmonics
             .iter()
             .map(|h| {
                 let iw = Complex64::new(0.0, h.frequency);
-                let mut c = SMatrix::<f64, 12, 2>::zeros();
-                for i in 0..6 {
+                let mut position = SMatrix::<f64, N, 2>::zeros();
+                let mut velocity = SMatrix::<f64, N, 2>::zeros();
+                for i in 0..N {
                     let x = h.displacement[i];
                     let xv = x * iw;
-                    c[(i, 0)] = x.re;
-                    c[(i, 1)] = -x.im;
-                    c[(i + 6, 0)] = xv.re;
-                    c[(i + 6, 1)] = -xv.im;
+                    position[(i, 0)] = x.re;
+                    position[(i, 1)] = -x.im;
+                    velocity[(i, 0)] = xv.re;
+                    velocity[(i, 1)] = -xv.im;
                 }
+                (position, velocity)
+            })
+            .collect()
+    }
+}
+
+impl PeriodicSolution<6> {
+    /// The state as 12 x 2n real coefficients `[Re_1, -Im_1, Re_2, -Im_2, ...]`
+    /// of `x = [q; q']` against `[cos h angle, sin h angle]`.
+    pub fn state_coefficients(&self) -> Vec<SMatrix<f64, 12, 2>> {
+        self.coefficients()
+            .into_iter()
+            .map(|(position, velocity)| {
+                let mut c = SMatrix::<f64, 12, 2>::zeros();
+                c.fixed_rows_mut::<6>(0).copy_from(&position);
+                c.fixed_rows_mut::<6>(6).copy_from(&velocity);
                 c
             })
             .collect()
@@ -146,21 +199,130 @@ impl PeriodicSolution {
 }
 
 /// Real and imaginary parts of a complex vector.
-fn split(v: &Vector6<Complex64>) -> (Vector6<f64>, Vector6<f64>) {
+fn split<const N: usize>(v: &SVector<Complex64, N>) -> (SVector<f64, N>, SVector<f64, N>) {
     (v.map(|c| c.re), v.map(|c| c.im))
 }
 
-/// A real 6x2 matrix times a complex 2-vector.
-fn real_times_complex(
-    m: &SMatrix<f64, 6, 2>,
+/// A real Nx2 matrix times a complex 2-vector.
+fn real_times_complex<const N: usize>(
+    m: &SMatrix<f64, N, 2>,
     v: &nalgebra::Vector2<Complex64>,
-) -> Vector6<Complex64> {
+) -> SVector<Complex64, N> {
     let re = m * v.map(|c| c.re);
     let im = m * v.map(|c| c.im);
-    Vector6::from_fn(|i, _| Complex64::new(re[i], im[i]))
+    SVector::from_fn(|i, _| Complex64::new(re[i], im[i]))
+}
+
+/// `sqrt(sum_h |A_h|^2 / 2)` per component: the RMS over whole periods of a
+/// sum of harmonics of distinct orders with complex amplitudes `A_h`.
+pub fn rms_of<const R: usize>(amplitudes: &[SVector<Complex64, R>]) -> [f64; R] {
+    let mut square = [0.0; R];
+    for a in amplitudes {
+        for (s, c) in square.iter_mut().zip(a.iter()) {
+            *s += c.norm_sqr() / 2.0;
+        }
+    }
+    square.map(f64::sqrt)
 }
 
 /// Steady-state RMS at the model's own crank speed.
 pub fn steady_rms(model: &Model) -> Result<SteadyRms, ModelError> {
     Ok(PeriodicSolution::solve(model, model.omega)?.rms(model))
+}
+
+/// The periodic steady state of the compressor in its shell (docs/model.md
+/// §11.4) and its outputs, per force harmonic (aligned with
+/// `solution.harmonics`, each `y(t) = Re(A_h e^{i h angle})`) and as RMS.
+#[derive(Clone, Debug, PartialEq)]
+pub struct CoupledSteady {
+    /// The 12-coordinate harmonic balance.
+    pub solution: PeriodicSolution<COUPLED_DOF>,
+    /// Compressor sensor acceleration [m/s^2].
+    pub sensor: Vec<SVector<Complex64, 3>>,
+    /// Shell motion `q_s` at B [m, rad].
+    pub shell_motion: Vec<Vector6<Complex64>>,
+    /// Shell sensor acceleration [m/s^2].
+    pub shell_sensor: Vec<SVector<Complex64, 3>>,
+    /// Force [N] and moment about B's rest position [N m] into the cabinet,
+    /// `K_g q_s + C_g q_s'`.
+    pub cabinet: Vec<Vector6<Complex64>>,
+    /// Force and moment of the springs on the shell at B, `f_B`.
+    pub base: Vec<Vector6<Complex64>>,
+    /// Their RMS over whole periods.
+    pub rms: CoupledRms,
+}
+
+/// RMS values of the coupled periodic steady state (the FMU's `rms.*` and
+/// `rms.cabinet.*` once settled).
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
+pub struct CoupledRms {
+    /// Compressor sensor acceleration per axis [m/s^2].
+    pub sensor: [f64; 3],
+    /// Eq. 17 objective of the compressor sensor [m/s^2].
+    pub objective: f64,
+    /// Shell sensor acceleration per axis [m/s^2].
+    pub shell_sensor: [f64; 3],
+    /// Cabinet force per axis [N].
+    pub cabinet_force: [f64; 3],
+    /// Cabinet moment about B's rest position per axis [N m].
+    pub cabinet_moment: [f64; 3],
+    /// `sqrt` of the sum of the squared cabinet force RMS (`rms.cabinet.F`) [N].
+    pub cabinet_force_total: f64,
+    /// Spring force on the shell per axis [N].
+    pub base_force: [f64; 3],
+    /// Spring moment on the shell about B per axis [N m].
+    pub base_moment: [f64; 3],
+}
+
+impl CoupledSteady {
+    /// Solves the coupled harmonic balance at speed `omega` [rad/s].
+    pub fn solve(coupled: &Coupled, omega: f64) -> Result<CoupledSteady, ModelError> {
+        let solution = PeriodicSolution::solve(coupled, omega)?;
+        let h = &solution.harmonics;
+        let shell_velocity_free = SMatrix::<f64, 6, COUPLED_DOF>::zeros();
+        let shell_rows = SMatrix::<f64, 6, COUPLED_DOF>::from_fn(|i, j| f64::from(j == i + 6));
+        let sensor: Vec<_> = h
+            .iter()
+            .map(|x| x.acceleration(&coupled.sensor_map))
+            .collect();
+        let shell_motion: Vec<_> = h
+            .iter()
+            .map(|x| x.output(&shell_rows, &shell_velocity_free))
+            .collect();
+        let shell_sensor: Vec<_> = h
+            .iter()
+            .map(|x| x.acceleration(&coupled.shell_sensor_map))
+            .collect();
+        let cabinet: Vec<_> = h
+            .iter()
+            .map(|x| x.output(&coupled.cabinet_stiffness, &coupled.cabinet_damping))
+            .collect();
+        let base: Vec<_> = h
+            .iter()
+            .map(|x| x.output(&coupled.base_stiffness, &coupled.base_damping))
+            .collect();
+        let sensor_rms = rms_of(&sensor);
+        let cabinet_rms = rms_of(&cabinet);
+        let base_rms = rms_of(&base);
+        let [fx, fy, fz, mx, my, mz] = cabinet_rms;
+        let rms = CoupledRms {
+            sensor: sensor_rms,
+            objective: sensor_rms.iter().map(|r| r * r).sum::<f64>().sqrt(),
+            shell_sensor: rms_of(&shell_sensor),
+            cabinet_force: [fx, fy, fz],
+            cabinet_moment: [mx, my, mz],
+            cabinet_force_total: (fx * fx + fy * fy + fz * fz).sqrt(),
+            base_force: [base_rms[0], base_rms[1], base_rms[2]],
+            base_moment: [base_rms[3], base_rms[4], base_rms[5]],
+        };
+        Ok(CoupledSteady {
+            solution,
+            sensor,
+            shell_motion,
+            shell_sensor,
+            cabinet,
+            base,
+            rms,
+        })
+    }
 }
