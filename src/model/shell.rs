@@ -9,7 +9,18 @@ use crate::model::conditioning;
 use crate::model::error::ModelError;
 use crate::model::geometry::{point_map, PointMap};
 use crate::model::mass::Body;
+use crate::model::modes::{modes_of, Mode};
 use crate::model::params::{Param, Parameters};
+
+/// Names of the shell coordinates, in order.
+pub const SHELL_DOF_NAMES: [&str; 6] = [
+    "shell X",
+    "shell Y",
+    "shell Z",
+    "shell phi",
+    "shell theta",
+    "shell psi",
+];
 
 /// The shell's matrices about B, ready for the solvers.
 #[derive(Clone, Debug)]
@@ -99,6 +110,12 @@ impl Shell {
         };
         conditioning::check_shell(&shell, p)?;
         Ok(shell)
+    }
+
+    /// The modes of the shell alone on its grommets (springs removed), by
+    /// ascending frequency.
+    pub fn modes(&self) -> Vec<Mode> {
+        modes_of(&self.mass, &self.stiffness, &SHELL_DOF_NAMES)
     }
 
     /// Force [N] and moment about B's rest position [N m] into the cabinet,
