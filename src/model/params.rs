@@ -221,6 +221,13 @@ impl Param {
 
     /// Number of parameters.
     pub const COUNT: usize = Param::ALL.len();
+
+    /// True for the parameters of the shell on its grommets (docs/model.md
+    /// §11.3: `shell.*`, `grommet.*`, `shellSensor.*`), which the compressor
+    /// on a rigid shell does not read.
+    pub fn is_shell(self) -> bool {
+        self >= Param::ShellMass
+    }
 }
 
 impl FromStr for Param {
@@ -540,6 +547,23 @@ mod tests {
             assert_eq!(*param as usize, index);
             assert_eq!(Param::from_name(param.name()), Some(*param));
         }
+    }
+
+    #[test]
+    fn shell_parameters_are_the_table_tail() {
+        let shell: Vec<&str> = Param::ALL
+            .iter()
+            .filter(|p| p.is_shell())
+            .map(|p| p.name())
+            .collect();
+        assert_eq!(shell.len(), 20);
+        assert!(
+            shell
+                .iter()
+                .all(|n| n.starts_with("shell") || n.starts_with("grommet.")),
+            "{shell:?}"
+        );
+        assert!(!Param::Gravity.is_shell());
     }
 
     #[test]

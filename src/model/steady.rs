@@ -12,6 +12,10 @@ use crate::model::error::ModelError;
 use crate::model::second_order::SecondOrder;
 use crate::model::system::Model;
 
+/// The complex amplitudes of an R-component output at one harmonic:
+/// `y(t) = Re(A e^{i h angle})`.
+pub type Amplitude<const R: usize> = SVector<Complex64, R>;
+
 /// The response to one force harmonic: `x(t) = Re(displacement e^{i h angle})`.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ResponseHarmonic<const N: usize = 6> {
@@ -40,8 +44,8 @@ impl<const N: usize> ResponseHarmonic<N> {
     /// Complex amplitude of the acceleration of `y = T x`: `-(h w)^2 T X_h`.
     pub fn acceleration<const R: usize>(&self, map: &SMatrix<f64, R, N>) -> SVector<Complex64, R> {
         let w2 = self.frequency * self.frequency;
-        let (re, im) = split(&self.displacement);
-        let (re, im) = (map * re * -w2, map * im * -w2);
+        let re = map * self.displacement.map(|c| -w2 * c.re);
+        let im = map * self.displacement.map(|c| -w2 * c.im);
         SVector::from_fn(|i, _| Complex64::new(re[i], im[i]))
     }
 }
@@ -238,16 +242,16 @@ pub struct CoupledSteady {
     /// The 12-coordinate harmonic balance.
     pub solution: PeriodicSolution<COUPLED_DOF>,
     /// Compressor sensor acceleration [m/s^2].
-    pub sensor: Vec<SVector<Complex64, 3>>,
+    pub sensor: Vec<Amplitude<3>>,
     /// Shell motion `q_s` at B [m, rad].
-    pub shell_motion: Vec<Vector6<Complex64>>,
+    pub shell_motion: Vec<Amplitude<6>>,
     /// Shell sensor acceleration [m/s^2].
-    pub shell_sensor: Vec<SVector<Complex64, 3>>,
+    pub shell_sensor: Vec<Amplitude<3>>,
     /// Force [N] and moment about B's rest position [N m] into the cabinet,
     /// `K_g q_s + C_g q_s'`.
-    pub cabinet: Vec<Vector6<Complex64>>,
+    pub cabinet: Vec<Amplitude<6>>,
     /// Force and moment of the springs on the shell at B, `f_B`.
-    pub base: Vec<Vector6<Complex64>>,
+    pub base: Vec<Amplitude<6>>,
     /// Their RMS over whole periods.
     pub rms: CoupledRms,
 }

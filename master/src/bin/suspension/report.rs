@@ -1,10 +1,13 @@
 //! `suspension report`: what the model says about one parameter set.
 
+use compressor_suspension::model::steady::Amplitude;
 use compressor_suspension::model::{
-    modes, simulate, Model, Param, PeriodicSolution, SpeedProfile, StartMode,
+    modes, simulate, Coupled, CoupledSteady, Model, Param, Parameters, PeriodicSolution,
+    SpeedProfile, StartMode,
 };
 use serde::Serialize;
 
+use crate::modes::System;
 use crate::settings::ParameterArgs;
 
 /// Options of `suspension report`.
@@ -12,9 +15,14 @@ use crate::settings::ParameterArgs;
 pub struct Args {
     #[command(flatten)]
     params: ParameterArgs,
-    /// Duration of the run-up from standstill to crank.speed [s].
-    #[arg(long, default_value_t = 1.0, value_name = "SECONDS")]
-    run_up: f64,
+    /// The compressor alone (rigid shell) or the compressor in its shell on
+    /// grommets (modes, steady state and the force into the cabinet).
+    #[arg(long, value_enum, default_value_t = System::Compressor)]
+    system: System,
+    /// Duration of the run-up from standstill to crank.speed [s] (default 1;
+    /// compressor system only).
+    #[arg(long, value_name = "SECONDS")]
+    run_up: Option<f64>,
     /// Print one JSON object instead of tables.
     #[arg(long)]
     json: bool,
@@ -73,12 +81,84 @@ struct Report {
     parameters: serde_json::Map<String, serde_json::Value>,
 }
 
+impl SensorHarmonic {
+    fn new(order: u32, frequency: f64, a: &Amplitude<3>) -> Self {
+        SensorHarmonic {
+            order,
+            frequency_hz: frequency / std::f64::consts::TAU,
+            x: [a[0].re, a[0].im],
+            y: [a[1].re, a[1].im],
+            z: [a[2].re, a[2].im],
+        }
+    }
+}
+
+/// One harmonic of a force and moment (or of a 6-DoF motion):
+/// `Re((re + i im) exp(i order w t))` per component.
+#[derive(Serialize)]
+struct LoadHarmonic {
+    order: u32,
+    frequency_hz: f64,
+    /// `[re, im]` of the six components, in the order Fx Fy Fz Mx My Mz
+    /// (or X Y Z phi theta psi).
+    components: [[f64; 2]; 6],
+}
+
+impl LoadHarmonic {
+    fn new(order: u32, frequency: f64, a: &Amplitude<6>) -> Self {
+        LoadHarmonic {
+            order,
+            frequency_hz: frequency / std::f64::consts::TAU,
+            components: std::array::from_fn(|i| [a[i].re, a[i].im]),
+        }
+    }
+}
+
+#[derive(Serialize)]
+struct CoupledMode {
+    frequency_hz: f64,
+    label: &'static str,
+    compressor_share: f64,
+    shell_share: f64,
+}
+
+#[derive(Serialize)]
+struct CoupledReport {
+    system: &'static str,
+    preset: String,
+    modes: Vec<CoupledMode>,
+    rms: Axes,
+    objective: f64,
+    shell_sensor_rms: Axes,
+    transmitted_force_rms: Axes,
+    transmitted_moment_rms: Axes,
+    cabinet_force_rms: Axes,
+    cabinet_moment_rms: Axes,
+    cabinet_force_total_rms: f64,
+    sensor_harmonics: Vec<SensorHarmonic>,
+    shell_sensor_harmonics: Vec<SensorHarmonic>,
+    shell_motion_harmonics: Vec<LoadHarmonic>,
+    cabinet_harmonics: Vec<LoadHarmonic>,
+    parameters: serde_json::Map<String, serde_json::Value>,
+}
+
 /// Runs `suspension report`.
 pub fn run(args: &Args) -> crate::CliResult<()> {
-    if !(args.run_up > 0.0 && args.run_up.is_finite() && args.run_up <= 600.0) {
-        return Err(format!("--run-up {} must be in (0, 600] s", args.run_up).into());
-    }
     let params = args.params.parameters()?;
+    if args.system == System::Coupled {
+        if args.run_up.is_some() {
+            return Err(
+                "--run-up applies to --system compressor only: the coupled report \
+                        shows modes and the periodic steady state"
+                    .into(),
+            );
+        }
+        return run_coupled(args, &params);
+    }
+    let run_up_duration = args.run_up.unwrap_or(1.0);
+    if !(run_up_duration > 0.0 && run_up_duration.is_finite() && run_up_duration <= 600.0) {
+        return Err(format!("--run-up {run_up_duration} must be in (0, 600] s").into());
+    }
     let model = Model::new(&params).map_err(|e| e.to_string())?;
     let found = modes(&model);
     let periodic = PeriodicSolution::solve(&model, model.omega).map_err(|e| e.to_string())?;
@@ -86,31 +166,20 @@ pub fn run(args: &Args) -> crate::CliResult<()> {
     let sensor_harmonics = periodic
         .harmonics
         .iter()
-        .map(|h| {
-            let w2 = h.frequency * h.frequency;
-            let re = model.sensor_map * h.displacement.map(|c| -w2 * c.re);
-            let im = model.sensor_map * h.displacement.map(|c| -w2 * c.im);
-            SensorHarmonic {
-                order: h.order,
-                frequency_hz: h.frequency / std::f64::consts::TAU,
-                x: [re.x, im.x],
-                y: [re.y, im.y],
-                z: [re.z, im.z],
-            }
-        })
+        .map(|h| SensorHarmonic::new(h.order, h.frequency, &h.acceleration(&model.sensor_map)))
         .collect();
     let speed = params[Param::CrankSpeed];
-    let simulated = args.run_up + 3.0;
+    let simulated = run_up_duration + 3.0;
     let run = simulate(
         &model,
-        SpeedProfile::run_up(speed, args.run_up),
+        SpeedProfile::run_up(speed, run_up_duration),
         StartMode::Rest,
         1e-3,
         simulated,
     )
     .map_err(|e| e.to_string())?;
     let run_up = RunUp {
-        duration: args.run_up,
+        duration: run_up_duration,
         simulated,
         peak_excursion: run.peak_mount_excursion(&model),
         peak_sensor_acceleration: run
@@ -131,18 +200,7 @@ pub fn run(args: &Args) -> crate::CliResult<()> {
         sensor_harmonics,
         spring: model.spring,
         run_up,
-        parameters: Param::ALL
-            .iter()
-            .map(|p| {
-                let value = match p.spec().kind {
-                    compressor_suspension::model::params::Kind::Real => {
-                        serde_json::json!(params[*p])
-                    }
-                    _ => serde_json::json!(params.display(*p)),
-                };
-                (p.name().to_string(), value)
-            })
-            .collect(),
+        parameters: parameter_map(&params, false),
     };
     if args.json {
         let text = serde_json::to_string_pretty(&report).map_err(|e| e.to_string())?;
@@ -151,6 +209,141 @@ pub fn run(args: &Args) -> crate::CliResult<()> {
         print!("{}", render(&report, &model));
     }
     Ok(())
+}
+
+/// Every parameter by name (the shell's only with `with_shell`): numbers for
+/// real values, names for the others.
+fn parameter_map(
+    params: &Parameters,
+    with_shell: bool,
+) -> serde_json::Map<String, serde_json::Value> {
+    Param::ALL
+        .iter()
+        .filter(|p| with_shell || !p.is_shell())
+        .map(|p| {
+            let value = match p.spec().kind {
+                compressor_suspension::model::params::Kind::Real => {
+                    serde_json::json!(params[*p])
+                }
+                _ => serde_json::json!(params.display(*p)),
+            };
+            (p.name().to_string(), value)
+        })
+        .collect()
+}
+
+/// `suspension report --system coupled`.
+fn run_coupled(args: &Args, params: &Parameters) -> crate::CliResult<()> {
+    let coupled = Coupled::new(params).map_err(|e| e.to_string())?;
+    let found = modes(&coupled);
+    let steady = CoupledSteady::solve(&coupled, coupled.omega()).map_err(|e| e.to_string())?;
+    let harmonics = &steady.solution.harmonics;
+    let three = |values: &[Amplitude<3>]| -> Vec<SensorHarmonic> {
+        harmonics
+            .iter()
+            .zip(values)
+            .map(|(h, a)| SensorHarmonic::new(h.order, h.frequency, a))
+            .collect()
+    };
+    let six = |values: &[Amplitude<6>]| -> Vec<LoadHarmonic> {
+        harmonics
+            .iter()
+            .zip(values)
+            .map(|(h, a)| LoadHarmonic::new(h.order, h.frequency, a))
+            .collect()
+    };
+    let rms = &steady.rms;
+    let report = CoupledReport {
+        system: "coupled",
+        preset: args.params.preset.clone(),
+        modes: found
+            .iter()
+            .map(|m| CoupledMode {
+                frequency_hz: m.frequency,
+                label: m.label,
+                compressor_share: m.share_of(0..6),
+                shell_share: m.share_of(6..12),
+            })
+            .collect(),
+        rms: rms.sensor.into(),
+        objective: rms.objective,
+        shell_sensor_rms: rms.shell_sensor.into(),
+        transmitted_force_rms: rms.base_force.into(),
+        transmitted_moment_rms: rms.base_moment.into(),
+        cabinet_force_rms: rms.cabinet_force.into(),
+        cabinet_moment_rms: rms.cabinet_moment.into(),
+        cabinet_force_total_rms: rms.cabinet_force_total,
+        sensor_harmonics: three(&steady.sensor),
+        shell_sensor_harmonics: three(&steady.shell_sensor),
+        shell_motion_harmonics: six(&steady.shell_motion),
+        cabinet_harmonics: six(&steady.cabinet),
+        parameters: parameter_map(params, true),
+    };
+    if args.json {
+        let text = serde_json::to_string_pretty(&report).map_err(|e| e.to_string())?;
+        println!("{text}");
+    } else {
+        print!("{}", render_coupled(&report, &found, params));
+    }
+    Ok(())
+}
+
+fn render_coupled(
+    r: &CoupledReport,
+    found: &[compressor_suspension::model::Mode<12>],
+    p: &Parameters,
+) -> String {
+    let mut out = format!(
+        "Compressor in its shell on grommets: report (preset {}, crank {} Hz)\n\n",
+        r.preset,
+        p[Param::CrankSpeed]
+    );
+    out += "Natural frequencies of the coupled system (12 modes)\n";
+    out += &crate::modes::coupled_table(found);
+    out += "\nPeriodic steady state at the compressor sensor (RMS, m/s2)\n";
+    out += &format!(
+        "  x {:.3}   y {:.3}   z {:.3}   objective (Eq. 17) {:.3}\n",
+        r.rms.x, r.rms.y, r.rms.z, r.objective
+    );
+    out += "At the shell sensor (RMS, m/s2)\n";
+    out += &format!(
+        "  x {:.4}   y {:.4}   z {:.4}\n",
+        r.shell_sensor_rms.x, r.shell_sensor_rms.y, r.shell_sensor_rms.z
+    );
+    out += "\nSpring load on the shell at B (RMS)\n";
+    out += &format!(
+        "  force  x {:.4} N   y {:.4} N   z {:.4} N\n",
+        r.transmitted_force_rms.x, r.transmitted_force_rms.y, r.transmitted_force_rms.z
+    );
+    out += &format!(
+        "  moment x {:.5} N.m y {:.5} N.m z {:.5} N.m\n",
+        r.transmitted_moment_rms.x, r.transmitted_moment_rms.y, r.transmitted_moment_rms.z
+    );
+    out += "\nInto the cabinet through the grommets (about B's rest position)\n";
+    out += "  amplitudes per harmonic\n";
+    out += &format!(
+        "  {:>5}  {:>8}  {:>8} {:>8} {:>8}  {:>9} {:>9} {:>9}\n",
+        "order", "f [Hz]", "Fx [N]", "Fy [N]", "Fz [N]", "Mx [N.m]", "My [N.m]", "Mz [N.m]"
+    );
+    for h in &r.cabinet_harmonics {
+        let a: Vec<f64> = h.components.iter().map(|[re, im]| re.hypot(*im)).collect();
+        out += &format!(
+            "  {:>5}  {:8.3}  {:8.4} {:8.4} {:8.4}  {:9.5} {:9.5} {:9.5}\n",
+            h.order, h.frequency_hz, a[0], a[1], a[2], a[3], a[4], a[5]
+        );
+    }
+    out += &format!(
+        "  RMS force  x {:.4} N   y {:.4} N   z {:.4} N   total (rms.cabinet.F) {:.4} N\n",
+        r.cabinet_force_rms.x,
+        r.cabinet_force_rms.y,
+        r.cabinet_force_rms.z,
+        r.cabinet_force_total_rms
+    );
+    out += &format!(
+        "  RMS moment x {:.5} N.m y {:.5} N.m z {:.5} N.m\n",
+        r.cabinet_moment_rms.x, r.cabinet_moment_rms.y, r.cabinet_moment_rms.z
+    );
+    out
 }
 
 fn render(r: &Report, model: &Model) -> String {
