@@ -14,7 +14,7 @@ use crate::model::excitation::Excitation;
 use crate::model::geometry::PointMap;
 use crate::model::params::Parameters;
 use crate::model::second_order::SecondOrder;
-use crate::model::shell::Shell;
+use crate::model::shell::{Shell, SHELL_DOF_NAMES};
 use crate::model::system::Model;
 
 /// Number of coupled coordinates.
@@ -25,21 +25,29 @@ pub type Matrix12 = SMatrix<f64, COUPLED_DOF, COUPLED_DOF>;
 /// A 12-vector of coupled coordinates `[q ; q_s]`.
 pub type Vector12 = SVector<f64, COUPLED_DOF>;
 
-/// Names of the coupled coordinates: body and direction.
-pub const COUPLED_DOF_NAMES: [&str; COUPLED_DOF] = [
+/// Names of the compressor's coordinates in the coupled system.
+pub const COMPRESSOR_DOF_NAMES: [&str; 6] = [
     "compressor X",
     "compressor Y",
     "compressor Z",
     "compressor phi",
     "compressor theta",
     "compressor psi",
-    "shell X",
-    "shell Y",
-    "shell Z",
-    "shell phi",
-    "shell theta",
-    "shell psi",
 ];
+
+/// Names of the coupled coordinates: body and direction.
+pub const COUPLED_DOF_NAMES: [&str; COUPLED_DOF] = join(COMPRESSOR_DOF_NAMES, SHELL_DOF_NAMES);
+
+const fn join(first: [&'static str; 6], second: [&'static str; 6]) -> [&'static str; 12] {
+    let mut out = [""; 12];
+    let mut i = 0;
+    while i < 6 {
+        out[i] = first[i];
+        out[i + 6] = second[i];
+        i += 1;
+    }
+    out
+}
 
 /// The assembled coupled system.
 #[derive(Clone, Debug)]

@@ -23,16 +23,24 @@ impl Body {
         Matrix3::new(ixx, -ixy, -ixz, -ixy, iyy, -iyz, -ixz, -iyz, izz)
     }
 
-    /// `M = [m I, 0; 0, J]`, refused unless the inertia tensor is positive definite.
-    pub fn mass_matrix(&self) -> Result<Matrix6<f64>, ModelError> {
+    /// The inertia tensor, refused unless positive definite; `prefix` names the
+    /// parameters in the message (`body` for `body.Ixx` ...).
+    pub fn checked_inertia_tensor(&self, prefix: &str) -> Result<Matrix3<f64>, ModelError> {
         let tensor = self.inertia_tensor();
         if tensor.cholesky().is_none() {
             return Err(ModelError::Inconsistent(format!(
-                "body.Ixx, body.Iyy, body.Izz = {:?} with products body.Ixy, body.Ixz, body.Iyz = {:?} \
-                 do not form a positive definite inertia tensor (products too large)",
+                "{prefix}.Ixx, {prefix}.Iyy, {prefix}.Izz = {:?} with products {prefix}.Ixy, \
+                 {prefix}.Ixz, {prefix}.Iyz = {:?} do not form a positive definite inertia tensor \
+                 (products too large)",
                 self.moments, self.products
             )));
         }
+        Ok(tensor)
+    }
+
+    /// `M = [m I, 0; 0, J]`, refused unless the inertia tensor is positive definite.
+    pub fn mass_matrix(&self) -> Result<Matrix6<f64>, ModelError> {
+        let tensor = self.checked_inertia_tensor("body")?;
         let mut m = Matrix6::zeros();
         for i in 0..3 {
             m[(i, i)] = self.mass;

@@ -59,14 +59,7 @@ impl Shell {
             moments: [p[ShellIxx], p[ShellIyy], p[ShellIzz]],
             products: [p[ShellIxy], p[ShellIxz], p[ShellIyz]],
         };
-        let tensor = body.inertia_tensor();
-        if tensor.cholesky().is_none() {
-            return Err(ModelError::Inconsistent(format!(
-                "shell.Ixx, shell.Iyy, shell.Izz = {:?} with products shell.Ixy, shell.Ixz, shell.Iyz = {:?} \
-                 do not form a positive definite inertia tensor (products too large)",
-                body.moments, body.products
-            )));
-        }
+        let tensor = body.checked_inertia_tensor("shell")?;
         let cg = Vector3::new(p[ShellCgX], p[ShellCgY], p[ShellCgZ]);
         let to_cg = point_map(&cg);
         let mut mass = to_cg.transpose() * to_cg * body.mass;

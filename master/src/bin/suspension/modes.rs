@@ -61,11 +61,7 @@ pub fn run(args: &Args) -> crate::CliResult<()> {
                 energy_share: m.energy_share,
             })
             .collect();
-        println!(
-            "{}",
-            serde_json::to_string_pretty(&rows).map_err(|e| e.to_string())?
-        );
-        return Ok(());
+        return print_json(&rows);
     }
     println!("  f [Hz]  dominant   kinetic-energy share by coordinate");
     println!("                     X     Y     Z     phi   theta psi");
@@ -90,13 +86,18 @@ fn run_coupled(coupled: &Coupled, json: bool) -> crate::CliResult<()> {
                 energy_share: m.energy_share,
             })
             .collect();
-        println!(
-            "{}",
-            serde_json::to_string_pretty(&rows).map_err(|e| e.to_string())?
-        );
-        return Ok(());
+        return print_json(&rows);
     }
     print!("{}", coupled_table(&found));
+    Ok(())
+}
+
+/// Prints `rows` as pretty JSON.
+fn print_json(rows: &impl Serialize) -> crate::CliResult<()> {
+    println!(
+        "{}",
+        serde_json::to_string_pretty(rows).map_err(|e| e.to_string())?
+    );
     Ok(())
 }
 

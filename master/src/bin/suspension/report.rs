@@ -301,24 +301,14 @@ fn render_coupled(
     out += "Natural frequencies of the coupled system (12 modes)\n";
     out += &crate::modes::coupled_table(found);
     out += "\nPeriodic steady state at the compressor sensor (RMS, m/s2)\n";
-    out += &format!(
-        "  x {:.3}   y {:.3}   z {:.3}   objective (Eq. 17) {:.3}\n",
-        r.rms.x, r.rms.y, r.rms.z, r.objective
-    );
+    out += &sensor_line(&r.rms, r.objective);
     out += "At the shell sensor (RMS, m/s2)\n";
     out += &format!(
         "  x {:.4}   y {:.4}   z {:.4}\n",
         r.shell_sensor_rms.x, r.shell_sensor_rms.y, r.shell_sensor_rms.z
     );
     out += "\nSpring load on the shell at B (RMS)\n";
-    out += &format!(
-        "  force  x {:.4} N   y {:.4} N   z {:.4} N\n",
-        r.transmitted_force_rms.x, r.transmitted_force_rms.y, r.transmitted_force_rms.z
-    );
-    out += &format!(
-        "  moment x {:.5} N.m y {:.5} N.m z {:.5} N.m\n",
-        r.transmitted_moment_rms.x, r.transmitted_moment_rms.y, r.transmitted_moment_rms.z
-    );
+    out += &load_lines(&r.transmitted_force_rms, &r.transmitted_moment_rms, "");
     out += "\nInto the cabinet through the grommets (about B's rest position)\n";
     out += "  amplitudes per harmonic\n";
     out += &format!(
@@ -346,6 +336,22 @@ fn render_coupled(
     out
 }
 
+/// The sensor RMS line with the Eq. 17 objective.
+fn sensor_line(rms: &Axes, objective: f64) -> String {
+    format!(
+        "  x {:.3}   y {:.3}   z {:.3}   objective (Eq. 17) {:.3}\n",
+        rms.x, rms.y, rms.z, objective
+    )
+}
+
+/// Force and moment RMS lines; `about` follows the moment.
+fn load_lines(force: &Axes, moment: &Axes, about: &str) -> String {
+    format!(
+        "  force  x {:.4} N   y {:.4} N   z {:.4} N\n  moment x {:.5} N.m y {:.5} N.m z {:.5} N.m{about}\n",
+        force.x, force.y, force.z, moment.x, moment.y, moment.z
+    )
+}
+
 fn render(r: &Report, model: &Model) -> String {
     let mut out = String::new();
     let p = &model.params;
@@ -359,18 +365,12 @@ fn render(r: &Report, model: &Model) -> String {
         out += &format!("  {f:8.3} Hz  {label}\n");
     }
     out += "\nPeriodic steady state at the sensor (RMS, m/s2)\n";
-    out += &format!(
-        "  x {:.3}   y {:.3}   z {:.3}   objective (Eq. 17) {:.3}\n",
-        r.rms.x, r.rms.y, r.rms.z, r.objective
-    );
+    out += &sensor_line(&r.rms, r.objective);
     out += "\nTransmitted to the shell through the springs (RMS)\n";
-    out += &format!(
-        "  force  x {:.4} N   y {:.4} N   z {:.4} N\n",
-        r.transmitted_force_rms.x, r.transmitted_force_rms.y, r.transmitted_force_rms.z
-    );
-    out += &format!(
-        "  moment x {:.5} N.m y {:.5} N.m z {:.5} N.m (about the base centre)\n",
-        r.transmitted_moment_rms.x, r.transmitted_moment_rms.y, r.transmitted_moment_rms.z
+    out += &load_lines(
+        &r.transmitted_force_rms,
+        &r.transmitted_moment_rms,
+        " (about the base centre)",
     );
     let s = &r.spring;
     out += &format!("\nSprings ({})\n", p.display(Param::SpringMode));
