@@ -380,3 +380,31 @@ fn bad_shells_are_refused_with_their_values() {
         "{err}"
     );
 }
+
+#[test]
+fn a_coupled_system_beyond_the_solvers_is_refused_though_each_body_passes() {
+    use Param::{
+        BodyMass, GrommetBeta, GrommetKx, GrommetKy, GrommetKz, SpringAxialRate, SpringLateralRate,
+    };
+    // A 1000 kg body on 1 N/m springs (0.01 Hz) in a shell on 1e9 N/m
+    // grommets (kHz): each body alone spans a modest band, the assembly a
+    // frequency ratio above 1e5. Undamped grommets: 0.5 ms on kHz modes
+    // would already exceed the damping-rate limit for the shell alone.
+    let mut p = with(&[
+        (GrommetBeta, 0.0),
+        (BodyMass, 1000.0),
+        (SpringAxialRate, 1.0),
+        (SpringLateralRate, 1.0),
+        (GrommetKx, 1e9),
+        (GrommetKy, 1e9),
+        (GrommetKz, 1e9),
+    ]);
+    p.set_spring_mode(SpringMode::Rates);
+    Model::new(&p).unwrap();
+    Shell::new(&p).unwrap();
+    let err = Coupled::new(&p).unwrap_err().to_string();
+    assert!(
+        err.contains("span") && err.contains("body.mass = 1000") && err.contains("grommet.kx"),
+        "{err}"
+    );
+}

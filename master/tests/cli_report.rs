@@ -101,6 +101,14 @@ fn bad_input_is_one_line_and_a_failure() {
             vec!["modes", "--system", "coupled", "--set", "shell.Ixy=1"],
             "shell.Ixy",
         ),
+        (
+            vec!["report", "--set", "grommet.kz=2e5"],
+            "--set grommet.kz: not used with --system compressor",
+        ),
+        (
+            vec!["modes", "--set", "shell.mass=4"],
+            "--set shell.mass: not used with --system compressor",
+        ),
     ] {
         let out = suspension(&args);
         assert!(!out.status.success(), "{args:?} must fail");

@@ -1,6 +1,6 @@
 //! `suspension modes`: natural frequencies and mode labels for a parameter set.
 
-use compressor_suspension::model::{modes, Coupled, Model};
+use compressor_suspension::model::{modes, Coupled, Model, Param, Parameters};
 use serde::Serialize;
 
 use crate::settings::ParameterArgs;
@@ -12,6 +12,29 @@ pub enum System {
     Compressor,
     /// The compressor in its shell on grommets (12 DoF, docs/model.md §11.4).
     Coupled,
+}
+
+impl System {
+    /// The parameter set of `args`; a `--set` of a shell parameter is refused
+    /// for the compressor alone, whose shell is rigid ground, so that no given
+    /// value is lost.
+    pub fn parameters(self, args: &ParameterArgs) -> crate::CliResult<Parameters> {
+        let params = args.parameters()?;
+        let shell_override = args
+            .sets
+            .iter()
+            .filter_map(|item| item.split_once('='))
+            .map(|(name, _)| name.trim())
+            .find(|name| name.parse::<Param>().is_ok_and(Param::is_shell));
+        if let (System::Compressor, Some(name)) = (self, shell_override) {
+            return Err(format!(
+                "--set {name}: not used with --system compressor (the shell is rigid ground); \
+                 use --system coupled"
+            )
+            .into());
+        }
+        Ok(params)
+    }
 }
 
 /// Options of `suspension modes`.
@@ -45,7 +68,7 @@ struct CoupledRow {
 
 /// Runs `suspension modes`.
 pub fn run(args: &Args) -> crate::CliResult<()> {
-    let params = args.params.parameters()?;
+    let params = args.system.parameters(&args.params)?;
     if args.system == System::Coupled {
         let coupled = Coupled::new(&params).map_err(|e| e.to_string())?;
         return run_coupled(&coupled, args.json);

@@ -144,7 +144,7 @@ struct CoupledReport {
 
 /// Runs `suspension report`.
 pub fn run(args: &Args) -> crate::CliResult<()> {
-    let params = args.params.parameters()?;
+    let params = args.system.parameters(&args.params)?;
     if args.system == System::Coupled {
         if args.run_up.is_some() {
             return Err(
