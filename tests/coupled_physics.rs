@@ -348,14 +348,30 @@ fn shell_motion_feeds_through_the_compressor_base_load() {
 }
 
 #[test]
-fn undamped_coupled_system_has_no_damping_and_a_bounded_steady_state() {
+fn undamped_coupled_steady_state_solves_the_real_equations() {
     let mut p = with(&[(Param::GrommetBeta, 0.0)]);
     p.set_damping_model(DampingModel::Undamped);
     let coupled = Coupled::new(&p).unwrap();
     assert_eq!(coupled.damping.abs().max(), 0.0);
     let steady = CoupledSteady::solve(&coupled, coupled.omega()).unwrap();
-    assert!(steady.rms.cabinet_force_total.is_finite() && steady.rms.cabinet_force_total > 0.0);
-    assert_eq!(COUPLED_DOF_NAMES.len(), 12);
+    let forces = coupled.compressor.excitation.harmonics(coupled.omega());
+    for (h, force) in steady.solution.harmonics.iter().zip(&forces) {
+        // Without damping (K_c - w^2 M_c) X = F_map F separates into real and
+        // imaginary parts, each solved by a real LU here.
+        let dynamic = coupled.stiffness - coupled.mass * (h.frequency * h.frequency);
+        let lu = dynamic.lu();
+        for (part, load) in [
+            (h.displacement.map(|c| c.re), force.amplitude.map(|c| c.re)),
+            (h.displacement.map(|c| c.im), force.amplitude.map(|c| c.im)),
+        ] {
+            let expected = lu.solve(&(coupled.force_map * load)).unwrap();
+            // Both are LU solves of the same well-conditioned matrix (50 and
+            // 100 Hz are clear of every mode): 1e-9 of the largest entry.
+            assert!((part - expected).abs().max() <= 1e-9 * expected.abs().max() + 1e-300);
+        }
+    }
+    assert!(steady.rms.cabinet_force_total > 0.0);
+    assert_eq!(COUPLED_DOF_NAMES[8], "shell Z");
 }
 
 #[test]
