@@ -1,18 +1,20 @@
-//! Build script: turns the FMU's variable table (`src/fmi2/variables.rs`)
-//! into `modelDescription.xml` and its GUID in OUT_DIR, and restricts the
-//! cdylib's exports to the `fmi2*` functions.
+//! Build script: turns each model's variable table
+//! (`src/fmi2/models/*_variables.rs`) into `<Model>.xml` and `<Model>.guid`
+//! in OUT_DIR, and restricts the cdylib's exports to the `fmi2*` functions.
 //!
 //! The table, the parameter table and the presets are compiled here from the
 //! same files the library uses, so there is one source of truth.
 
 #![allow(dead_code)]
 
+#[path = "src/fmi2/models/compressor_variables.rs"]
+mod fmi2_compressor_variables;
 #[path = "src/fmi2/description.rs"]
 mod fmi2_description;
 #[path = "src/fmi2/fingerprint.rs"]
 mod fmi2_fingerprint;
-#[path = "src/fmi2/variables.rs"]
-mod fmi2_variables;
+#[path = "src/fmi2/table.rs"]
+mod fmi2_table;
 #[path = "src/model/choices.rs"]
 mod model_choices;
 #[path = "src/model/error.rs"]
@@ -38,7 +40,7 @@ mod model {
 mod fmi2 {
     pub(crate) use crate::fmi2_description as description;
     pub(crate) use crate::fmi2_fingerprint as fingerprint;
-    pub(crate) use crate::fmi2_variables as variables;
+    pub(crate) use crate::fmi2_table as table;
 }
 
 use std::path::PathBuf;
@@ -55,15 +57,22 @@ fn main() {
         "src/names.rs",
         "src/fmi2/description.rs",
         "src/fmi2/fingerprint.rs",
-        "src/fmi2/variables.rs",
+        "src/fmi2/table.rs",
+        "src/fmi2/models/compressor_variables.rs",
     ] {
         println!("cargo:rerun-if-changed={path}");
     }
     let out = PathBuf::from(std::env::var("OUT_DIR").expect("cargo sets OUT_DIR"));
-    let (xml, guid) =
-        fmi2::description::model_description().expect("model description is writable");
-    std::fs::write(out.join("modelDescription.xml"), xml).expect("OUT_DIR is writable");
-    std::fs::write(out.join("guid.txt"), guid).expect("OUT_DIR is writable");
+    // One description per model; `src/fmi2/models/mod.rs` includes them.
+    let written = [fmi2_compressor_variables::interface()].map(|interface| {
+        let (xml, guid) = fmi2::description::model_description(&interface)
+            .expect("model description is writable");
+        (interface.identifier, xml, guid)
+    });
+    for (identifier, xml, guid) in written {
+        std::fs::write(out.join(format!("{identifier}.xml")), xml).expect("OUT_DIR is writable");
+        std::fs::write(out.join(format!("{identifier}.guid")), guid).expect("OUT_DIR is writable");
+    }
 
     // Export only the FMI functions, and stay mapped after dlclose so that
     // thread-local destructors registered by the library never dangle.

@@ -6,6 +6,7 @@ use std::io::Read;
 use std::process::Command;
 
 use compressor_suspension::fmi2::fingerprint::{guid_of, GUID_PLACEHOLDER};
+use compressor_suspension::fmi2::models::REGISTRY;
 use compressor_suspension::fmi2::variables::table;
 use compressor_suspension::fmi2::{GUID, MODEL_DESCRIPTION};
 
@@ -23,17 +24,38 @@ fn entries() -> Vec<(String, Vec<u8>)> {
 }
 
 #[test]
-fn committed_model_description_is_not_stale() {
-    let committed = std::fs::read_to_string(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/modelDescription/modelDescription.xml"
-    ))
-    .unwrap();
-    assert!(
-        committed == MODEL_DESCRIPTION,
-        "modelDescription/modelDescription.xml is stale: run \
-         `cargo run --release -- build-fmu --write-description modelDescription/modelDescription.xml`"
-    );
+fn committed_model_descriptions_are_not_stale() {
+    for model in REGISTRY {
+        let path = format!(
+            "{}/modelDescription/{}.xml",
+            env!("CARGO_MANIFEST_DIR"),
+            model.identifier
+        );
+        let committed = std::fs::read_to_string(&path).unwrap_or_default();
+        assert!(
+            committed == model.description,
+            "{path} is missing or stale: run `cargo run --release -- build-fmu --model {id} \
+             --output fmu/{id}.fmu --write-description modelDescription/{id}.xml`",
+            id = model.identifier
+        );
+    }
+    assert_eq!(MODEL_DESCRIPTION, REGISTRY[0].description);
+}
+
+#[test]
+fn every_model_has_its_own_guid_and_identifier() {
+    for (k, a) in REGISTRY.iter().enumerate() {
+        assert_eq!(a.description.matches(a.guid).count(), 1, "{}", a.identifier);
+        let text = a.description.replacen(a.guid, GUID_PLACEHOLDER, 1);
+        assert_eq!(guid_of(&text), a.guid, "{}", a.identifier);
+        assert!(a
+            .description
+            .contains(&format!("modelIdentifier=\"{}\"", a.identifier)));
+        for b in &REGISTRY[k + 1..] {
+            assert_ne!(a.guid, b.guid);
+            assert_ne!(a.identifier, b.identifier);
+        }
+    }
 }
 
 #[test]

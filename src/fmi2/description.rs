@@ -1,5 +1,6 @@
-//! Writes `modelDescription.xml` from the variable table, with a GUID that is
-//! a fingerprint of everything else in the file. Used by `build.rs`.
+//! Writes a model's `modelDescription.xml` from its [`Interface`], with a
+//! GUID that is a fingerprint of everything else in the file. Used by
+//! `build.rs`, once per model.
 
 use std::io;
 
@@ -7,14 +8,14 @@ use quick_xml::events::{BytesDecl, Event};
 use quick_xml::Writer;
 
 use crate::fmi2::fingerprint::{guid_of, GUID_PLACEHOLDER};
-use crate::fmi2::variables::{
-    table, Causality, Source, ValueType, Variable, LOG_CATEGORIES, MODEL_IDENTIFIER, UNITS,
+use crate::fmi2::table::{
+    Causality, Interface, UnitDefinition, ValueType, Variable, LOG_CATEGORIES,
 };
-use crate::model::choices::ENUMERATIONS;
+use crate::model::params::Enumeration;
 
-/// The model description and its GUID.
-pub fn model_description() -> io::Result<(String, String)> {
-    let text = write_with_guid(GUID_PLACEHOLDER)?;
+/// The model description of `interface` and its GUID.
+pub fn model_description<S>(interface: &Interface<S>) -> io::Result<(String, String)> {
+    let text = write_with_guid(interface, GUID_PLACEHOLDER)?;
     let guid = guid_of(&text);
     Ok((text.replacen(GUID_PLACEHOLDER, &guid, 1), guid))
 }
@@ -24,7 +25,7 @@ fn number(value: f64) -> String {
 }
 
 /// `initial` as the standard's defaults would give it, written out explicitly.
-fn initial(v: &Variable) -> Option<&'static str> {
+fn initial<S>(v: &Variable<S>) -> Option<&'static str> {
     match v.causality {
         Causality::Parameter => Some("exact"),
         Causality::CalculatedParameter | Causality::Output => Some("calculated"),
@@ -33,24 +34,20 @@ fn initial(v: &Variable) -> Option<&'static str> {
     }
 }
 
-fn write_with_guid(guid: &str) -> io::Result<String> {
+fn write_with_guid<S>(interface: &Interface<S>, guid: &str) -> io::Result<String> {
     let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
     w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
     w.create_element("fmiModelDescription")
         .with_attribute(("fmiVersion", "2.0"))
-        .with_attribute(("modelName", MODEL_IDENTIFIER))
+        .with_attribute(("modelName", interface.identifier))
         .with_attribute(("guid", guid))
-        .with_attribute((
-            "description",
-            "Hermetic refrigerator compressor on four helical springs: 6-DoF rigid body, \
-             slider-crank and unbalance excitation, exact linear time integration",
-        ))
+        .with_attribute(("description", interface.description))
         .with_attribute(("generationTool", "compressor-suspension build.rs"))
         .with_attribute(("variableNamingConvention", "structured"))
         .with_attribute(("numberOfEventIndicators", "0"))
         .write_inner_content(|w| {
             w.create_element("CoSimulation")
-                .with_attribute(("modelIdentifier", MODEL_IDENTIFIER))
+                .with_attribute(("modelIdentifier", interface.identifier))
                 .with_attribute(("needsExecutionTool", "false"))
                 .with_attribute(("canHandleVariableCommunicationStepSize", "true"))
                 .with_attribute(("canInterpolateInputs", "true"))
@@ -62,8 +59,8 @@ fn write_with_guid(guid: &str) -> io::Result<String> {
                 .with_attribute(("canSerializeFMUstate", "true"))
                 .with_attribute(("providesDirectionalDerivative", "false"))
                 .write_empty()?;
-            write_units(w)?;
-            write_types(w)?;
+            write_units(w, interface.units)?;
+            write_types(w, interface.enumerations)?;
             w.create_element("LogCategories").write_inner_content(|w| {
                 for (name, description) in LOG_CATEGORIES {
                     w.create_element("Category")
@@ -80,22 +77,22 @@ fn write_with_guid(guid: &str) -> io::Result<String> {
                 .write_empty()?;
             w.create_element("ModelVariables")
                 .write_inner_content(|w| {
-                    for (index, v) in table().iter().enumerate() {
+                    for (index, v) in interface.variables.iter().enumerate() {
                         write_variable(w, index, v)?;
                     }
                     Ok(())
                 })?;
-            write_structure(w)
+            write_structure(w, interface.variables)
         })?;
     let mut text = String::from_utf8(w.into_inner()).map_err(io::Error::other)?;
     text.push('\n');
     Ok(text)
 }
 
-fn write_units(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
+fn write_units(w: &mut Writer<Vec<u8>>, units: &[UnitDefinition]) -> io::Result<()> {
     w.create_element("UnitDefinitions")
         .write_inner_content(|w| {
-            for (name, [kg, m, s, rad], displays) in UNITS {
+            for (name, [kg, m, s, rad], displays) in units {
                 w.create_element("Unit")
                     .with_attribute(("name", *name))
                     .write_inner_content(|w| {
@@ -120,10 +117,10 @@ fn write_units(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
     Ok(())
 }
 
-fn write_types(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
+fn write_types(w: &mut Writer<Vec<u8>>, enumerations: &[&Enumeration]) -> io::Result<()> {
     w.create_element("TypeDefinitions")
         .write_inner_content(|w| {
-            for e in ENUMERATIONS {
+            for e in enumerations {
                 w.create_element("SimpleType")
                     .with_attribute(("name", e.type_name))
                     .write_inner_content(|w| {
@@ -148,7 +145,7 @@ fn write_types(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
     Ok(())
 }
 
-fn write_variable(w: &mut Writer<Vec<u8>>, index: usize, v: &Variable) -> io::Result<()> {
+fn write_variable<S>(w: &mut Writer<Vec<u8>>, index: usize, v: &Variable<S>) -> io::Result<()> {
     let reference = index.to_string();
     let mut element = w
         .create_element("ScalarVariable")
@@ -196,13 +193,15 @@ fn write_variable(w: &mut Writer<Vec<u8>>, index: usize, v: &Variable) -> io::Re
     Ok(())
 }
 
-fn write_structure(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
-    let variables = table();
+fn write_structure<S>(w: &mut Writer<Vec<u8>>, variables: &[Variable<S>]) -> io::Result<()> {
+    // A feedthrough output depends on every input (indices are 1-based).
     let input = variables
         .iter()
-        .position(|v| v.causality == Causality::Input)
-        .map(|i| (i + 1).to_string())
-        .unwrap_or_default();
+        .enumerate()
+        .filter(|(_, v)| v.causality == Causality::Input)
+        .map(|(i, _)| (i + 1).to_string())
+        .collect::<Vec<_>>()
+        .join(" ");
     w.create_element("ModelStructure")
         .write_inner_content(|w| {
             w.create_element("Outputs").write_inner_content(|w| {
@@ -217,12 +216,15 @@ fn write_structure(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
                 }
                 Ok(())
             })?;
-            // Initial unknowns depend on the input and the exact-initialised
+            // Initial unknowns depend on the inputs and the exact-initialised
             // parameters: no dependencies attribute means "all of them".
             w.create_element("InitialUnknowns")
                 .write_inner_content(|w| {
                     for (i, v) in variables.iter().enumerate() {
-                        let calculated = matches!(v.source, Source::Derived(_) | Source::Signal(_));
+                        let calculated = matches!(
+                            v.causality,
+                            Causality::CalculatedParameter | Causality::Output
+                        );
                         if calculated {
                             w.create_element("Unknown")
                                 .with_attribute(("index", (i + 1).to_string().as_str()))

@@ -1,5 +1,6 @@
 //! The exported FMI 2.0 C functions: thin shims that check pointers, catch
-//! panics and hand over to [`Instance`]. Each export's signature is checked at
+//! panics and hand over to the instance's [`Fmu`] methods (one dynamic call
+//! per FMI call; the model was chosen by its GUID in `fmi2Instantiate`). Each export's signature is checked at
 //! compile time against the `fmi-sys` function type of the same name.
 //!
 //! This is the only module with `unsafe` code.
@@ -14,9 +15,11 @@ use std::sync::Once;
 
 use fmi_sys::fmi2::*;
 
-use crate::fmi2::instance::{CallResult, Category, Instance, LogSink, Refusal, Status};
+use crate::fmi2::instance::{CallResult, Category, Fmu, LogSink, Refusal, Status};
 use crate::fmi2::machine::Call;
+use crate::fmi2::models;
 use crate::fmi2::snapshot::MAX_STATE_BYTES;
+use crate::fmi2::table::{CallKind, LOG_CATEGORIES};
 use crate::fmi2::uri;
 
 fn status_code(status: Status) -> fmi2Status {
@@ -53,11 +56,11 @@ fn panic_text(payload: &(dyn std::any::Any + Send)) -> String {
 const COMPONENT_TAG: u64 = 0x4353_5553_5045_4e44;
 
 /// What an `fmi2Component` points to: a tag that catches freed or foreign
-/// pointers, then the instance.
+/// pointers, then the instance of the model its GUID chose.
 #[repr(C)]
 struct Component {
     tag: u64,
-    instance: Instance,
+    instance: Box<dyn Fmu>,
 }
 
 /// Whether `p` points to a `u64` equal to `tag` (read without making a reference).
@@ -73,9 +76,9 @@ unsafe fn tagged(p: *const std::ffi::c_void, tag: u64) -> bool {
 /// # Safety
 /// `c` is null or a pointer returned by `fmi2Instantiate`. Callbacks must not
 /// re-enter the FMU with the same component while a call is running.
-unsafe fn instance<'a>(c: fmi2Component) -> Option<&'a mut Instance> {
+unsafe fn instance<'a>(c: fmi2Component) -> Option<&'a mut (dyn Fmu + 'static)> {
     // SAFETY: checked to carry our tag first; then it is a live Component.
-    unsafe { tagged(c, COMPONENT_TAG).then(|| &mut (*c.cast::<Component>()).instance) }
+    unsafe { tagged(c, COMPONENT_TAG).then(|| &mut *(*c.cast::<Component>()).instance) }
 }
 
 /// Runs `body` on the instance behind `c`, turning refusals and panics into
@@ -83,7 +86,7 @@ unsafe fn instance<'a>(c: fmi2Component) -> Option<&'a mut Instance> {
 fn call(
     c: fmi2Component,
     function: &str,
-    body: impl FnOnce(&mut Instance) -> CallResult,
+    body: impl FnOnce(&mut (dyn Fmu + 'static)) -> CallResult,
 ) -> fmi2Status {
     // SAFETY: the importer passes the component fmi2Instantiate returned.
     let Some(inst) = (unsafe { instance(c) }) else {
@@ -124,11 +127,6 @@ fn check_count(function: &str, name: &str, n: usize, limit: usize, what: &str) -
         });
     }
     Ok(())
-}
-
-/// The number of variables: no value array of one call is longer.
-fn variable_count() -> usize {
-    crate::fmi2::variables::table().len()
 }
 
 /// Refuses array lengths no real array can have.
@@ -246,12 +244,13 @@ pub unsafe extern "C" fn fmi2Instantiate(
             log_early("fmi2Instantiate: instanceName is NULL");
             return None;
         };
-        match guid {
-            Some(g) if g == crate::fmi2::GUID => {}
-            Some(g) => {
+        let model = match guid.as_deref().map(models::by_guid) {
+            Some(Some(model)) => model,
+            Some(None) => {
                 log_early(&format!(
-                    "fmi2Instantiate: GUID {g} does not match this FMU's {}: the modelDescription.xml belongs to another build",
-                    crate::fmi2::GUID
+                    "fmi2Instantiate: GUID {} does not match this FMU's: this library serves {}; the modelDescription.xml belongs to another build",
+                    guid.as_deref().unwrap_or_default(),
+                    models::served_guids()
                 ));
                 return None;
             }
@@ -259,7 +258,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
                 log_early("fmi2Instantiate: fmuGUID is NULL");
                 return None;
             }
-        }
+        };
         if fmuType != fmi2Type_fmi2CoSimulation {
             log_early("fmi2Instantiate: this FMU supports Co-Simulation only, not Model Exchange");
             return None;
@@ -281,7 +280,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
                 )
             };
         });
-        let instance = Instance::new(&name, sink, loggingOn != 0);
+        let instance = (model.instantiate)(&name, sink, loggingOn != 0);
         if instance.logs_calls() {
             let location =
                 resources
@@ -333,7 +332,7 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
     categories: *const fmi2String,
 ) -> fmi2Status {
     call(c, "fmi2SetDebugLogging", |inst| {
-        let known = crate::fmi2::variables::LOG_CATEGORIES.len();
+        let known = LOG_CATEGORIES.len();
         check_count(
             "fmi2SetDebugLogging",
             "nCategories",
@@ -377,11 +376,9 @@ const _: fmi2SetupExperimentTYPE = Some(fmi2SetupExperiment);
 /// `c` is an instance from `fmi2Instantiate`.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
-    call(
-        c,
-        "fmi2EnterInitializationMode",
-        Instance::enter_initialization_mode,
-    )
+    call(c, "fmi2EnterInitializationMode", |inst| {
+        inst.enter_initialization_mode()
+    })
 }
 const _: fmi2EnterInitializationModeTYPE = Some(fmi2EnterInitializationMode);
 
@@ -389,11 +386,9 @@ const _: fmi2EnterInitializationModeTYPE = Some(fmi2EnterInitializationMode);
 /// `c` is an instance from `fmi2Instantiate`.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
-    call(
-        c,
-        "fmi2ExitInitializationMode",
-        Instance::exit_initialization_mode,
-    )
+    call(c, "fmi2ExitInitializationMode", |inst| {
+        inst.exit_initialization_mode()
+    })
 }
 const _: fmi2ExitInitializationModeTYPE = Some(fmi2ExitInitializationMode);
 
@@ -401,7 +396,7 @@ const _: fmi2ExitInitializationModeTYPE = Some(fmi2ExitInitializationMode);
 /// `c` is an instance from `fmi2Instantiate`.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
-    call(c, "fmi2Terminate", Instance::terminate)
+    call(c, "fmi2Terminate", |inst| inst.terminate())
 }
 const _: fmi2TerminateTYPE = Some(fmi2Terminate);
 
@@ -409,31 +404,33 @@ const _: fmi2TerminateTYPE = Some(fmi2Terminate);
 /// `c` is an instance from `fmi2Instantiate`.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
-    call(c, "fmi2Reset", Instance::reset)
+    call(c, "fmi2Reset", |inst| inst.reset())
 }
 const _: fmi2ResetTYPE = Some(fmi2Reset);
 
 // ---------------------------------------------------------------- values
 
-/// Values read per `Instance::get` call by the `fmi2Get*` shims.
+/// Values read per `Fmu::get` call by the `fmi2Get*` shims.
 const GET_CHUNK: usize = 64;
 
 /// Reads values as f64 and converts them with `convert`.
 fn get_values<T>(
     c: fmi2Component,
     function: &'static str,
-    kind: &'static str,
+    kind: CallKind,
     vr: *const fmi2ValueReference,
     nvr: usize,
     value: *mut T,
     convert: impl Fn(f64) -> T,
 ) -> fmi2Status {
     call(c, function, |inst| {
-        check_count(function, "nvr", nvr, variable_count(), "variables")?;
+        check_count(function, "nvr", nvr, inst.variable_count(), "variables")?;
         // SAFETY: vr and value hold nvr elements per the FMI contract.
         let (vrs, out) = unsafe { (input(vr, nvr)?, output(value, nvr)?) };
-        // Checked here too: an empty call reaches no chunk.
-        inst.check_phase(Call::GetValues, function)?;
+        if vrs.is_empty() {
+            // No chunk below: the call's phase is checked all the same.
+            return inst.get(function, kind, &[], &mut []);
+        }
         // Read through a fixed buffer: nothing is allocated per call.
         let mut buffer = [0.0; GET_CHUNK];
         for (vrs, out) in vrs.chunks(GET_CHUNK).zip(out.chunks_mut(GET_CHUNK)) {
@@ -450,18 +447,17 @@ fn get_values<T>(
 fn set_values<T: Copy>(
     c: fmi2Component,
     function: &'static str,
-    kind: &'static str,
+    kind: CallKind,
     vr: *const fmi2ValueReference,
     nvr: usize,
     value: *const T,
     convert: impl Fn(T) -> f64,
 ) -> fmi2Status {
     call(c, function, |inst| {
-        check_count(function, "nvr", nvr, variable_count(), "variables")?;
+        check_count(function, "nvr", nvr, inst.variable_count(), "variables")?;
         // SAFETY: vr and value hold nvr elements per the FMI contract.
         let (vrs, given) = unsafe { (input(vr, nvr)?, input(value, nvr)?) };
-        let values: Vec<f64> = given.iter().map(|v| convert(*v)).collect();
-        inst.set(function, kind, vrs, &values)
+        inst.set(function, kind, vrs, &|k| convert(given[k]))
     })
 }
 
@@ -474,7 +470,7 @@ pub unsafe extern "C" fn fmi2GetReal(
     nvr: usize,
     value: *mut fmi2Real,
 ) -> fmi2Status {
-    get_values(c, "fmi2GetReal", "Real", vr, nvr, value, |v| v)
+    get_values(c, "fmi2GetReal", CallKind::Real, vr, nvr, value, |v| v)
 }
 const _: fmi2GetRealTYPE = Some(fmi2GetReal);
 
@@ -487,9 +483,15 @@ pub unsafe extern "C" fn fmi2GetInteger(
     nvr: usize,
     value: *mut fmi2Integer,
 ) -> fmi2Status {
-    get_values(c, "fmi2GetInteger", "Integer", vr, nvr, value, |v| {
-        v as fmi2Integer
-    })
+    get_values(
+        c,
+        "fmi2GetInteger",
+        CallKind::Integer,
+        vr,
+        nvr,
+        value,
+        |v| v as fmi2Integer,
+    )
 }
 const _: fmi2GetIntegerTYPE = Some(fmi2GetInteger);
 
@@ -502,9 +504,15 @@ pub unsafe extern "C" fn fmi2GetBoolean(
     nvr: usize,
     value: *mut fmi2Boolean,
 ) -> fmi2Status {
-    get_values(c, "fmi2GetBoolean", "Boolean", vr, nvr, value, |v| {
-        fmi2Boolean::from(v != 0.0)
-    })
+    get_values(
+        c,
+        "fmi2GetBoolean",
+        CallKind::Boolean,
+        vr,
+        nvr,
+        value,
+        |v| fmi2Boolean::from(v != 0.0),
+    )
 }
 const _: fmi2GetBooleanTYPE = Some(fmi2GetBoolean);
 
@@ -517,7 +525,7 @@ pub unsafe extern "C" fn fmi2GetString(
     nvr: usize,
     value: *mut fmi2String,
 ) -> fmi2Status {
-    get_values(c, "fmi2GetString", "String", vr, nvr, value, |_| {
+    get_values(c, "fmi2GetString", CallKind::String, vr, nvr, value, |_| {
         ptr::null()
     })
 }
@@ -532,7 +540,7 @@ pub unsafe extern "C" fn fmi2SetReal(
     nvr: usize,
     value: *const fmi2Real,
 ) -> fmi2Status {
-    set_values(c, "fmi2SetReal", "Real", vr, nvr, value, |v| v)
+    set_values(c, "fmi2SetReal", CallKind::Real, vr, nvr, value, |v| v)
 }
 const _: fmi2SetRealTYPE = Some(fmi2SetReal);
 
@@ -545,7 +553,15 @@ pub unsafe extern "C" fn fmi2SetInteger(
     nvr: usize,
     value: *const fmi2Integer,
 ) -> fmi2Status {
-    set_values(c, "fmi2SetInteger", "Integer", vr, nvr, value, f64::from)
+    set_values(
+        c,
+        "fmi2SetInteger",
+        CallKind::Integer,
+        vr,
+        nvr,
+        value,
+        f64::from,
+    )
 }
 const _: fmi2SetIntegerTYPE = Some(fmi2SetInteger);
 
@@ -558,13 +574,21 @@ pub unsafe extern "C" fn fmi2SetBoolean(
     nvr: usize,
     value: *const fmi2Boolean,
 ) -> fmi2Status {
-    set_values(c, "fmi2SetBoolean", "Boolean", vr, nvr, value, |v| {
-        if v != 0 {
-            1.0
-        } else {
-            0.0
-        }
-    })
+    set_values(
+        c,
+        "fmi2SetBoolean",
+        CallKind::Boolean,
+        vr,
+        nvr,
+        value,
+        |v| {
+            if v != 0 {
+                1.0
+            } else {
+                0.0
+            }
+        },
+    )
 }
 const _: fmi2SetBooleanTYPE = Some(fmi2SetBoolean);
 
@@ -577,7 +601,9 @@ pub unsafe extern "C" fn fmi2SetString(
     nvr: usize,
     value: *const fmi2String,
 ) -> fmi2Status {
-    set_values(c, "fmi2SetString", "String", vr, nvr, value, |_| 0.0)
+    set_values(c, "fmi2SetString", CallKind::String, vr, nvr, value, |_| {
+        0.0
+    })
 }
 const _: fmi2SetStringTYPE = Some(fmi2SetString);
 
@@ -831,7 +857,7 @@ pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
             "fmi2SetRealInputDerivatives",
             "nvr",
             nvr,
-            variable_count(),
+            inst.variable_count(),
             "variables",
         )?;
         // SAFETY: the three arrays hold nvr elements per the standard.
@@ -1079,7 +1105,7 @@ mod tests {
         let ints = [8];
         let mut bytes = [0u8; 8];
         let mut state: fmi2FMUstate = ptr::null_mut();
-        for n in [variable_count() + 1, 1 << 32, usize::MAX] {
+        for n in [variables::table().len() + 1, 1 << 32, usize::MAX] {
             // SAFETY: the arrays hold one element; the count is refused before they are read.
             unsafe {
                 assert_eq!(
@@ -1120,7 +1146,7 @@ mod tests {
             .iter()
             .any(|m| m.contains("fmi2DeSerializeFMUstate: size = ")));
         // Still usable: the largest legal count works.
-        let all: Vec<u32> = (0..variable_count() as u32).collect();
+        let all: Vec<u32> = (0..variables::table().len() as u32).collect();
         let mut values = vec![0.0; all.len()];
         let reals: Vec<u32> = all
             .iter()

@@ -1,21 +1,32 @@
-//! The FMI 2.0 Co-Simulation export of the model.
+//! The FMI 2.0 Co-Simulation export: one generic layer and one binding per
+//! model, in one cdylib that serves every model (the GUID given to
+//! `fmi2Instantiate` selects it).
 //!
-//! * [`variables`]: the variable table, the one source of truth.
-//! * `description.rs` (build script only): writes `modelDescription.xml`.
+//! Generic: [`machine`] (state machine), [`table`] (variable-table types),
+//! [`clock`] (time), [`instance`] (values, set, step, states of any model),
+//! [`snapshot`] (FMU-state framing), [`status`], [`uri`], [`fingerprint`],
+//! `description.rs` (build script only: writes a model's description), and
+//! the C functions in `ffi`. Per model: [`models`] ([`binding::Binding`]
+//! implementations and their tables, and the registry).
 
-pub mod variables;
-
-/// The generated `modelDescription.xml` this library serves.
-pub const MODEL_DESCRIPTION: &str = include_str!(concat!(env!("OUT_DIR"), "/modelDescription.xml"));
-
-/// The GUID of [`MODEL_DESCRIPTION`], checked by `fmi2Instantiate`.
-pub const GUID: &str = include_str!(concat!(env!("OUT_DIR"), "/guid.txt"));
-
+pub mod binding;
+pub mod clock;
 pub mod fingerprint;
 pub mod instance;
 pub mod machine;
-pub mod simulation;
+pub mod models;
 pub mod snapshot;
+pub mod status;
+pub mod table;
 pub mod uri;
 
 mod ffi;
+
+/// The CompressorSuspension variable table (its value references are frozen).
+pub use models::compressor_variables as variables;
+
+/// The generated `modelDescription.xml` of CompressorSuspension.
+pub const MODEL_DESCRIPTION: &str = crate::generated_description!("CompressorSuspension");
+
+/// The GUID of [`MODEL_DESCRIPTION`].
+pub const GUID: &str = crate::generated_guid!("CompressorSuspension");

@@ -1,7 +1,10 @@
-//! `documentation/index.html` of the FMU, generated from the variable table.
+//! `documentation/index.html` of each model's FMU: the model's own page
+//! text around the rows generated from its variable table.
 
-use compressor_suspension::fmi2::variables::{table, ValueType};
-use compressor_suspension::fmi2::GUID;
+use compressor_suspension::fmi2::models::Entry;
+use compressor_suspension::fmi2::table::ValueType;
+
+use crate::MasterError;
 
 fn escape(text: &str) -> String {
     text.replace('&', "&amp;")
@@ -9,9 +12,9 @@ fn escape(text: &str) -> String {
         .replace('>', "&gt;")
 }
 
-fn variable_rows() -> String {
+fn variable_rows(model: &Entry) -> String {
     let mut rows = String::new();
-    for (vr, v) in table().iter().enumerate() {
+    for (vr, v) in (model.variables)().iter().enumerate() {
         let kind = match v.value_type {
             ValueType::Real => "Real".to_string(),
             ValueType::Integer => "Integer".to_string(),
@@ -37,15 +40,25 @@ fn variable_rows() -> String {
     rows
 }
 
-/// The page.
-pub fn index_html() -> String {
+/// The page of `model`.
+pub fn index_html(model: &Entry) -> Result<String, MasterError> {
+    match model.identifier {
+        "CompressorSuspension" => Ok(compressor_suspension(model)),
+        other => Err(MasterError::Experiment(format!(
+            "no documentation page is written for model {other}"
+        ))),
+    }
+}
+
+fn compressor_suspension(model: &Entry) -> String {
+    let guid = model.guid;
     format!(
         r#"<!DOCTYPE html>
 <html lang="en"><head><meta charset="utf-8"><title>CompressorSuspension FMU</title>
 <style>body{{font-family:sans-serif;max-width:70em;margin:2em auto}}table{{border-collapse:collapse}}td,th{{border:1px solid #ccc;padding:2px 6px;font-size:90%}}</style></head>
 <body>
 <h1>CompressorSuspension: a hermetic compressor on four helical springs</h1>
-<p>FMI 2.0 Co-Simulation FMU, GUID <code>{GUID}</code>. The compressor block is a 6-DoF rigid body on four
+<p>FMI 2.0 Co-Simulation FMU, GUID <code>{guid}</code>. The compressor block is a 6-DoF rigid body on four
 vertical helical springs inside a rigid shell, shaken by the piston's inertia force and the crank's
 rotating unbalance at the force point 51 mm above the centre of gravity. Outputs are the accelerations at a
 sensor point, the body motion, the load on the shell through the springs and running RMS values.</p>
@@ -93,6 +106,6 @@ print(result['rms.objective'][-1])
 {rows}</table>
 </body></html>
 "#,
-        rows = variable_rows()
+        rows = variable_rows(model)
     )
 }

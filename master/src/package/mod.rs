@@ -1,14 +1,15 @@
-//! Packaging the FMU: the FMU library cargo built, its generated model
-//! description and documentation, zipped deterministically (fixed order and
-//! timestamps: the same inputs give the same bytes).
+//! Packaging an FMU of one of the library's models: the FMU library cargo
+//! built (the same file for every model, named after the model's
+//! identifier), the model's generated description and documentation, zipped
+//! deterministically (fixed order and timestamps: the same inputs give the
+//! same bytes).
 
 mod docs;
 
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
-use compressor_suspension::fmi2::variables::MODEL_IDENTIFIER;
-use compressor_suspension::fmi2::MODEL_DESCRIPTION;
+use compressor_suspension::fmi2::models::{self, Entry};
 use zip::write::SimpleFileOptions;
 use zip::{CompressionMethod, DateTime, ZipWriter};
 
@@ -40,8 +41,34 @@ pub fn default_library() -> Result<PathBuf, MasterError> {
     ))
 }
 
-/// The FMU archive around the library `binary`.
+/// The model every packaging call without a model name builds.
+pub const DEFAULT_MODEL: &str = "CompressorSuspension";
+
+/// The registry entry of the model named `identifier`.
+pub fn model(identifier: &str) -> Result<&'static Entry, MasterError> {
+    models::by_identifier(identifier).map_err(MasterError::Experiment)
+}
+
+/// The CompressorSuspension FMU archive around the library `binary`.
 pub fn archive(binary: &[u8]) -> Result<Vec<u8>, MasterError> {
+    archive_model(model(DEFAULT_MODEL)?, binary)
+}
+
+/// The FMU archive of `model` around the library `binary`.
+pub fn archive_model(model: &Entry, binary: &[u8]) -> Result<Vec<u8>, MasterError> {
+    let html = docs::index_html(model)?;
+    archive_parts(model.identifier, model.description, binary, Some(&html))
+}
+
+/// An FMU archive of the given parts: `description` as
+/// `modelDescription.xml`, `binary` as `binaries/linux64/<identifier>.so`
+/// and, when given, `documentation/index.html`.
+pub fn archive_parts(
+    identifier: &str,
+    description: &str,
+    binary: &[u8],
+    html: Option<&str>,
+) -> Result<Vec<u8>, MasterError> {
     let fail = |name: &str, e: &dyn std::fmt::Display| {
         MasterError::Experiment(format!("cannot add {name} to the FMU: {e}"))
     };
@@ -50,24 +77,17 @@ pub fn archive(binary: &[u8]) -> Result<Vec<u8>, MasterError> {
         .compression_method(CompressionMethod::Deflated)
         .last_modified_time(DateTime::default())
         .unix_permissions(0o644);
-    let entries: [(String, Vec<u8>); 3] = [
-        (
-            "modelDescription.xml".to_string(),
-            MODEL_DESCRIPTION.as_bytes().to_vec(),
-        ),
-        (
-            format!("binaries/linux64/{MODEL_IDENTIFIER}.so"),
-            binary.to_vec(),
-        ),
-        (
-            "documentation/index.html".to_string(),
-            docs::index_html().into_bytes(),
-        ),
+    let binary_name = format!("binaries/linux64/{identifier}.so");
+    let mut entries: Vec<(&str, &[u8])> = vec![
+        ("modelDescription.xml", description.as_bytes()),
+        (&binary_name, binary),
     ];
+    if let Some(html) = html {
+        entries.push(("documentation/index.html", html.as_bytes()));
+    }
     for (name, bytes) in entries {
-        zip.start_file(name.as_str(), options)
-            .map_err(|e| fail(&name, &e))?;
-        zip.write_all(&bytes).map_err(|e| fail(&name, &e))?;
+        zip.start_file(name, options).map_err(|e| fail(name, &e))?;
+        zip.write_all(bytes).map_err(|e| fail(name, &e))?;
     }
     let cursor = zip
         .finish()
@@ -121,9 +141,20 @@ pub fn check_library(library: &Path, binary: &[u8]) -> Result<(), MasterError> {
     Ok(())
 }
 
-/// Reads and checks the library at `library` and writes the FMU to
-/// `output`; returns its size.
+/// Reads and checks the library at `library` and writes the
+/// CompressorSuspension FMU to `output`; returns its size.
 pub fn build_fmu(library: &Path, output: &Path) -> Result<usize, MasterError> {
+    build_model_fmu(DEFAULT_MODEL, library, output)
+}
+
+/// Reads and checks the library at `library` and writes the FMU of the
+/// model `identifier` to `output`; returns its size.
+pub fn build_model_fmu(
+    identifier: &str,
+    library: &Path,
+    output: &Path,
+) -> Result<usize, MasterError> {
+    let model = model(identifier)?;
     let binary = std::fs::read(library).map_err(|e| {
         MasterError::input(
             library,
@@ -131,7 +162,7 @@ pub fn build_fmu(library: &Path, output: &Path) -> Result<usize, MasterError> {
         )
     })?;
     check_library(library, &binary)?;
-    let bytes = archive(&binary)?;
+    let bytes = archive_model(model, &binary)?;
     crate::error::write_file(output, &bytes)?;
     Ok(bytes.len())
 }

@@ -1,9 +1,8 @@
-//! `suspension build-fmu`: zips the FMU library with its model description
-//! and documentation into `fmu/CompressorSuspension.fmu`.
+//! `suspension build-fmu`: zips the FMU library with a model's description
+//! and documentation into `fmu/<Model>.fmu`.
 
 use std::path::PathBuf;
 
-use compressor_suspension::fmi2::MODEL_DESCRIPTION;
 use suspension_master::package;
 
 use crate::files::{refuse_input_overwrite, write_text};
@@ -12,14 +11,17 @@ use crate::CliResult;
 /// Options of `suspension build-fmu`.
 #[derive(clap::Args, Debug)]
 pub struct Args {
-    /// Where to write the FMU.
-    #[arg(long, short, default_value = "fmu/CompressorSuspension.fmu")]
-    output: PathBuf,
+    /// The model to package (its model identifier); the library serves every model.
+    #[arg(long, default_value = package::DEFAULT_MODEL)]
+    model: String,
+    /// Where to write the FMU [default: fmu/<MODEL>.fmu].
+    #[arg(long, short)]
+    output: Option<PathBuf>,
     /// The FMU's shared library; by default the one cargo built next to this program.
     #[arg(long, value_name = "FILE.so")]
     library: Option<PathBuf>,
     /// Also write the model description to this file (the committed copy is
-    /// `modelDescription/modelDescription.xml`).
+    /// `modelDescription/<MODEL>.xml`).
     #[arg(long, value_name = "FILE.xml")]
     write_description: Option<PathBuf>,
 }
@@ -30,11 +32,16 @@ pub fn run(args: &Args) -> CliResult<()> {
         Some(path) => path.clone(),
         None => package::default_library()?,
     };
-    refuse_input_overwrite(&args.output, &[&library])?;
-    let size = package::build_fmu(&library, &args.output)?;
+    let model = package::model(&args.model)?;
+    let output = args
+        .output
+        .clone()
+        .unwrap_or_else(|| PathBuf::from(format!("fmu/{}.fmu", model.identifier)));
+    refuse_input_overwrite(&output, &[&library])?;
+    let size = package::build_model_fmu(model.identifier, &library, &output)?;
     if let Some(path) = &args.write_description {
-        write_text(path, MODEL_DESCRIPTION)?;
+        write_text(path, model.description)?;
     }
-    println!("wrote {} ({size} bytes)", args.output.display());
+    println!("wrote {} ({size} bytes)", output.display());
     Ok(())
 }

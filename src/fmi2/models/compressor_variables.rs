@@ -1,6 +1,6 @@
-//! The FMU's variable table: the one source of truth for the value
-//! references the FMU serves, the `modelDescription.xml` that `build.rs`
-//! writes, its GUID, and the FMU's HTML documentation.
+//! The CompressorSuspension FMU's variable table: the one source of truth
+//! for the value references it serves, the `modelDescription.xml` that
+//! `build.rs` writes, its GUID, and its HTML documentation.
 //!
 //! Model parameters come from the physics parameter table
 //! (`model::params::SPECS`) with their names, ranges, units and descriptions;
@@ -9,72 +9,11 @@
 
 use std::sync::LazyLock;
 
-use crate::model::choices::StartMode;
-use crate::model::params::{Enumeration, Kind, Param, Parameters};
+use crate::fmi2::table::{self, Interface};
+pub use crate::fmi2::table::{Causality, UnitDefinition, ValueType, Variability};
+use crate::model::choices::{StartMode, ENUMERATIONS};
+use crate::model::params::{Kind, Param, Parameters};
 use crate::model::presets;
-
-/// FMI causality.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Causality {
-    /// Set by the user before or during the run.
-    Parameter,
-    /// Computed from parameters.
-    CalculatedParameter,
-    /// Set by the importer at communication points.
-    Input,
-    /// Computed by the FMU.
-    Output,
-    /// Time.
-    Independent,
-}
-
-impl Causality {
-    /// The attribute value in `modelDescription.xml`.
-    pub fn as_str(self) -> &'static str {
-        match self {
-            Causality::Parameter => "parameter",
-            Causality::CalculatedParameter => "calculatedParameter",
-            Causality::Input => "input",
-            Causality::Output => "output",
-            Causality::Independent => "independent",
-        }
-    }
-}
-
-/// FMI variability.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Variability {
-    /// Set before initialisation only.
-    Fixed,
-    /// Settable between steps, effective from the next step.
-    Tunable,
-    /// Changes continuously.
-    Continuous,
-}
-
-impl Variability {
-    /// The attribute value in `modelDescription.xml`.
-    pub fn as_str(self) -> &'static str {
-        match self {
-            Variability::Fixed => "fixed",
-            Variability::Tunable => "tunable",
-            Variability::Continuous => "continuous",
-        }
-    }
-}
-
-/// FMI type of a variable.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum ValueType {
-    /// `fmi2Real`.
-    Real,
-    /// `fmi2Integer`.
-    Integer,
-    /// `fmi2Boolean`.
-    Boolean,
-    /// An enumeration, read and written as `fmi2Integer`.
-    Enumeration(&'static Enumeration),
-}
 
 /// FMU settings that are not model parameters.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -147,37 +86,10 @@ pub enum Source {
 }
 
 /// One row of the table; its value reference is its index.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Variable {
-    /// Structured name.
-    pub name: &'static str,
-    /// What it means.
-    pub description: &'static str,
-    /// FMI type.
-    pub value_type: ValueType,
-    /// FMI causality.
-    pub causality: Causality,
-    /// FMI variability.
-    pub variability: Variability,
-    /// SI unit, empty when dimensionless.
-    pub unit: &'static str,
-    /// Display unit, if any.
-    pub display_unit: Option<&'static str>,
-    /// Declared minimum and maximum.
-    pub range: Option<(f64, f64)>,
-    /// Start value (parameters and inputs).
-    pub start: Option<f64>,
-    /// Where the value lives.
-    pub source: Source,
-    /// Whether an output depends directly on the crank-speed input.
-    pub feedthrough: bool,
-}
+pub type Variable = table::Variable<Source>;
 
 /// The FMU's model identifier (library and archive name).
 pub const MODEL_IDENTIFIER: &str = "CompressorSuspension";
-
-/// A unit: name, SI base-unit exponents (kg, m, s, rad), display units (name, factor).
-pub type UnitDefinition = (&'static str, [i32; 4], &'static [(&'static str, f64)]);
 
 /// The units the variables use.
 pub const UNITS: &[UnitDefinition] = &[
@@ -196,19 +108,6 @@ pub const UNITS: &[UnitDefinition] = &[
     ("rad", [0, 0, 0, 1], &[("deg", 57.295_779_513_082_32)]),
     ("rad/s", [0, 0, -1, 1], &[]),
     ("rad/s2", [0, 0, -2, 1], &[]),
-];
-
-/// Log categories: name and description.
-pub const LOG_CATEGORIES: &[(&str, &str)] = &[
-    (
-        "logStatusError",
-        "errors: refused calls and values, failed steps",
-    ),
-    ("logStatusWarning", "warnings"),
-    (
-        "logCalls",
-        "the name of every FMI call on an instance (debug)",
-    ),
 ];
 
 /// Model parameters that may change between steps.
@@ -668,12 +567,21 @@ pub fn table() -> &'static [Variable] {
     &TABLE
 }
 
+/// The interface `build.rs` writes the model description from.
+pub fn interface() -> Interface<Source> {
+    Interface {
+        identifier: MODEL_IDENTIFIER,
+        description: "Hermetic refrigerator compressor on four helical springs: 6-DoF rigid body, \
+             slider-crank and unbalance excitation, exact linear time integration",
+        variables: table(),
+        units: UNITS,
+        enumerations: &ENUMERATIONS,
+    }
+}
+
 /// Value reference of the variable named `name`.
 pub fn value_reference(name: &str) -> Option<u32> {
-    table()
-        .iter()
-        .position(|v| v.name == name)
-        .map(|i| i as u32)
+    table::value_reference_in(table(), name)
 }
 
 /// Value reference of the variable named `name`, or an error naming the
@@ -690,7 +598,6 @@ pub fn lookup(name: &str) -> Result<u32, String> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::model::choices::ENUMERATIONS;
 
     #[test]
     fn every_enumeration_a_variable_uses_is_declared() {

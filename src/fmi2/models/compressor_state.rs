@@ -1,14 +1,12 @@
-//! The values that define an FMU instance: what `fmi2Reset` restores and an
-//! FMU state saves. Shared by the instance and the state format.
+//! The CompressorSuspension model's values that `fmi2Reset` restores and an
+//! FMU state saves (the clock is the generic layer's).
 
-use crate::fmi2::machine::Phase;
+use crate::fmi2::clock::Clock;
 use crate::model::{Parameters, StartMode, State};
 
-/// Everything that `fmi2Reset` restores and an FMU state saves.
+/// The model's part of an instance: parameters, settings, motion, RMS.
 #[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
-pub struct Simulation {
-    /// Where the instance is.
-    pub phase: Phase,
+pub struct CompressorState {
     /// Model parameters and the crank-speed input.
     pub params: Parameters,
     /// `start.mode` (serialised as its FMI number).
@@ -20,17 +18,6 @@ pub struct Simulation {
     /// Crank-speed derivative now, for the outputs [Hz/s]: the one the last
     /// step ramped with, or the one set for the coming step.
     pub speed_rate_now: f64,
-    /// From `fmi2SetupExperiment`.
-    pub start_time: f64,
-    /// From `fmi2SetupExperiment`, if defined.
-    pub stop_time: Option<f64>,
-    /// Current time [s], a compensated sum of the steps.
-    pub time: f64,
-    /// Kahan compensation of `time`.
-    pub time_error: f64,
-    /// Sum of |t| over the ends of the steps taken [s]: bounds the rounding
-    /// error of a master that sums its time step by step.
-    pub time_magnitude_sum: f64,
     /// Body motion and crank angle.
     pub motion: MotionState,
     /// Integral of the squared sensor acceleration per axis since
@@ -38,11 +25,6 @@ pub struct Simulation {
     pub rms_integral: [f64; 3],
     /// Kahan compensation of `rms_integral`.
     pub rms_error: [f64; 3],
-    /// End time of the last successful step.
-    pub last_successful_time: f64,
-    /// Whether the FMU asks the master to end the run (`fmi2Terminated`);
-    /// this model never does.
-    pub terminated: bool,
 }
 
 /// The serialisable part of a [`State`].
@@ -83,37 +65,29 @@ impl MotionState {
     }
 }
 
-impl Simulation {
+impl CompressorState {
     /// The values of a freshly instantiated instance.
-    pub fn fresh() -> Simulation {
-        Simulation {
-            phase: Phase::Instantiated,
+    pub fn fresh() -> CompressorState {
+        CompressorState {
             params: Parameters::default(),
             start_mode: StartMode::Periodic,
             rms_start: 0.0,
             speed_rate: 0.0,
             speed_rate_now: 0.0,
-            start_time: 0.0,
-            stop_time: None,
-            time: 0.0,
-            time_error: 0.0,
-            time_magnitude_sum: 0.0,
             motion: MotionState::from(&State::rest(0.0)),
             rms_integral: [0.0; 3],
             rms_error: [0.0; 3],
-            last_successful_time: 0.0,
-            terminated: false,
         }
     }
 
     /// When the running RMS starts counting [s].
-    pub fn rms_begin(&self) -> f64 {
-        self.rms_start.max(self.start_time)
+    pub fn rms_begin(&self, clock: &Clock) -> f64 {
+        self.rms_start.max(clock.start_time)
     }
 
     /// Time covered by the running RMS so far [s].
-    pub fn rms_duration(&self) -> f64 {
-        (self.time - self.rms_begin()).max(0.0)
+    pub fn rms_duration(&self, clock: &Clock) -> f64 {
+        (clock.time - self.rms_begin(clock)).max(0.0)
     }
 
     /// Adds `integral` (per axis) to the running integral, compensated.
@@ -128,9 +102,9 @@ impl Simulation {
     }
 
     /// Running RMS of the sensor acceleration along `axis` [m/s^2]: the time
-    /// average of its square since [`Simulation::rms_begin`].
-    pub fn rms(&self, axis: usize) -> f64 {
-        let duration = self.rms_duration();
+    /// average of its square since [`CompressorState::rms_begin`].
+    pub fn rms(&self, clock: &Clock, axis: usize) -> f64 {
+        let duration = self.rms_duration(clock);
         if duration > 0.0 {
             (self.rms_integral[axis].max(0.0) / duration).sqrt()
         } else {

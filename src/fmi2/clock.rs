@@ -1,0 +1,187 @@
+//! The time bookkeeping every model shares: the phase, the experiment's
+//! start and stop, the FMU's time as a compensated sum of the steps, and the
+//! tolerance with which a master's communication point must match it.
+
+use crate::fmi2::machine::Phase;
+
+/// The part of an instance's state that is not the model's: what
+/// `fmi2Reset` restores and an FMU state saves besides the model's values.
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct Clock {
+    /// Where the instance is.
+    pub phase: Phase,
+    /// From `fmi2SetupExperiment`.
+    pub start_time: f64,
+    /// From `fmi2SetupExperiment`, if defined.
+    pub stop_time: Option<f64>,
+    /// Current time [s], a compensated sum of the steps.
+    pub time: f64,
+    /// Kahan compensation of `time`.
+    pub time_error: f64,
+    /// Sum of |t| over the ends of the steps taken [s]: bounds the rounding
+    /// error of a master that sums its time step by step.
+    pub time_magnitude_sum: f64,
+    /// End time of the last successful step.
+    pub last_successful_time: f64,
+    /// Whether the FMU asks the master to end the run (`fmi2Terminated`);
+    /// no model of this library does.
+    pub terminated: bool,
+}
+
+impl Clock {
+    /// The clock of a freshly instantiated instance.
+    pub fn fresh() -> Clock {
+        Clock {
+            phase: Phase::Instantiated,
+            start_time: 0.0,
+            stop_time: None,
+            time: 0.0,
+            time_error: 0.0,
+            time_magnitude_sum: 0.0,
+            last_successful_time: 0.0,
+            terminated: false,
+        }
+    }
+
+    /// Whether initialisation is done (the model runs on its own state).
+    pub fn is_initialised(&self) -> bool {
+        !matches!(self.phase, Phase::Instantiated | Phase::InitializationMode)
+    }
+
+    /// Puts the time back to `start` with no steps taken.
+    pub fn restart(&mut self, start: f64) {
+        self.start_time = start;
+        self.time = start;
+        self.time_error = 0.0;
+        self.time_magnitude_sum = 0.0;
+        self.last_successful_time = start;
+    }
+
+    /// The largest |t - t_fmu| that `fmi2DoStep` accepts as rounding [s].
+    ///
+    /// A master that sums `t += h` rounds each sum by at most half an ulp,
+    /// `eps/2 |t_k|`, so after the steps so far its time is off by at most
+    /// `eps/2` times the sum of |t_k| over the step ends, which the clock
+    /// keeps. Twice that, plus 16 ulps of the largest time involved (for
+    /// masters that compute `t0 + k h` and for the start time), is the
+    /// tolerance.
+    pub fn tolerance(&self, t: f64) -> f64 {
+        let scale = self.start_time.abs().max(self.time.abs()).max(t.abs());
+        f64::EPSILON * (16.0 * scale + self.time_magnitude_sum)
+    }
+
+    /// Checks a step from `t` over `h` against the clock; the message names
+    /// the values and what is valid.
+    pub fn check_step(&self, function: &str, t: f64, h: f64) -> Result<(), String> {
+        if !(h > 0.0 && h.is_finite()) {
+            return Err(format!(
+                "{function}: communicationStepSize = {h} must be positive and finite"
+            ));
+        }
+        let now = self.time;
+        let tolerance = self.tolerance(t);
+        if !(t.is_finite() && (t - now).abs() <= tolerance) {
+            return Err(format!(
+                "{function}: currentCommunicationPoint = {t} s does not match the FMU's time {now} s \
+                 (the rounding of a master's time allows {tolerance:e} s)"
+            ));
+        }
+        if let Some(stop) = self.stop_time {
+            if now + h > stop + 1e3 * f64::EPSILON * stop.abs().max(1.0) {
+                return Err(format!(
+                    "{function}: a step from {now} by {h} ends past stopTime = {stop}"
+                ));
+            }
+        }
+        Ok(())
+    }
+
+    /// Advances the time by `h` with compensated summation, so that start +
+    /// sum of h stays exact to rounding over any number of steps.
+    pub fn advance(&mut self, h: f64) {
+        let now = self.time;
+        let y = h - self.time_error;
+        let sum = now + y;
+        self.time_error = (sum - now) - y;
+        self.time = sum;
+        self.time_magnitude_sum += sum.abs();
+        self.last_successful_time = sum;
+    }
+
+    /// Every value finite and consistent: what a restored state must satisfy.
+    pub fn check(&self) -> Result<(), String> {
+        let times = [
+            ("startTime", self.start_time),
+            ("time", self.time),
+            ("last successful time", self.last_successful_time),
+            ("stopTime", self.stop_time.unwrap_or(self.start_time)),
+        ];
+        for (name, value) in times {
+            if !value.is_finite() {
+                return Err(format!("{name} = {value} is not finite"));
+            }
+        }
+        if self.stop_time.is_some_and(|stop| stop < self.start_time) {
+            return Err("stopTime is before startTime".to_string());
+        }
+        if self.time < self.start_time || self.last_successful_time != self.time {
+            return Err(format!(
+                "time = {} is not a step end after startTime = {}",
+                self.time, self.start_time
+            ));
+        }
+        if self.time_error.is_nan()
+            || self.time_error.abs() > 4.0 * f64::EPSILON * self.time.abs().max(f64::MIN_POSITIVE)
+        {
+            return Err(format!(
+                "the time compensation {} exceeds the rounding of time = {}",
+                self.time_error, self.time
+            ));
+        }
+        if !(self.time_magnitude_sum.is_finite() && self.time_magnitude_sum >= 0.0) {
+            return Err(format!(
+                "the time magnitude sum {} is not a sum of step ends",
+                self.time_magnitude_sum
+            ));
+        }
+        if self.terminated || self.phase == Phase::Fatal {
+            return Err(format!("phase {} cannot be restored", self.phase.name()));
+        }
+        if !self.is_initialised() && self.time != self.start_time {
+            return Err("a state before initialisation holds a run".to_string());
+        }
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn ten_million_steps_of_a_millisecond_do_not_drift() {
+        let mut clock = Clock::fresh();
+        for _ in 0..10_000_000 {
+            clock.advance(1e-3);
+        }
+        // Compensated: within a few ulps of 1e4 s (naive summation is off by ~1e-9 s).
+        assert!(
+            (clock.time - 1e4).abs() <= 4.0 * f64::EPSILON * 1e4,
+            "{}",
+            clock.time
+        );
+        assert!(clock.check_step("fmi2DoStep", 1e4, 1e-3).is_ok());
+    }
+
+    #[test]
+    fn a_step_past_stop_time_by_more_than_rounding_is_refused() {
+        let mut clock = Clock::fresh();
+        clock.stop_time = Some(3.0);
+        clock.restart(0.0);
+        clock.advance(3.0 - 1e-3);
+        // fmi-sim ends at 3.0000000000000004: accepted.
+        assert!(clock.check_step("f", clock.time, 1e-3 + 4.4e-16).is_ok());
+        let err = clock.check_step("f", clock.time, 2e-3).unwrap_err();
+        assert!(err.contains("past stopTime = 3"), "{err}");
+    }
+}
