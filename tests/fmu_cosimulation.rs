@@ -349,9 +349,15 @@ fn a_different_guid_is_refused_at_instantiation() {
     common::capture_logs();
     let import: fmi::fmi2::import::Fmi2Import = fmi::import::from_path(&path).unwrap();
     assert!(import.instantiate_cs("wrong-guid", false, false).is_err());
-    assert!(messages_of("wrong-guid")
-        .iter()
-        .any(|m| m.contains("does not match this FMU's")));
+    // The message lists every GUID the library serves, with its model.
+    let served = format!("{} (CompressorSuspension)", compressor_suspension::fmi2::GUID);
+    assert!(
+        messages_of("wrong-guid")
+            .iter()
+            .any(|m| m.contains("does not match this FMU's") && m.contains(&served)),
+        "{:?}",
+        messages_of("wrong-guid")
+    );
 }
 
 #[test]

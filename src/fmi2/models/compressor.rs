@@ -56,12 +56,15 @@ impl Compressor {
     }
 
     /// The model for the current parameters, built when missing.
+    /// (Matched in place: an integrator holds kilobytes of matrices, too
+    /// many to move on every step.)
     fn integrator(&mut self) -> Result<&mut Integrator, ModelError> {
-        let integrator = match self.integrator.take() {
-            Some(integrator) => integrator,
-            None => Integrator::new(&Model::new(&self.state.params)?)?,
-        };
-        Ok(self.integrator.insert(integrator))
+        Ok(match self.integrator {
+            Some(ref mut integrator) => integrator,
+            None => self
+                .integrator
+                .insert(Integrator::new(&Model::new(&self.state.params)?)?),
+        })
     }
 
     fn omega(&self) -> f64 {
@@ -94,15 +97,15 @@ impl Compressor {
     }
 
     fn outputs(&mut self, clock: &Clock) -> Result<&Outputs, ModelError> {
-        let outputs = match self.outputs.take() {
-            Some(outputs) => outputs,
+        Ok(match self.outputs {
+            Some(ref outputs) => outputs,
             None => {
                 let state = self.current_state(clock)?;
                 let (omega, alpha) = (self.omega(), self.alpha_now());
-                self.integrator()?.outputs(&state, omega, alpha)
+                let outputs = self.integrator()?.outputs(&state, omega, alpha);
+                self.outputs.insert(outputs)
             }
-        };
-        Ok(self.outputs.insert(outputs))
+        })
     }
 
     fn derived(&mut self, which: Derived) -> Result<f64, ModelError> {
