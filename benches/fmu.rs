@@ -140,13 +140,21 @@ fn in_process() -> f64 {
     start.elapsed().as_secs_f64() / STEPS as f64 * 1e9
 }
 
-/// ns per step of the library's own step with the RMS integral and the
-/// outputs: what the binding's step calls, without the FMI layer.
-fn library_step() -> (f64, f64) {
+/// ns per step of the library's own calls, without the FMI layer: the state
+/// update alone, with the outputs, and with the exact RMS integral and the
+/// outputs (what the binding's step calls).
+fn library_step() -> [f64; 3] {
     let model = Model::new(&Parameters::default()).unwrap();
     let omega = model.omega;
     let mut integrator = Integrator::new(&model).unwrap();
     let mut state = State::periodic(&model, omega, 0.0).unwrap();
+    let start = Instant::now();
+    for _ in 0..STEPS {
+        integrator
+            .step(black_box(&mut state), H, omega, 0.0)
+            .unwrap();
+    }
+    let update = start.elapsed().as_secs_f64() / STEPS as f64 * 1e9;
     let start = Instant::now();
     for _ in 0..STEPS {
         integrator
@@ -164,7 +172,7 @@ fn library_step() -> (f64, f64) {
         black_box(integrator.outputs(&state, omega, 0.0));
     }
     let with_integral = start.elapsed().as_secs_f64() / STEPS as f64 * 1e9;
-    (plain, with_integral)
+    [update, plain, with_integral]
 }
 
 const FMPY: &str = r#"
@@ -235,13 +243,14 @@ fn main() {
     );
     let layer = (0..3).map(|_| in_process()).fold(f64::INFINITY, f64::min);
     println!("in-process layer+model: {layer:7.1} ns per do_step + get(3), no C ABI (best of 3)");
-    let (plain, with_integral) = (0..3)
+    let [update, plain, with_integral] = (0..3)
         .map(|_| library_step())
-        .fold((f64::INFINITY, f64::INFINITY), |(a, b), (c, d)| {
-            (a.min(c), b.min(d))
+        .fold([f64::INFINITY; 3], |best, t| {
+            std::array::from_fn(|k| best[k].min(t[k]))
         });
     println!(
-        "library:                {plain:7.1} ns per step + outputs, {with_integral:7.1} ns with the exact RMS integral (best of 3)"
+        "library:                {update:7.1} ns per state update, {plain:7.1} with the outputs, \
+         {with_integral:7.1} with the exact RMS integral too (best of 3)"
     );
     match through_fmpy(&fmu) {
         Ok(ns) => println!(

@@ -350,7 +350,10 @@ fn a_different_guid_is_refused_at_instantiation() {
     let import: fmi::fmi2::import::Fmi2Import = fmi::import::from_path(&path).unwrap();
     assert!(import.instantiate_cs("wrong-guid", false, false).is_err());
     // The message lists every GUID the library serves, with its model.
-    let served = format!("{} (CompressorSuspension)", compressor_suspension::fmi2::GUID);
+    let served = format!(
+        "{} (CompressorSuspension)",
+        compressor_suspension::fmi2::GUID
+    );
     assert!(
         messages_of("wrong-guid")
             .iter()
