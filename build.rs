@@ -5,14 +5,23 @@
 //! The table, the parameter table and the presets are compiled here from the
 //! same files the library uses, so there is one source of truth.
 
-#![allow(dead_code)]
+// The included files also serve the library: not all they define is used here.
+#![allow(dead_code, unused_imports)]
 
 #[path = "src/fmi2/models/compressor_variables.rs"]
 mod fmi2_compressor_variables;
+#[path = "src/fmi2/models/coupled_variables.rs"]
+mod fmi2_coupled_variables;
 #[path = "src/fmi2/description.rs"]
 mod fmi2_description;
 #[path = "src/fmi2/fingerprint.rs"]
 mod fmi2_fingerprint;
+#[path = "src/fmi2/models/rows.rs"]
+mod fmi2_rows;
+#[path = "src/fmi2/models/shell_variables.rs"]
+mod fmi2_shell_variables;
+#[path = "src/fmi2/models/sources.rs"]
+mod fmi2_sources;
 #[path = "src/fmi2/table.rs"]
 mod fmi2_table;
 #[path = "src/model/choices.rs"]
@@ -41,6 +50,10 @@ mod fmi2 {
     pub(crate) use crate::fmi2_description as description;
     pub(crate) use crate::fmi2_fingerprint as fingerprint;
     pub(crate) use crate::fmi2_table as table;
+    pub(crate) mod models {
+        pub(crate) use crate::fmi2_rows as rows;
+        pub(crate) use crate::fmi2_sources as sources;
+    }
 }
 
 use std::path::PathBuf;
@@ -59,12 +72,21 @@ fn main() {
         "src/fmi2/fingerprint.rs",
         "src/fmi2/table.rs",
         "src/fmi2/models/compressor_variables.rs",
+        "src/fmi2/models/coupled_variables.rs",
+        "src/fmi2/models/rows.rs",
+        "src/fmi2/models/shell_variables.rs",
+        "src/fmi2/models/sources.rs",
     ] {
         println!("cargo:rerun-if-changed={path}");
     }
     let out = PathBuf::from(std::env::var("OUT_DIR").expect("cargo sets OUT_DIR"));
     // One description per model; `src/fmi2/models/mod.rs` includes them.
-    let written = [fmi2_compressor_variables::interface()].map(|interface| {
+    let written = [
+        fmi2_compressor_variables::interface(),
+        fmi2_shell_variables::interface(),
+        fmi2_coupled_variables::interface(),
+    ]
+    .map(|interface| {
         let (xml, guid) = fmi2::description::model_description(&interface)
             .expect("model description is writable");
         (interface.identifier, xml, guid)

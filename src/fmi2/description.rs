@@ -9,12 +9,15 @@ use quick_xml::Writer;
 
 use crate::fmi2::fingerprint::{guid_of, GUID_PLACEHOLDER};
 use crate::fmi2::table::{
-    Causality, Interface, UnitDefinition, ValueType, Variable, LOG_CATEGORIES,
+    dependency_references, Causality, Interface, UnitDefinition, ValueType, Variable,
+    LOG_CATEGORIES,
 };
 use crate::model::params::Enumeration;
 
 /// The model description of `interface` and its GUID.
-pub fn model_description<S>(interface: &Interface<S>) -> io::Result<(String, String)> {
+pub fn model_description<S: PartialEq + 'static>(
+    interface: &Interface<S>,
+) -> io::Result<(String, String)> {
     let text = write_with_guid(interface, GUID_PLACEHOLDER)?;
     let guid = guid_of(&text);
     Ok((text.replacen(GUID_PLACEHOLDER, &guid, 1), guid))
@@ -25,7 +28,7 @@ fn number(value: f64) -> String {
 }
 
 /// `initial` as the standard's defaults would give it, written out explicitly.
-fn initial<S>(v: &Variable<S>) -> Option<&'static str> {
+fn initial<S: 'static>(v: &Variable<S>) -> Option<&'static str> {
     match v.causality {
         Causality::Parameter => Some("exact"),
         Causality::CalculatedParameter | Causality::Output => Some("calculated"),
@@ -34,7 +37,10 @@ fn initial<S>(v: &Variable<S>) -> Option<&'static str> {
     }
 }
 
-fn write_with_guid<S>(interface: &Interface<S>, guid: &str) -> io::Result<String> {
+fn write_with_guid<S: PartialEq + 'static>(
+    interface: &Interface<S>,
+    guid: &str,
+) -> io::Result<String> {
     let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
     w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
     w.create_element("fmiModelDescription")
@@ -118,6 +124,10 @@ fn write_units(w: &mut Writer<Vec<u8>>, units: &[UnitDefinition]) -> io::Result<
 }
 
 fn write_types(w: &mut Writer<Vec<u8>>, enumerations: &[&Enumeration]) -> io::Result<()> {
+    // The schema wants at least one type in a <TypeDefinitions>.
+    if enumerations.is_empty() {
+        return Ok(());
+    }
     w.create_element("TypeDefinitions")
         .write_inner_content(|w| {
             for e in enumerations {
@@ -145,7 +155,11 @@ fn write_types(w: &mut Writer<Vec<u8>>, enumerations: &[&Enumeration]) -> io::Re
     Ok(())
 }
 
-fn write_variable<S>(w: &mut Writer<Vec<u8>>, index: usize, v: &Variable<S>) -> io::Result<()> {
+fn write_variable<S: 'static>(
+    w: &mut Writer<Vec<u8>>,
+    index: usize,
+    v: &Variable<S>,
+) -> io::Result<()> {
     let reference = index.to_string();
     let mut element = w
         .create_element("ScalarVariable")
@@ -193,24 +207,25 @@ fn write_variable<S>(w: &mut Writer<Vec<u8>>, index: usize, v: &Variable<S>) -> 
     Ok(())
 }
 
-fn write_structure<S>(w: &mut Writer<Vec<u8>>, variables: &[Variable<S>]) -> io::Result<()> {
-    // A feedthrough output depends on every input (indices are 1-based).
-    let input = variables
-        .iter()
-        .enumerate()
-        .filter(|(_, v)| v.causality == Causality::Input)
-        .map(|(i, _)| (i + 1).to_string())
-        .collect::<Vec<_>>()
-        .join(" ");
+fn write_structure<S: PartialEq + 'static>(
+    w: &mut Writer<Vec<u8>>,
+    variables: &[Variable<S>],
+) -> io::Result<()> {
     w.create_element("ModelStructure")
         .write_inner_content(|w| {
             w.create_element("Outputs").write_inner_content(|w| {
                 for (i, v) in variables.iter().enumerate() {
                     if v.causality == Causality::Output {
-                        let dependencies = if v.feedthrough { input.as_str() } else { "" };
+                        // The inputs it depends on directly (indices are 1-based).
+                        let dependencies = dependency_references(variables, v)
+                            .map_err(io::Error::other)?
+                            .iter()
+                            .map(|vr| (vr + 1).to_string())
+                            .collect::<Vec<_>>()
+                            .join(" ");
                         w.create_element("Unknown")
                             .with_attribute(("index", (i + 1).to_string().as_str()))
-                            .with_attribute(("dependencies", dependencies))
+                            .with_attribute(("dependencies", dependencies.as_str()))
                             .write_empty()?;
                     }
                 }

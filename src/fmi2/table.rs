@@ -122,7 +122,7 @@ impl ValueType {
 
 /// One row of a model's table; its value reference is its index.
 #[derive(Clone, Debug, PartialEq)]
-pub struct Variable<S> {
+pub struct Variable<S: 'static> {
     /// Structured name.
     pub name: &'static str,
     /// What it means.
@@ -143,12 +143,15 @@ pub struct Variable<S> {
     pub start: Option<f64>,
     /// What the value is in the model's terms.
     pub source: S,
-    /// Whether an output depends directly on the model's inputs (all of them).
-    pub feedthrough: bool,
+    /// For an output: the inputs (by their sources) whose values at the same
+    /// instant it depends on directly; empty for an output that depends on
+    /// the state alone (`<ModelStructure>` writes `dependencies=""`).
+    pub dependencies: &'static [S],
 }
 
-impl<S> Variable<S> {
-    /// The row without its model-specific source (for documentation).
+impl<S: 'static> Variable<S> {
+    /// The row without its model-specific source and dependencies (for
+    /// documentation; [`dependency_references`] resolves those).
     pub fn erased(&self) -> Variable<()> {
         Variable {
             name: self.name,
@@ -161,7 +164,7 @@ impl<S> Variable<S> {
             range: self.range,
             start: self.start,
             source: (),
-            feedthrough: self.feedthrough,
+            dependencies: &[],
         }
     }
 }
@@ -198,9 +201,31 @@ pub const LOG_CATEGORIES: &[(&str, &str)] = &[
 ];
 
 /// Value reference of the variable named `name` in `variables`.
-pub fn value_reference_in<S>(variables: &[Variable<S>], name: &str) -> Option<u32> {
+pub fn value_reference_in<S: 'static>(variables: &[Variable<S>], name: &str) -> Option<u32> {
     variables
         .iter()
         .position(|v| v.name == name)
         .map(|i| i as u32)
+}
+
+/// The value references of the inputs that output `v` depends on directly,
+/// ascending; an error names a dependency that is not an input of `variables`.
+pub fn dependency_references<S: PartialEq + 'static>(
+    variables: &[Variable<S>],
+    v: &Variable<S>,
+) -> Result<Vec<u32>, String> {
+    let mut references = v
+        .dependencies
+        .iter()
+        .map(|dependency| {
+            variables
+                .iter()
+                .position(|w| w.causality == Causality::Input && w.source == *dependency)
+                .map(|i| i as u32)
+                .ok_or_else(|| format!("{} depends on an input that is not in the table", v.name))
+        })
+        .collect::<Result<Vec<u32>, String>>()?;
+    references.sort_unstable();
+    references.dedup();
+    Ok(references)
 }

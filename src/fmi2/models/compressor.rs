@@ -158,6 +158,12 @@ impl Compressor {
                 let q = self.outputs(clock)?.q;
                 self.integrator()?.model().mount_excursion(&q)
             }
+            other => {
+                return Err(ModelError::InvalidRequest(format!(
+                    "{other:?} is not a variable of {}",
+                    variables::MODEL_IDENTIFIER
+                )))
+            }
         })
     }
 
@@ -242,6 +248,7 @@ impl Binding for Compressor {
             Source::Setting(Setting::RmsStartTime) => self.state.rms_start,
             Source::Derived(d) => self.derived(d).map_err(|e| e.to_string())?,
             Source::Signal(s) => self.signal(clock, s).map_err(|e| e.to_string())?,
+            Source::Input(_) => return Err(format!("{source:?} is not a variable of this model")),
         };
         Ok(value)
     }
@@ -261,7 +268,7 @@ impl Binding for Compressor {
                     ))
                 }
             }
-            Source::Time | Source::Derived(_) | Source::Signal(_) => {
+            Source::Time | Source::Derived(_) | Source::Signal(_) | Source::Input(_) => {
                 Err("the variable cannot be set".to_string())
             }
         }
@@ -304,7 +311,7 @@ impl Binding for Compressor {
                 self.state.start_mode = start_mode(value).map_err(|e| e.to_string())?;
             }
             Source::Setting(Setting::RmsStartTime) => self.state.rms_start = value,
-            Source::Time | Source::Derived(_) | Source::Signal(_) => {
+            Source::Time | Source::Derived(_) | Source::Signal(_) | Source::Input(_) => {
                 return Err("the variable cannot be set".to_string())
             }
         }

@@ -6,6 +6,10 @@
 pub mod compressor;
 pub mod compressor_state;
 pub mod compressor_variables;
+pub mod coupled_variables;
+pub mod rows;
+pub mod shell_variables;
+pub mod sources;
 
 use crate::fmi2::binding::Binding;
 use crate::fmi2::instance::{Fmu, Instance, LogSink};
