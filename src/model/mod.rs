@@ -8,6 +8,7 @@ pub mod error;
 pub mod excitation;
 pub mod geometry;
 pub mod integrate;
+pub mod linear;
 pub mod mass;
 pub mod modes;
 pub mod paper;
