@@ -1,16 +1,20 @@
 //! Physics benchmarks: `cargo bench --bench physics`.
 //!
 //! Prints ns per time step at a 1 kHz communication step at constant speed
-//! (with the error against the exact steady state), ns per step during a
-//! run-up, and µs per steady-state objective evaluation (assembly included).
+//! (with the error against the exact steady state), with and without shell
+//! motion inputs, of the shell alone and of the coupled system, ns per step
+//! during a run-up, and µs per steady-state objective evaluation (assembly
+//! included).
 
 use std::f64::consts::TAU;
 use std::hint::black_box;
 use std::time::Instant;
 
 use compressor_suspension::model::{
-    presets, steady_rms, Integrator, Model, Param, PeriodicSolution, State,
+    presets, steady_rms, Coupled, CoupledIntegrator, CoupledState, Integrator, Model, Param,
+    PeriodicSolution, Shell, ShellIntegrator, ShellLoad, ShellMotion, ShellState, State,
 };
+use nalgebra::Vector6;
 use num_complex::Complex64;
 
 const STEP: f64 = 1e-3;
@@ -76,6 +80,79 @@ fn constant_speed(model: &Model) {
     );
 }
 
+/// The compressor with shell motion inputs that change every step, the shell
+/// alone under a ramped load, the coupled system (state updates at 1 kHz).
+fn with_shell() {
+    let params = presets::load("paper").unwrap();
+    let coupled = Coupled::new(&params).unwrap();
+    let omega = coupled.omega();
+    let steps = 1_000_000;
+
+    let model = &coupled.compressor;
+    let mut integrator = Integrator::new(model).unwrap();
+    let mut state = State::periodic(model, omega, 0.0).unwrap();
+    let mut motion = ShellMotion {
+        q: Vector6::repeat(1e-6),
+        v: Vector6::repeat(1e-4),
+        dq: Vector6::repeat(1e-4),
+        dv: Vector6::repeat(1e-3),
+    };
+    let seconds = best_of(3, || {
+        for n in 0..steps {
+            motion.q[0] = 1e-6 * (n % 7) as f64;
+            integrator
+                .step_with_shell(black_box(&mut state), STEP, omega, 0.0, black_box(&motion))
+                .unwrap();
+        }
+    });
+    println!(
+        "with shell inputs, 1 kHz:   {:7.1} ns/step (state update only, inputs changing every step)",
+        seconds / steps as f64 * 1e9
+    );
+
+    let shell = Shell::new(&params).unwrap();
+    let mut integrator = ShellIntegrator::new(&shell).unwrap();
+    let mut state = ShellState::rest(0.0);
+    let mut load = ShellLoad {
+        value: Vector6::repeat(1.0),
+        rate: Vector6::repeat(10.0),
+    };
+    let seconds = best_of(3, || {
+        for n in 0..steps {
+            load.value[0] = (n % 7) as f64;
+            integrator
+                .step(black_box(&mut state), STEP, black_box(&load))
+                .unwrap();
+        }
+    });
+    println!(
+        "shell alone, 1 kHz:         {:7.1} ns/step (state update only, ramped load)",
+        seconds / steps as f64 * 1e9
+    );
+
+    let mut integrator = CoupledIntegrator::new(&coupled).unwrap();
+    let mut state = CoupledState::periodic(&coupled, omega, 0.0).unwrap();
+    integrator.step(&mut state, STEP, omega, 0.0).unwrap();
+    let step_only = best_of(3, || {
+        for _ in 0..steps {
+            integrator
+                .step(black_box(&mut state), STEP, omega, 0.0)
+                .unwrap();
+        }
+    });
+    let with_outputs = best_of(3, || {
+        for _ in 0..steps {
+            integrator.step(&mut state, STEP, omega, 0.0).unwrap();
+            black_box(integrator.outputs(&state, omega, 0.0));
+        }
+    });
+    println!(
+        "coupled, 1 kHz:             {:7.1} ns/step (state update only), {:.1} ns/step (step + outputs)",
+        step_only / steps as f64 * 1e9,
+        with_outputs / steps as f64 * 1e9
+    );
+}
+
 fn run_up(model: &Model) {
     // Standstill to 50 Hz in 1 s, as the library drives it (linear speed per step).
     let steps = 200_000;
@@ -133,6 +210,7 @@ fn main() {
     let paper = presets::load("paper").unwrap();
     let model = Model::new(&paper).unwrap();
     constant_speed(&model);
+    with_shell();
     run_up(&model);
     objective(&presets::load("paper-design").unwrap());
 }

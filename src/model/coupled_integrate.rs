@@ -235,22 +235,22 @@ impl CoupledIntegrator {
         let (sin, cos) = self.core.sin_cos(state.angle);
         let force = c.compressor.excitation.force_trig(sin, cos, omega, alpha);
         let (x, v) = state.coordinates();
-        let acc = self.minv_force * force - self.minv_stiffness * x - self.minv_damping * v;
+        let acc = &self.minv_force * force - &self.minv_stiffness * x - &self.minv_damping * v;
         let cg_acc = acc.fixed_rows::<6>(0).into_owned();
-        let sensor_acc: Vector3<f64> = c.sensor_map * acc;
+        let sensor_acc: Vector3<f64> = &c.sensor_map * acc;
         CoupledOutputs {
             compressor: Outputs {
                 sensor_acc,
                 cg_acc,
                 q: state.q,
                 v: state.v,
-                base: c.base_stiffness * x + c.base_damping * v,
+                base: &c.base_stiffness * x + &c.base_damping * v,
             },
             shell: ShellOutputs {
                 q: state.shell_q,
                 v: state.shell_v,
-                sensor_acc: c.shell_sensor_map * acc,
-                cabinet: c.cabinet_stiffness * x + c.cabinet_damping * v,
+                sensor_acc: &c.shell_sensor_map * acc,
+                cabinet: &c.cabinet_stiffness * x + &c.cabinet_damping * v,
             },
         }
     }
@@ -258,7 +258,7 @@ impl CoupledIntegrator {
     /// Total mechanical energy `x'^T M_c x' / 2 + x^T K_c x / 2` [J].
     pub fn energy(&self, state: &CoupledState) -> f64 {
         let (x, v) = state.coordinates();
-        0.5 * v.dot(&(self.coupled.mass * v)) + 0.5 * x.dot(&(self.coupled.stiffness * x))
+        0.5 * v.dot(&(&self.coupled.mass * v)) + 0.5 * x.dot(&(&self.coupled.stiffness * x))
     }
 }
 

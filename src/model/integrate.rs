@@ -125,17 +125,13 @@ impl ShellMotion {
         }
     }
 
-    /// As the core's input `u = [q_s; q_s']`.
-    fn ramp(&self) -> InputRamp<12> {
-        let mut ramp = InputRamp {
-            value: Vector12::zeros(),
-            rate: Vector12::zeros(),
-        };
-        ramp.value.fixed_rows_mut::<6>(0).copy_from(&self.q);
-        ramp.value.fixed_rows_mut::<6>(6).copy_from(&self.v);
-        ramp.rate.fixed_rows_mut::<6>(0).copy_from(&self.dq);
-        ramp.rate.fixed_rows_mut::<6>(6).copy_from(&self.dv);
-        ramp
+    /// As the core's input: the mount dampers are `C_cs = beta K_cs`, so the
+    /// springs see `u = q_s + beta q_s'` (`K_cs q_s + C_cs q_s' = K_cs u`).
+    fn ramp(&self, beta: f64) -> InputRamp<6> {
+        InputRamp {
+            value: self.q + self.v * beta,
+            rate: self.dq + self.dv * beta,
+        }
     }
 }
 
@@ -158,7 +154,7 @@ pub struct Outputs {
 #[derive(Clone, Debug)]
 pub struct Integrator {
     model: Model,
-    core: LinearCore<12, 12, 3>,
+    core: LinearCore<12, 6, 3>,
     minv_stiffness: SMatrix<f64, 6, 6>,
     minv_damping: SMatrix<f64, 6, 6>,
     minv_force: SMatrix<f64, 6, 2>,
@@ -167,7 +163,7 @@ pub struct Integrator {
 }
 
 impl Integrator {
-    /// Prepares the state-space form `x' = A x + B_F F + B_s [q_s; q_s']` of `model`.
+    /// Prepares the state-space form `x' = A x + B_F F + B_s (q_s + beta q_s')` of `model`.
     pub fn new(model: &Model) -> Result<Integrator, ModelError> {
         let minv = model
             .mass
@@ -194,13 +190,16 @@ impl Integrator {
         force_input
             .fixed_view_mut::<6, 2>(6, 0)
             .copy_from(&minv_force);
-        let mut input = Matrix12::zeros();
+        if model.coupling_damping != model.coupling_stiffness * model.beta {
+            return Err(ModelError::Inconsistent(
+                "the integrator needs mount dampers C_cs = beta K_cs between body and shell"
+                    .to_string(),
+            ));
+        }
+        let mut input = SMatrix::<f64, 12, 6>::zeros();
         input
             .fixed_view_mut::<6, 6>(6, 0)
             .copy_from(&minv_coupling[0]);
-        input
-            .fixed_view_mut::<6, 6>(6, 6)
-            .copy_from(&minv_coupling[1]);
         let highest_natural = modes(model).last().map_or(0.0, |m| m.frequency * TAU);
         let output_state = model.sensor_map * system.fixed_rows::<6>(6);
         let output_force = model.sensor_map * minv_force;
@@ -293,7 +292,8 @@ impl Integrator {
         shell: Option<&ShellMotion>,
         integral: Option<&mut [f64; 3]>,
     ) -> Result<(), ModelError> {
-        let ramp = shell.filter(|s| !s.is_zero()).map(ShellMotion::ramp);
+        let beta = self.model.beta;
+        let ramp = shell.filter(|s| !s.is_zero()).map(|s| s.ramp(beta));
         let model = &self.model;
         let solver = |omega: f64| periodic_coefficients(model, omega);
         let mut x = state.packed();
@@ -317,14 +317,15 @@ impl Integrator {
     pub fn outputs(&self, state: &State, omega: f64, alpha: f64) -> Outputs {
         let (sin, cos) = self.core.sin_cos(state.angle);
         let force = self.model.excitation.force_trig(sin, cos, omega, alpha);
-        let cg_acc =
-            self.minv_force * force - self.minv_stiffness * state.q - self.minv_damping * state.v;
+        let cg_acc = &self.minv_force * force
+            - &self.minv_stiffness * state.q
+            - &self.minv_damping * state.v;
         Outputs {
-            sensor_acc: self.model.sensor_map * cg_acc,
+            sensor_acc: &self.model.sensor_map * cg_acc,
             cg_acc,
             q: state.q,
             v: state.v,
-            base: self.model.base_stiffness * (state.q + state.v * self.model.beta),
+            base: &self.model.base_stiffness * (state.q + state.v * self.model.beta),
         }
     }
 
@@ -343,9 +344,9 @@ impl Integrator {
         if shell.q.iter().chain(shell.v.iter()).all(|c| *c == 0.0) {
             return out;
         }
-        out.cg_acc += self.minv_coupling[0] * shell.q + self.minv_coupling[1] * shell.v;
-        out.sensor_acc = self.model.sensor_map * out.cg_acc;
-        out.base -= self.model.shell_stiffness * shell.q + self.model.shell_damping * shell.v;
+        out.cg_acc += &self.minv_coupling[0] * shell.q + &self.minv_coupling[1] * shell.v;
+        out.sensor_acc = &self.model.sensor_map * out.cg_acc;
+        out.base -= &self.model.shell_stiffness * shell.q + &self.model.shell_damping * shell.v;
         out
     }
 

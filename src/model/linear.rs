@@ -211,7 +211,7 @@ struct Periodic<const N: usize, const Y: usize> {
 impl<const N: usize, const Y: usize> Periodic<N, Y> {
     fn state(&self, sin: f64, cos: f64) -> SVector<f64, N> {
         let harmonics = Vector4::new(cos, sin, cos * cos - sin * sin, 2.0 * sin * cos);
-        self.coefficients * harmonics
+        &self.coefficients * harmonics
     }
 
     fn state_at(&self, angle: f64) -> SVector<f64, N> {
@@ -368,14 +368,14 @@ where
             let start = periodic.state_at(*angle);
             let end = periodic.state(sin, cos);
             transient = *x - start;
-            x1 = end + self.propagators[propagator].transition * transient;
+            x1 = end + &self.propagators[propagator].transition * transient;
             periodic.last = Some((next_angle, end));
         } else {
             transient = *x;
-            x1 = self.propagators[propagator].transition * transient;
+            x1 = &self.propagators[propagator].transition * transient;
         }
         if let (Some(ramp), Some(maps)) = (input, &self.propagators[propagator].ramp) {
-            x1 += maps.value * ramp.value + maps.rate * ramp.rate;
+            x1 += &maps.value * ramp.value + &maps.rate * ramp.rate;
         }
         if let Some(out) = integral {
             *out = self.constant_square_integral(propagator, *angle, &transient, input)?;
@@ -410,10 +410,10 @@ where
         // The input's particular solution alpha + beta s and its output a + b s.
         let polynomial = match (input, &self.particular) {
             (Some(ramp), Some(part)) => {
-                let alpha = part[0] * ramp.value + part[1] * ramp.rate;
-                let beta = part[2] * ramp.rate;
-                let a = self.sys.output_state * alpha + self.sys.output_input * ramp.value;
-                let b = self.sys.output_state * beta + self.sys.output_input * ramp.rate;
+                let alpha = &part[0] * ramp.value + &part[1] * ramp.rate;
+                let beta = &part[2] * ramp.rate;
+                let a = &self.sys.output_state * alpha + &self.sys.output_input * ramp.value;
+                let b = &self.sys.output_state * beta + &self.sys.output_input * ramp.rate;
                 Some((alpha, a, b))
             }
             _ => None,
@@ -440,7 +440,7 @@ where
             if let (true, Some(g)) = (size > 0.0, &propagator.gramians) {
                 let bound = g.norms[axis] * size * size + 2.0 * square.cross_norms[axis] * size;
                 if bound > NEGLIGIBLE_SHARE * value.abs() {
-                    value += d.dot(&(g.w[axis] * d));
+                    value += d.dot(&(&g.w[axis] * d));
                     let [(c1, s1), (c2, s2)] = &square.cross[axis];
                     // 2 Re(z (c1 + i s1) d + z^2 (c2 + i s2) d).
                     value += 2.0
@@ -604,31 +604,31 @@ where
             if let (Some(out), Some(nodes)) = (integral.as_deref_mut(), &propagator.nodes) {
                 for (k, node) in GAUSS_NODES.iter().enumerate() {
                     let s = 0.5 * sub * (1.0 + node);
-                    let mut at_node = nodes.transition[k] * state;
+                    let mut at_node = &nodes.transition[k] * state;
                     for (j, inner) in GAUSS_NODES.iter().enumerate() {
                         at_node +=
-                            nodes.gauss[k][j] * force_at(angle0, w0, 0.5 * s * (1.0 + inner));
+                            &nodes.gauss[k][j] * force_at(angle0, w0, 0.5 * s * (1.0 + inner));
                     }
-                    let mut y = self.sys.output_state * at_node
-                        + self.sys.output_force * force_at(angle0, w0, s);
+                    let mut y = &self.sys.output_state * at_node
+                        + &self.sys.output_force * force_at(angle0, w0, s);
                     if let Some(ramp) = input {
                         let (value, rate) = &nodes.ramp[k];
-                        y += self.sys.output_state
+                        y += &self.sys.output_state
                             * (value * input_at(ramp, s0) + rate * ramp.rate)
-                            + self.sys.output_input * input_at(ramp, s0 + s);
+                            + &self.sys.output_input * input_at(ramp, s0 + s);
                     }
                     for (total, a) in out.iter_mut().zip(y.iter()) {
                         *total += 0.5 * sub * GAUSS_WEIGHTS[k] * a * a;
                     }
                 }
             }
-            let mut forced = propagator.transition * state;
+            let mut forced = &propagator.transition * state;
             for (k, node) in GAUSS_NODES.iter().enumerate() {
                 let s = 0.5 * sub * (1.0 + node);
-                forced += propagator.gauss[k] * force_at(angle0, w0, s);
+                forced += &propagator.gauss[k] * force_at(angle0, w0, s);
             }
             if let (Some(ramp), Some(maps)) = (input, &propagator.ramp) {
-                forced += maps.value * input_at(ramp, s0) + maps.rate * ramp.rate;
+                forced += &maps.value * input_at(ramp, s0) + &maps.rate * ramp.rate;
             }
             state = forced;
         }
