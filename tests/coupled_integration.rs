@@ -84,35 +84,17 @@ fn a_shell_at_rest_gives_the_rigid_shell_results_bit_for_bit() {
     }
 }
 
-/// `M q'' + C q' + K q = T_F^T F + K_cs q_s + C_cs q_s'` by classical RK4 with
-/// `n` substeps, written from the model's matrices (not the integrator's
-/// first-order form); returns the end state and the Simpson integral of the
-/// squared sensor acceleration on the substep grid.
-fn compressor_rk4(
-    model: &Model,
-    start: &State,
+/// Classical RK4 with `n` substeps of `q'' = acc(t, q, q')` from `(q, v)`
+/// over `h`, and the composite Simpson integral of `square(t, q, q')` on the
+/// substep grid (`n` even): an independent reference for the exact steps.
+fn rk4_simpson<const D: usize, const R: usize>(
+    (mut q, mut v): (SVector<f64, D>, SVector<f64, D>),
     h: f64,
-    omega: f64,
-    alpha: f64,
-    shell: &ShellMotion,
     n: usize,
-) -> (Vector6<f64>, Vector6<f64>, [f64; 3]) {
-    let minv = model.mass.try_inverse().unwrap();
-    let acc = |t: f64, q: &Vector6<f64>, v: &Vector6<f64>| {
-        let angle = start.angle + omega * t + 0.5 * alpha * t * t;
-        let force: Vector2<f64> = model.excitation.force(angle, omega + alpha * t, alpha);
-        let (qs, vs) = (shell.q + shell.dq * t, shell.v + shell.dv * t);
-        minv * (model.force_map * force
-            + model.coupling_stiffness * qs
-            + model.coupling_damping * vs
-            - model.stiffness * q
-            - model.damping * v)
-    };
+    acc: impl Fn(f64, &SVector<f64, D>, &SVector<f64, D>) -> SVector<f64, D>,
+    square: impl Fn(f64, &SVector<f64, D>, &SVector<f64, D>) -> SVector<f64, R>,
+) -> (SVector<f64, D>, SVector<f64, D>, SVector<f64, R>) {
     let dt = h / n as f64;
-    let (mut q, mut v) = (start.q, start.v);
-    let square = |t: f64, q: &Vector6<f64>, v: &Vector6<f64>| {
-        (model.sensor_map * acc(t, q, v)).map(|a| a * a)
-    };
     let mut sum = square(0.0, &q, &v);
     for k in 0..n {
         let t = k as f64 * dt;
@@ -134,7 +116,37 @@ fn compressor_rk4(
         };
         sum += square(t + dt, &q, &v) * weight;
     }
-    (q, v, (sum * (dt / 3.0)).into())
+    (q, v, sum * (dt / 3.0))
+}
+
+/// `M q'' + C q' + K q = T_F^T F + K_cs q_s + C_cs q_s'` by [`rk4_simpson`]
+/// with `n` substeps, written from the model's matrices (not the integrator's
+/// first-order form); the end state and the squared sensor acceleration's integral.
+fn compressor_rk4(
+    model: &Model,
+    start: &State,
+    h: f64,
+    omega: f64,
+    alpha: f64,
+    shell: &ShellMotion,
+    n: usize,
+) -> (Vector6<f64>, Vector6<f64>, [f64; 3]) {
+    let minv = model.mass.try_inverse().unwrap();
+    let acc = |t: f64, q: &Vector6<f64>, v: &Vector6<f64>| {
+        let angle = start.angle + omega * t + 0.5 * alpha * t * t;
+        let force: Vector2<f64> = model.excitation.force(angle, omega + alpha * t, alpha);
+        let (qs, vs) = (shell.q + shell.dq * t, shell.v + shell.dv * t);
+        minv * (model.force_map * force
+            + model.coupling_stiffness * qs
+            + model.coupling_damping * vs
+            - model.stiffness * q
+            - model.damping * v)
+    };
+    let square = |t: f64, q: &Vector6<f64>, v: &Vector6<f64>| {
+        (model.sensor_map * acc(t, q, v)).map(|a| a * a)
+    };
+    let (q, v, integral) = rk4_simpson((start.q, start.v), h, n, acc, square);
+    (q, v, integral.into())
 }
 
 fn relative_error<const D: usize>(got: &SVector<f64, D>, want: &SVector<f64, D>) -> f64 {
@@ -239,34 +251,10 @@ fn shell_step_under_a_ramped_load_matches_a_fine_quadrature() {
         let acc = |t: f64, q: &Vector6<f64>, v: &Vector6<f64>| {
             minv * (load.value + load.rate * t - shell.stiffness * q - shell.damping * v)
         };
-        let cabinet = |q: &Vector6<f64>, v: &Vector6<f64>| {
+        let cabinet = |_: f64, q: &Vector6<f64>, v: &Vector6<f64>| {
             (shell.stiffness * q + shell.damping * v).map(|f| f * f)
         };
-        let n = 100_000;
-        let dt = h / n as f64;
-        let (mut q, mut v) = (start.q, start.v);
-        let mut sum = cabinet(&q, &v);
-        for k in 0..n {
-            let t = k as f64 * dt;
-            let k1 = (v, acc(t, &q, &v));
-            let (q2, v2) = (q + k1.0 * (dt / 2.0), v + k1.1 * (dt / 2.0));
-            let k2 = (v2, acc(t + dt / 2.0, &q2, &v2));
-            let (q3, v3) = (q + k2.0 * (dt / 2.0), v + k2.1 * (dt / 2.0));
-            let k3 = (v3, acc(t + dt / 2.0, &q3, &v3));
-            let (q4, v4) = (q + k3.0 * dt, v + k3.1 * dt);
-            let k4 = (v4, acc(t + dt, &q4, &v4));
-            q += (k1.0 + k2.0 * 2.0 + k3.0 * 2.0 + k4.0) * (dt / 6.0);
-            v += (k1.1 + k2.1 * 2.0 + k3.1 * 2.0 + k4.1) * (dt / 6.0);
-            let weight = if k + 1 == n {
-                1.0
-            } else if k % 2 == 0 {
-                4.0
-            } else {
-                2.0
-            };
-            sum += cabinet(&q, &v) * weight;
-        }
-        let want = sum * (dt / 3.0);
+        let (q, v, want) = rk4_simpson((start.q, start.v), h, 100_000, acc, cabinet);
         let tolerance = 1e-8;
         assert!(
             relative_error(&state.q, &q) < tolerance,
@@ -348,9 +336,8 @@ fn coupled_periodic_start_stays_on_the_harmonic_balance() {
         "state leaves the periodic solution by {worst:e}"
     );
     let time = steps as f64 * h;
-    for axis in 0..3 {
-        let rms = (sensor[axis] / time).sqrt();
-        let want = steady.rms.sensor[axis];
+    for (axis, (square, want)) in sensor.iter().zip(steady.rms.sensor).enumerate() {
+        let rms = (square / time).sqrt();
         assert!(
             (rms / want - 1.0).abs() < 1e-9,
             "sensor {axis}: {rms} vs {want}"
@@ -359,12 +346,11 @@ fn coupled_periodic_start_stays_on_the_harmonic_balance() {
     // Z force and the moment about Z vanish by symmetry: relative to the largest.
     let want = [steady.rms.cabinet_force, steady.rms.cabinet_moment].concat();
     let scale = want.iter().fold(0.0_f64, |m, w| m.max(*w));
-    for axis in 0..6 {
-        let rms = (cabinet[axis] / time).sqrt();
+    for (axis, (square, want)) in cabinet.iter().zip(want).enumerate() {
+        let rms = (square / time).sqrt();
         assert!(
-            (rms - want[axis]).abs() < 1e-9 * scale,
-            "cabinet {axis}: {rms} vs {}",
-            want[axis]
+            (rms - want).abs() < 1e-9 * scale,
+            "cabinet {axis}: {rms} vs {want}"
         );
     }
     // The outputs agree with the harmonic balance's outputs.

@@ -10,14 +10,19 @@
 //! acceleration and the squared cabinet force and moment over each step, in
 //! closed form at constant speed.
 
+// Matrix products take their matrices by reference on purpose: a product by
+// value copies the whole matrix into nalgebra's out-of-line multiplication
+// (the coupled step ran twice as slow that way).
+#![allow(clippy::op_ref)]
+
 use nalgebra::{SMatrix, SVector, Vector3, Vector6};
 
 use crate::model::coupled::{Coupled, COUPLED_DOF};
 use crate::model::error::ModelError;
 use crate::model::integrate::Outputs;
-use crate::model::linear::{LinearCore, LinearSystem};
+use crate::model::linear::{second_order_system, side_by_side, LinearCore, LinearSystem};
 use crate::model::modes::modes;
-use crate::model::shell_integrate::{second_order_system, side_by_side, ShellOutputs};
+use crate::model::shell_integrate::ShellOutputs;
 use crate::model::steady::PeriodicSolution;
 
 type Matrix12 = SMatrix<f64, COUPLED_DOF, COUPLED_DOF>;

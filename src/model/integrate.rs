@@ -20,12 +20,19 @@
 //! steps take exactly the arithmetic of the rigid-shell model: the results are
 //! bit for bit the same.
 
+// Matrix products take their matrices by reference on purpose: a product by
+// value copies the whole matrix into nalgebra's out-of-line multiplication
+// (the coupled step ran twice as slow that way).
+#![allow(clippy::op_ref)]
+
 use std::f64::consts::TAU;
 
 use nalgebra::{SMatrix, SVector, Vector3, Vector6};
 
 use crate::model::error::ModelError;
-use crate::model::linear::{InputRamp, LinearCore, LinearSystem, PeriodicCoefficients};
+use crate::model::linear::{
+    second_order_system, InputRamp, LinearCore, LinearSystem, PeriodicCoefficients,
+};
 use crate::model::modes::modes;
 use crate::model::steady::PeriodicSolution;
 use crate::model::system::Model;
@@ -176,16 +183,7 @@ impl Integrator {
             minv * model.coupling_stiffness,
             minv * model.coupling_damping,
         ];
-        let mut system = Matrix12::zeros();
-        system
-            .fixed_view_mut::<6, 6>(0, 6)
-            .copy_from(&SMatrix::<f64, 6, 6>::identity());
-        system
-            .fixed_view_mut::<6, 6>(6, 0)
-            .copy_from(&(-minv_stiffness));
-        system
-            .fixed_view_mut::<6, 6>(6, 6)
-            .copy_from(&(-minv_damping));
+        let system: Matrix12 = second_order_system(&minv_stiffness, &minv_damping);
         let mut force_input = SMatrix::<f64, 12, 2>::zeros();
         force_input
             .fixed_view_mut::<6, 2>(6, 0)

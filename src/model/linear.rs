@@ -11,8 +11,9 @@
 //!
 //! The state advances with its exact transition matrix `Phi(h) = exp(A h)`:
 //!
-//! * **constant speed** (alpha = 0): `x(t) = x_p(t) + Phi (x(t_n) - x_p(t_n))
-//!   + G_0 u0 + G_1 u1` with `x_p` the exact periodic solution and
+//! * **constant speed** (alpha = 0):
+//!   `x(t) = x_p(t) + Phi (x(t_n) - x_p(t_n)) + G_0 u0 + G_1 u1` with `x_p` the
+//!   exact periodic solution and
 //!   `G_j = int_0^h e^{A (h - s)} s^j ds B_u` (one block exponential). Exact
 //!   up to rounding, for any h.
 //! * **varying speed**: `x_{n+1} = Phi x_n + sum_k G_k F(t_n + s_k) + G_0 u(t_n) + G_1 u1`
@@ -46,6 +47,11 @@
 //!
 //! Without an input (`None`), each path performs exactly the arithmetic of
 //! the system without an input port: results are bit for bit the same.
+
+// Matrix products take their matrices by reference on purpose: a product by
+// value copies the whole matrix into nalgebra's out-of-line multiplication
+// (the coupled step ran twice as slow that way).
+#![allow(clippy::op_ref)]
 
 use std::cell::Cell;
 use std::f64::consts::TAU;
@@ -764,6 +770,46 @@ where
         }
         Ok(PeriodicCoefficients { state, output })
     }
+}
+
+/// `[[0, I], [-M^-1 K, -M^-1 C]]` of a second-order system of `D` coordinates
+/// (`S = 2 D` states).
+pub(crate) fn second_order_system<const D: usize, const S: usize>(
+    minv_stiffness: &SMatrix<f64, D, D>,
+    minv_damping: &SMatrix<f64, D, D>,
+) -> SMatrix<f64, S, S> {
+    assert_eq!(
+        S,
+        2 * D,
+        "a second-order system of {D} coordinates has {} states",
+        2 * D
+    );
+    let mut system = SMatrix::<f64, S, S>::zeros();
+    for i in 0..D {
+        system[(i, D + i)] = 1.0;
+    }
+    system
+        .view_mut((D, 0), (D, D))
+        .copy_from(&(-minv_stiffness));
+    system.view_mut((D, D), (D, D)).copy_from(&(-minv_damping));
+    system
+}
+
+/// `[a, b]`: an output of the displacements `a` and of the velocities `b`.
+pub(crate) fn side_by_side<const R: usize, const D: usize, const S: usize>(
+    a: &SMatrix<f64, R, D>,
+    b: &SMatrix<f64, R, D>,
+) -> SMatrix<f64, R, S> {
+    assert_eq!(
+        S,
+        2 * D,
+        "{D} displacements and {D} velocities make {} states",
+        2 * D
+    );
+    let mut out = SMatrix::<f64, R, S>::zeros();
+    out.view_mut((0, 0), (R, D)).copy_from(a);
+    out.view_mut((0, D), (R, D)).copy_from(b);
+    out
 }
 
 /// A real R x 2 matrix times a complex 2-vector.

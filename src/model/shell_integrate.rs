@@ -11,7 +11,9 @@
 use nalgebra::{Matrix6, SMatrix, SVector, Vector3, Vector6};
 
 use crate::model::error::ModelError;
-use crate::model::linear::{InputRamp, LinearCore, LinearSystem};
+use crate::model::linear::{
+    second_order_system, side_by_side, InputRamp, LinearCore, LinearSystem,
+};
 use crate::model::shell::Shell;
 
 type Vector12 = SVector<f64, 12>;
@@ -175,46 +177,6 @@ impl ShellIntegrator {
         0.5 * state.v.dot(&(self.shell.mass * state.v))
             + 0.5 * state.q.dot(&(self.shell.stiffness * state.q))
     }
-}
-
-/// `[[0, I], [-M^-1 K, -M^-1 C]]` of a second-order system of `D` coordinates
-/// (`S = 2 D` states).
-pub(crate) fn second_order_system<const D: usize, const S: usize>(
-    minv_stiffness: &SMatrix<f64, D, D>,
-    minv_damping: &SMatrix<f64, D, D>,
-) -> SMatrix<f64, S, S> {
-    assert_eq!(
-        S,
-        2 * D,
-        "a second-order system of {D} coordinates has {} states",
-        2 * D
-    );
-    let mut system = SMatrix::<f64, S, S>::zeros();
-    for i in 0..D {
-        system[(i, D + i)] = 1.0;
-    }
-    system
-        .view_mut((D, 0), (D, D))
-        .copy_from(&(-minv_stiffness));
-    system.view_mut((D, D), (D, D)).copy_from(&(-minv_damping));
-    system
-}
-
-/// `[a, b]`: an output of the displacements `a` and of the velocities `b`.
-pub(crate) fn side_by_side<const R: usize, const D: usize, const S: usize>(
-    a: &SMatrix<f64, R, D>,
-    b: &SMatrix<f64, R, D>,
-) -> SMatrix<f64, R, S> {
-    assert_eq!(
-        S,
-        2 * D,
-        "{D} displacements and {D} velocities make {} states",
-        2 * D
-    );
-    let mut out = SMatrix::<f64, R, S>::zeros();
-    out.view_mut((0, 0), (R, D)).copy_from(a);
-    out.view_mut((0, D), (R, D)).copy_from(b);
-    out
 }
 
 fn pack(q: &Vector6<f64>, v: &Vector6<f64>) -> Vector12 {
