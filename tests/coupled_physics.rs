@@ -348,14 +348,30 @@ fn shell_motion_feeds_through_the_compressor_base_load() {
 }
 
 #[test]
-fn undamped_coupled_system_has_no_damping_and_a_bounded_steady_state() {
+fn undamped_coupled_steady_state_solves_the_real_equations() {
     let mut p = with(&[(Param::GrommetBeta, 0.0)]);
     p.set_damping_model(DampingModel::Undamped);
     let coupled = Coupled::new(&p).unwrap();
     assert_eq!(coupled.damping.abs().max(), 0.0);
     let steady = CoupledSteady::solve(&coupled, coupled.omega()).unwrap();
-    assert!(steady.rms.cabinet_force_total.is_finite() && steady.rms.cabinet_force_total > 0.0);
-    assert_eq!(COUPLED_DOF_NAMES.len(), 12);
+    let forces = coupled.compressor.excitation.harmonics(coupled.omega());
+    for (h, force) in steady.solution.harmonics.iter().zip(&forces) {
+        // Without damping (K_c - w^2 M_c) X = F_map F separates into real and
+        // imaginary parts, each solved by a real LU here.
+        let dynamic = coupled.stiffness - coupled.mass * (h.frequency * h.frequency);
+        let lu = dynamic.lu();
+        for (part, load) in [
+            (h.displacement.map(|c| c.re), force.amplitude.map(|c| c.re)),
+            (h.displacement.map(|c| c.im), force.amplitude.map(|c| c.im)),
+        ] {
+            let expected = lu.solve(&(coupled.force_map * load)).unwrap();
+            // Both are LU solves of the same well-conditioned matrix (50 and
+            // 100 Hz are clear of every mode): 1e-9 of the largest entry.
+            assert!((part - expected).abs().max() <= 1e-9 * expected.abs().max() + 1e-300);
+        }
+    }
+    assert!(steady.rms.cabinet_force_total > 0.0);
+    assert_eq!(COUPLED_DOF_NAMES[8], "shell Z");
 }
 
 #[test]
@@ -377,6 +393,34 @@ fn bad_shells_are_refused_with_their_values() {
     let err = Coupled::new(&stiff).unwrap_err().to_string();
     assert!(
         err.contains("grommets are too stiff") && err.contains("shell.mass = 0.001"),
+        "{err}"
+    );
+}
+
+#[test]
+fn a_coupled_system_beyond_the_solvers_is_refused_though_each_body_passes() {
+    use Param::{
+        BodyMass, GrommetBeta, GrommetKx, GrommetKy, GrommetKz, SpringAxialRate, SpringLateralRate,
+    };
+    // A 1000 kg body on 1 N/m springs (0.01 Hz) in a shell on 1e9 N/m
+    // grommets (kHz): each body alone spans a modest band, the assembly a
+    // frequency ratio above 1e5. Undamped grommets: 0.5 ms on kHz modes
+    // would already exceed the damping-rate limit for the shell alone.
+    let mut p = with(&[
+        (GrommetBeta, 0.0),
+        (BodyMass, 1000.0),
+        (SpringAxialRate, 1.0),
+        (SpringLateralRate, 1.0),
+        (GrommetKx, 1e9),
+        (GrommetKy, 1e9),
+        (GrommetKz, 1e9),
+    ]);
+    p.set_spring_mode(SpringMode::Rates);
+    Model::new(&p).unwrap();
+    Shell::new(&p).unwrap();
+    let err = Coupled::new(&p).unwrap_err().to_string();
+    assert!(
+        err.contains("span") && err.contains("body.mass = 1000") && err.contains("grommet.kx"),
         "{err}"
     );
 }
