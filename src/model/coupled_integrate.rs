@@ -15,7 +15,7 @@
 // (the coupled step ran twice as slow that way).
 #![allow(clippy::op_ref)]
 
-use nalgebra::{SMatrix, SVector, Vector3, Vector6};
+use nalgebra::{SMatrix, SVector, Vector6};
 
 use crate::model::coupled::{Coupled, COUPLED_DOF};
 use crate::model::error::ModelError;
@@ -242,20 +242,21 @@ impl CoupledIntegrator {
         let (x, v) = state.coordinates();
         let acc = &self.minv_force * force - &self.minv_stiffness * x - &self.minv_damping * v;
         let cg_acc = acc.fixed_rows::<6>(0).into_owned();
-        let sensor_acc: Vector3<f64> = &c.sensor_map * acc;
+        let shell_acc = acc.fixed_rows::<6>(6).into_owned();
+        let model = &c.compressor;
         CoupledOutputs {
             compressor: Outputs {
-                sensor_acc,
+                sensor_acc: &model.sensor_map * cg_acc,
                 cg_acc,
                 q: state.q,
                 v: state.v,
-                base: &c.base_stiffness * x + &c.base_damping * v,
+                base: model.shell_load(&state.q, &state.v, &state.shell_q, &state.shell_v),
             },
             shell: ShellOutputs {
                 q: state.shell_q,
                 v: state.shell_v,
-                sensor_acc: &c.shell_sensor_map * acc,
-                cabinet: &c.cabinet_stiffness * x + &c.cabinet_damping * v,
+                sensor_acc: &c.shell.sensor_map * shell_acc,
+                cabinet: c.shell.cabinet_load(&state.shell_q, &state.shell_v),
             },
         }
     }
