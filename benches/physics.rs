@@ -30,29 +30,32 @@ fn best_of(rounds: usize, mut f: impl FnMut()) -> f64 {
         .fold(f64::INFINITY, f64::min)
 }
 
+/// Best-of-3 ns per call of `f` over `steps` calls.
+fn ns_per_step(steps: usize, mut f: impl FnMut()) -> f64 {
+    best_of(3, || {
+        for _ in 0..steps {
+            f();
+        }
+    }) / steps as f64
+        * 1e9
+}
+
 fn constant_speed(model: &Model) {
     let omega = model.omega;
     let steps = 1_000_000;
     let mut integrator = Integrator::new(model).unwrap();
     let mut state = State::periodic(model, omega, 0.0).unwrap();
     integrator.step(&mut state, STEP, omega, 0.0).unwrap();
-    let step_only = best_of(3, || {
-        for _ in 0..steps {
-            integrator
-                .step(black_box(&mut state), STEP, omega, 0.0)
-                .unwrap();
-        }
+    let step_only = ns_per_step(steps, || {
+        integrator
+            .step(black_box(&mut state), STEP, omega, 0.0)
+            .unwrap();
     });
-    let seconds = best_of(3, || {
-        for _ in 0..steps {
-            integrator.step(&mut state, STEP, omega, 0.0).unwrap();
-            black_box(integrator.outputs(&state, omega, 0.0));
-        }
+    let with_outputs = ns_per_step(steps, || {
+        integrator.step(&mut state, STEP, omega, 0.0).unwrap();
+        black_box(integrator.outputs(&state, omega, 0.0));
     });
-    println!(
-        "constant speed, 1 kHz step: {:7.1} ns/step (state update only)",
-        step_only / steps as f64 * 1e9
-    );
+    println!("constant speed, 1 kHz step: {step_only:7.1} ns/step (state update only)");
     // Error against the exact periodic solution over 10 s of 1 kHz steps.
     let exact = PeriodicSolution::solve(model, omega).unwrap();
     let mut integrator = Integrator::new(model).unwrap();
@@ -75,7 +78,7 @@ fn constant_speed(model: &Model) {
     }
     println!(
         "constant speed, 1 kHz step: {:7.1} ns/step (step + outputs), max error vs exact steady state {:.1e} (relative to peak)",
-        seconds / steps as f64 * 1e9,
+        with_outputs,
         worst / scale
     );
 }
@@ -133,23 +136,17 @@ fn with_shell() {
     let mut integrator = CoupledIntegrator::new(&coupled).unwrap();
     let mut state = CoupledState::periodic(&coupled, omega, 0.0).unwrap();
     integrator.step(&mut state, STEP, omega, 0.0).unwrap();
-    let step_only = best_of(3, || {
-        for _ in 0..steps {
-            integrator
-                .step(black_box(&mut state), STEP, omega, 0.0)
-                .unwrap();
-        }
+    let step_only = ns_per_step(steps, || {
+        integrator
+            .step(black_box(&mut state), STEP, omega, 0.0)
+            .unwrap();
     });
-    let with_outputs = best_of(3, || {
-        for _ in 0..steps {
-            integrator.step(&mut state, STEP, omega, 0.0).unwrap();
-            black_box(integrator.outputs(&state, omega, 0.0));
-        }
+    let with_outputs = ns_per_step(steps, || {
+        integrator.step(&mut state, STEP, omega, 0.0).unwrap();
+        black_box(integrator.outputs(&state, omega, 0.0));
     });
     println!(
-        "coupled, 1 kHz:             {:7.1} ns/step (state update only), {:.1} ns/step (step + outputs)",
-        step_only / steps as f64 * 1e9,
-        with_outputs / steps as f64 * 1e9
+        "coupled, 1 kHz:             {step_only:7.1} ns/step (state update only), {with_outputs:.1} ns/step (step + outputs)"
     );
 }
 

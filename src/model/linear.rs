@@ -778,12 +778,7 @@ pub(crate) fn second_order_system<const D: usize, const S: usize>(
     minv_stiffness: &SMatrix<f64, D, D>,
     minv_damping: &SMatrix<f64, D, D>,
 ) -> SMatrix<f64, S, S> {
-    assert_eq!(
-        S,
-        2 * D,
-        "a second-order system of {D} coordinates has {} states",
-        2 * D
-    );
+    assert_doubled::<D, S>();
     let mut system = SMatrix::<f64, S, S>::zeros();
     for i in 0..D {
         system[(i, D + i)] = 1.0;
@@ -795,17 +790,18 @@ pub(crate) fn second_order_system<const D: usize, const S: usize>(
     system
 }
 
+/// `S = 2 D`: `D` displacements and `D` velocities make the state (stable Rust
+/// cannot spell `2 * D` as a type).
+fn assert_doubled<const D: usize, const S: usize>() {
+    assert_eq!(S, 2 * D, "{D} coordinates make {} states, not {S}", 2 * D);
+}
+
 /// `[a, b]`: an output of the displacements `a` and of the velocities `b`.
 pub(crate) fn side_by_side<const R: usize, const D: usize, const S: usize>(
     a: &SMatrix<f64, R, D>,
     b: &SMatrix<f64, R, D>,
 ) -> SMatrix<f64, R, S> {
-    assert_eq!(
-        S,
-        2 * D,
-        "{D} displacements and {D} velocities make {} states",
-        2 * D
-    );
+    assert_doubled::<D, S>();
     let mut out = SMatrix::<f64, R, S>::zeros();
     out.view_mut((0, 0), (R, D)).copy_from(a);
     out.view_mut((0, D), (R, D)).copy_from(b);
