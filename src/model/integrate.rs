@@ -31,7 +31,7 @@ use nalgebra::{SMatrix, SVector, Vector3, Vector6};
 
 use crate::model::error::ModelError;
 use crate::model::linear::{
-    second_order_system, InputRamp, LinearCore, LinearSystem, PeriodicCoefficients,
+    second_order_system, InputRamp, LinearCore, LinearSystem, PeriodicCoefficients, MAX_ORDER,
 };
 use crate::model::modes::modes;
 use crate::model::steady::PeriodicSolution;
@@ -364,9 +364,9 @@ fn periodic_coefficients(
     let solution = PeriodicSolution::solve(model, omega)?;
     let mut coefficients = SMatrix::<f64, 12, 4>::zeros();
     for (harmonic, c) in solution.harmonics.iter().zip(solution.state_coefficients()) {
-        if harmonic.order == 0 || harmonic.order > 2 {
+        if harmonic.order == 0 || harmonic.order > MAX_ORDER {
             return Err(ModelError::InvalidRequest(format!(
-                "force harmonic {} is beyond the integrator's 2",
+                "force harmonic {} is beyond the integrator's {MAX_ORDER}",
                 harmonic.order
             )));
         }

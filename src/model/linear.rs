@@ -85,7 +85,7 @@ const MAX_SUBSTEPS: f64 = 1e7;
 const MAX_PHASE_PER_SUBSTEP: f64 = 1.0;
 
 /// Highest force harmonic the constant-speed path represents.
-const MAX_ORDER: u32 = 2;
+pub(crate) const MAX_ORDER: u32 = 2;
 
 /// How many step lengths keep their transition matrices.
 const PROPAGATOR_CACHE: usize = 4;
