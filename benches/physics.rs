@@ -1,16 +1,20 @@
 //! Physics benchmarks: `cargo bench --bench physics`.
 //!
 //! Prints ns per time step at a 1 kHz communication step at constant speed
-//! (with the error against the exact steady state), ns per step during a
-//! run-up, and µs per steady-state objective evaluation (assembly included).
+//! (with the error against the exact steady state), with and without shell
+//! motion inputs, of the shell alone and of the coupled system, ns per step
+//! during a run-up, and µs per steady-state objective evaluation (assembly
+//! included).
 
 use std::f64::consts::TAU;
 use std::hint::black_box;
 use std::time::Instant;
 
 use compressor_suspension::model::{
-    presets, steady_rms, Integrator, Model, Param, PeriodicSolution, State,
+    presets, steady_rms, Coupled, CoupledIntegrator, CoupledState, Integrator, Model, Param,
+    PeriodicSolution, Shell, ShellIntegrator, ShellLoad, ShellMotion, ShellState, State,
 };
+use nalgebra::Vector6;
 use num_complex::Complex64;
 
 const STEP: f64 = 1e-3;
@@ -26,29 +30,32 @@ fn best_of(rounds: usize, mut f: impl FnMut()) -> f64 {
         .fold(f64::INFINITY, f64::min)
 }
 
+/// Best-of-3 ns per call of `f` over `steps` calls.
+fn ns_per_step(steps: usize, mut f: impl FnMut()) -> f64 {
+    best_of(3, || {
+        for _ in 0..steps {
+            f();
+        }
+    }) / steps as f64
+        * 1e9
+}
+
 fn constant_speed(model: &Model) {
     let omega = model.omega;
     let steps = 1_000_000;
     let mut integrator = Integrator::new(model).unwrap();
     let mut state = State::periodic(model, omega, 0.0).unwrap();
     integrator.step(&mut state, STEP, omega, 0.0).unwrap();
-    let step_only = best_of(3, || {
-        for _ in 0..steps {
-            integrator
-                .step(black_box(&mut state), STEP, omega, 0.0)
-                .unwrap();
-        }
+    let step_only = ns_per_step(steps, || {
+        integrator
+            .step(black_box(&mut state), STEP, omega, 0.0)
+            .unwrap();
     });
-    let seconds = best_of(3, || {
-        for _ in 0..steps {
-            integrator.step(&mut state, STEP, omega, 0.0).unwrap();
-            black_box(integrator.outputs(&state, omega, 0.0));
-        }
+    let with_outputs = ns_per_step(steps, || {
+        integrator.step(&mut state, STEP, omega, 0.0).unwrap();
+        black_box(integrator.outputs(&state, omega, 0.0));
     });
-    println!(
-        "constant speed, 1 kHz step: {:7.1} ns/step (state update only)",
-        step_only / steps as f64 * 1e9
-    );
+    println!("constant speed, 1 kHz step: {step_only:7.1} ns/step (state update only)");
     // Error against the exact periodic solution over 10 s of 1 kHz steps.
     let exact = PeriodicSolution::solve(model, omega).unwrap();
     let mut integrator = Integrator::new(model).unwrap();
@@ -71,8 +78,75 @@ fn constant_speed(model: &Model) {
     }
     println!(
         "constant speed, 1 kHz step: {:7.1} ns/step (step + outputs), max error vs exact steady state {:.1e} (relative to peak)",
-        seconds / steps as f64 * 1e9,
+        with_outputs,
         worst / scale
+    );
+}
+
+/// The compressor with shell motion inputs that change every step, the shell
+/// alone under a ramped load, the coupled system (state updates at 1 kHz).
+fn with_shell() {
+    let params = presets::load("paper").unwrap();
+    let coupled = Coupled::new(&params).unwrap();
+    let omega = coupled.omega();
+    let steps = 1_000_000;
+
+    let model = &coupled.compressor;
+    let mut integrator = Integrator::new(model).unwrap();
+    let mut state = State::periodic(model, omega, 0.0).unwrap();
+    let mut motion = ShellMotion {
+        q: Vector6::repeat(1e-6),
+        v: Vector6::repeat(1e-4),
+        dq: Vector6::repeat(1e-4),
+        dv: Vector6::repeat(1e-3),
+    };
+    let seconds = best_of(3, || {
+        for n in 0..steps {
+            motion.q[0] = 1e-6 * (n % 7) as f64;
+            integrator
+                .step_with_shell(black_box(&mut state), STEP, omega, 0.0, black_box(&motion))
+                .unwrap();
+        }
+    });
+    println!(
+        "with shell inputs, 1 kHz:   {:7.1} ns/step (state update only, inputs changing every step)",
+        seconds / steps as f64 * 1e9
+    );
+
+    let shell = Shell::new(&params).unwrap();
+    let mut integrator = ShellIntegrator::new(&shell).unwrap();
+    let mut state = ShellState::rest(0.0);
+    let mut load = ShellLoad {
+        value: Vector6::repeat(1.0),
+        rate: Vector6::repeat(10.0),
+    };
+    let seconds = best_of(3, || {
+        for n in 0..steps {
+            load.value[0] = (n % 7) as f64;
+            integrator
+                .step(black_box(&mut state), STEP, black_box(&load))
+                .unwrap();
+        }
+    });
+    println!(
+        "shell alone, 1 kHz:         {:7.1} ns/step (state update only, ramped load)",
+        seconds / steps as f64 * 1e9
+    );
+
+    let mut integrator = CoupledIntegrator::new(&coupled).unwrap();
+    let mut state = CoupledState::periodic(&coupled, omega, 0.0).unwrap();
+    integrator.step(&mut state, STEP, omega, 0.0).unwrap();
+    let step_only = ns_per_step(steps, || {
+        integrator
+            .step(black_box(&mut state), STEP, omega, 0.0)
+            .unwrap();
+    });
+    let with_outputs = ns_per_step(steps, || {
+        integrator.step(&mut state, STEP, omega, 0.0).unwrap();
+        black_box(integrator.outputs(&state, omega, 0.0));
+    });
+    println!(
+        "coupled, 1 kHz:             {step_only:7.1} ns/step (state update only), {with_outputs:.1} ns/step (step + outputs)"
     );
 }
 
@@ -133,6 +207,7 @@ fn main() {
     let paper = presets::load("paper").unwrap();
     let model = Model::new(&paper).unwrap();
     constant_speed(&model);
+    with_shell();
     run_up(&model);
     objective(&presets::load("paper-design").unwrap());
 }
