@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="CompressorSuspension" guid="{14eef488-198a-73e6-90cf-8946291cda78}" description="Hermetic refrigerator compressor on four helical springs: 6-DoF rigid body, slider-crank and unbalance excitation, exact linear time integration" generationTool="compressor-suspension build.rs" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="CompressorSuspension" guid="{24fe38c0-9755-4321-02a6-db774f3c7645}" description="Hermetic refrigerator compressor on four helical springs: 6-DoF rigid body, slider-crank and unbalance excitation, the shell motion at the base centre as an input (zero: a rigid shell), exact linear time integration" generationTool="compressor-suspension build.rs" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="CompressorSuspension" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="kg">
@@ -371,18 +371,54 @@
     <ScalarVariable name="mount.excursion" valueReference="87" description="Largest displacement of a spring top from static equilibrium (compare with the clearance to the shell)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
+    <ScalarVariable name="shell.x" valueReference="88" description="Shell displacement at B along X" causality="input" variability="continuous">
+      <Real unit="m" displayUnit="mm" min="-1000000000" max="1000000000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="shell.y" valueReference="89" description="Shell displacement at B along Y" causality="input" variability="continuous">
+      <Real unit="m" displayUnit="mm" min="-1000000000" max="1000000000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="shell.z" valueReference="90" description="Shell displacement at B along Z" causality="input" variability="continuous">
+      <Real unit="m" displayUnit="mm" min="-1000000000" max="1000000000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="shell.phi" valueReference="91" description="Shell rotation about X" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" min="-1000000000" max="1000000000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="shell.theta" valueReference="92" description="Shell rotation about Y" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" min="-1000000000" max="1000000000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="shell.psi" valueReference="93" description="Shell rotation about Z" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" min="-1000000000" max="1000000000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="shell.vx" valueReference="94" description="Shell velocity at B along X" causality="input" variability="continuous">
+      <Real unit="m/s" displayUnit="mm/s" min="-1000000000" max="1000000000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="shell.vy" valueReference="95" description="Shell velocity at B along Y" causality="input" variability="continuous">
+      <Real unit="m/s" displayUnit="mm/s" min="-1000000000" max="1000000000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="shell.vz" valueReference="96" description="Shell velocity at B along Z" causality="input" variability="continuous">
+      <Real unit="m/s" displayUnit="mm/s" min="-1000000000" max="1000000000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="shell.omegaX" valueReference="97" description="Shell angular velocity about X" causality="input" variability="continuous">
+      <Real unit="rad/s" min="-1000000000" max="1000000000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="shell.omegaY" valueReference="98" description="Shell angular velocity about Y" causality="input" variability="continuous">
+      <Real unit="rad/s" min="-1000000000" max="1000000000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="shell.omegaZ" valueReference="99" description="Shell angular velocity about Z" causality="input" variability="continuous">
+      <Real unit="rad/s" min="-1000000000" max="1000000000" start="0"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="56" dependencies="38"/>
-      <Unknown index="57" dependencies="38"/>
-      <Unknown index="58" dependencies="38"/>
-      <Unknown index="59" dependencies="38"/>
-      <Unknown index="60" dependencies="38"/>
-      <Unknown index="61" dependencies="38"/>
-      <Unknown index="62" dependencies="38"/>
-      <Unknown index="63" dependencies="38"/>
-      <Unknown index="64" dependencies="38"/>
+      <Unknown index="56" dependencies="38 89 90 91 92 93 94 95 96 97 98 99 100"/>
+      <Unknown index="57" dependencies="38 89 90 91 92 93 94 95 96 97 98 99 100"/>
+      <Unknown index="58" dependencies="38 89 90 91 92 93 94 95 96 97 98 99 100"/>
+      <Unknown index="59" dependencies="38 89 90 91 92 93 94 95 96 97 98 99 100"/>
+      <Unknown index="60" dependencies="38 89 90 91 92 93 94 95 96 97 98 99 100"/>
+      <Unknown index="61" dependencies="38 89 90 91 92 93 94 95 96 97 98 99 100"/>
+      <Unknown index="62" dependencies="38 89 90 91 92 93 94 95 96 97 98 99 100"/>
+      <Unknown index="63" dependencies="38 89 90 91 92 93 94 95 96 97 98 99 100"/>
+      <Unknown index="64" dependencies="38 89 90 91 92 93 94 95 96 97 98 99 100"/>
       <Unknown index="65" dependencies=""/>
       <Unknown index="66" dependencies=""/>
       <Unknown index="67" dependencies=""/>
@@ -395,12 +431,12 @@
       <Unknown index="74" dependencies=""/>
       <Unknown index="75" dependencies=""/>
       <Unknown index="76" dependencies=""/>
-      <Unknown index="77" dependencies=""/>
-      <Unknown index="78" dependencies=""/>
-      <Unknown index="79" dependencies=""/>
-      <Unknown index="80" dependencies=""/>
-      <Unknown index="81" dependencies=""/>
-      <Unknown index="82" dependencies=""/>
+      <Unknown index="77" dependencies="89 90 91 92 93 94 95 96 97 98 99 100"/>
+      <Unknown index="78" dependencies="89 90 91 92 93 94 95 96 97 98 99 100"/>
+      <Unknown index="79" dependencies="89 90 91 92 93 94 95 96 97 98 99 100"/>
+      <Unknown index="80" dependencies="89 90 91 92 93 94 95 96 97 98 99 100"/>
+      <Unknown index="81" dependencies="89 90 91 92 93 94 95 96 97 98 99 100"/>
+      <Unknown index="82" dependencies="89 90 91 92 93 94 95 96 97 98 99 100"/>
       <Unknown index="83" dependencies=""/>
       <Unknown index="84" dependencies=""/>
       <Unknown index="85" dependencies=""/>

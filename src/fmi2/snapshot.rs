@@ -15,8 +15,9 @@ use crate::fmi2::clock::Clock;
 
 const MAGIC: [u8; 8] = *b"CSFMUST2";
 /// Incremented whenever [`Clock`], a model's saved values or the layout
-/// change. 3: the clock and the model's values are framed separately.
-pub const FORMAT_VERSION: u32 = 3;
+/// change. 3: the clock and the model's values are framed separately; 4: the
+/// compressor keeps its shell inputs, every model its RMS integrals as lists.
+pub const FORMAT_VERSION: u32 = 4;
 /// Length of the trailing checksum.
 const CHECKSUM_BYTES: usize = 32;
 /// No state of these FMUs is longer (the compressor's takes about 600 bytes);

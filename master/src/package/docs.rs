@@ -44,25 +44,117 @@ fn variable_rows(model: &Entry) -> String {
 pub fn index_html(model: &Entry) -> Result<String, MasterError> {
     match model.identifier {
         "CompressorSuspension" => Ok(compressor_suspension(model)),
+        "CompressorShell" => Ok(compressor_shell(model)),
+        "CompressorInShell" => Ok(compressor_in_shell(model)),
         other => Err(MasterError::Experiment(format!(
             "no documentation page is written for model {other}"
         ))),
     }
 }
 
-fn compressor_suspension(model: &Entry) -> String {
-    let guid = model.guid;
+/// The page around `body`: title, the GUID, the body's sections, then the
+/// variable table.
+fn page(model: &Entry, title: &str, body: &str) -> String {
     format!(
         r#"<!DOCTYPE html>
-<html lang="en"><head><meta charset="utf-8"><title>CompressorSuspension FMU</title>
+<html lang="en"><head><meta charset="utf-8"><title>{id} FMU</title>
 <style>body{{font-family:sans-serif;max-width:70em;margin:2em auto}}table{{border-collapse:collapse}}td,th{{border:1px solid #ccc;padding:2px 6px;font-size:90%}}</style></head>
 <body>
-<h1>CompressorSuspension: a hermetic compressor on four helical springs</h1>
-<p>FMI 2.0 Co-Simulation FMU, GUID <code>{guid}</code>. The compressor block is a 6-DoF rigid body on four
-vertical helical springs inside a rigid shell, shaken by the piston's inertia force and the crank's
-rotating unbalance at the force point 51 mm above the centre of gravity. Outputs are the accelerations at a
-sensor point, the body motion, the load on the shell through the springs and running RMS values.</p>
+<h1>{id}: {title}</h1>
+<p>FMI 2.0 Co-Simulation FMU, GUID <code>{guid}</code>.</p>
+{body}
+<h2>Variables</h2>
+<table>
+<tr><th>name</th><th>vr</th><th>causality</th><th>variability</th><th>type</th><th>start</th><th>unit</th><th>range</th><th>description</th></tr>
+{rows}</table>
+</body></html>
+"#,
+        id = model.identifier,
+        guid = model.guid,
+        rows = variable_rows(model)
+    )
+}
 
+/// How every model of the library steps.
+const NUMERICS: &str = r#"<h2>Numerics</h2>
+<p>The state is advanced with the exact transition matrix <code>exp(A h)</code> of the linear system. At constant
+speed the step is exact for any step size (the periodic solution is known in closed form). While the speed
+changes (input derivative set with <code>fmi2SetRealInputDerivatives</code>, order 1), the forcing is integrated
+with 5-point Gauss-Legendre quadrature on substeps short enough for a relative error below 4e-13 per substep.
+An input given with its first derivative ramps linearly over the next step, and its response is exact; without
+a derivative it holds over the step. After the step an input reads the ramp's end value until it is set again.
+The tolerance of <code>fmi2SetupExperiment</code> is not needed and not used. Running RMS values are time averages
+of the squared output since <code>rms.startTime</code>, integrated exactly over each step.</p>"#;
+
+fn compressor_suspension(model: &Entry) -> String {
+    let intro = r#"<p>The compressor block is a 6-DoF rigid body on four
+vertical helical springs inside a shell, shaken by the piston's inertia force and the crank's
+rotating unbalance at the force point 51 mm above the centre of gravity. Outputs are the accelerations at a
+sensor point, the body motion, the load on the shell through the springs and running RMS values. The shell's
+motion at the base centre B (<code>shell.x</code> to <code>shell.omegaZ</code>) is an input, zero by default (a rigid
+shell): connect it to the outputs of the same names of CompressorShell, and <code>base.*</code> to its
+<code>load.*</code>. The accelerations and <code>base.*</code> depend on the shell inputs directly (declared in
+<code>ModelStructure</code>), so a master steps the shell first.</p>
+"#;
+    page(
+        model,
+        "a hermetic compressor on four helical springs",
+        &[intro, COMPRESSOR_BODY, NUMERICS, FMPY_EXAMPLE].concat(),
+    )
+}
+
+fn compressor_shell(model: &Entry) -> String {
+    let body = r#"<p>The compressor's shell is a 6-DoF rigid body on four rubber
+grommets to the cabinet, driven by the force and moment at the base centre B that the compressor's springs
+put on it (<code>load.Fx</code> to <code>load.Mz</code>: connect the compressor FMU's <code>base.*</code>). Outputs
+are the shell motion at B (<code>shell.x</code> to <code>shell.omegaZ</code>: connect them to the compressor FMU's
+inputs of the same names), the acceleration at a shell sensor point, and the force and moment into the cabinet
+with their running RMS values. The motion and the cabinet load are states (no direct dependency on
+<code>load.*</code>); the shell sensor acceleration depends on the load directly. The shell starts at rest in
+static equilibrium.</p>
+<h2>Equations</h2>
+<p><code>M_s q_s'' + C_g q_s' + K_g q_s = f_B</code> with <code>q_s = [X_s, Y_s, Z_s, phi_s, theta_s, psi_s]</code> at B.</p>
+<ul>
+<li><code>M_s = m_s T(c_s)^T T(c_s) + [0, 0; 0, J_s]</code>: shell mass <code>shell.mass</code>, CG <code>c_s</code>
+(<code>shell.cgX/Y/Z</code>) relative to B, inertia tensor <code>J_s</code> about its CG.</li>
+<li>Grommets at <code>(+-grommet.x, +-grommet.y, grommet.z)</code> from B, each <code>diag(k_gx, k_gy, k_gz)</code>:
+<code>K_g = sum T(g_j)^T k_g T(g_j)</code>; damping <code>C_g = beta_g K_g</code>.</li>
+<li>Shell sensor: <code>a_S = T(r_S) q_s''</code>; cabinet load <code>f_cab = K_g q_s + C_g q_s'</code>;
+<code>rms.cabinet.F = sqrt(rms.cabinet.Fx^2 + rms.cabinet.Fy^2 + rms.cabinet.Fz^2)</code>.</li>
+</ul>
+<h2>Assumptions</h2>
+<p>Every shell and grommet default (mass 3.2 kg, CG 60 mm above B, inertias, grommets at (+-75, +-65, -30) mm,
+rates 0.8e5/0.8e5/1.5e5 N/m, beta_g 0.5 ms, shell sensor at (90, 0, 100) mm) is an assumption, not a measured
+value; each is a parameter with a range.</p>
+"#;
+    page(
+        model,
+        "the compressor shell on four grommets",
+        &[body, NUMERICS].concat(),
+    )
+}
+
+fn compressor_in_shell(model: &Entry) -> String {
+    let intro = r#"<p>The compressor block on its four springs inside its shell on four
+rubber grommets to the cabinet: the coupled 12-DoF system <code>M_c x'' + C_c x' + K_c x = F_map F</code> with
+<code>x = [q; q_s]</code>, solved exactly in one FMU for users who want one block in a system model. Crank speed in;
+out: the compressor's outputs (with <code>base.*</code> the spring load on the moving shell), the shell motion at
+B, the shell sensor acceleration, and the force and moment into the cabinet with their running RMS values.
+<code>derived.mode.f1</code> to <code>f12</code> are the coupled system's natural frequencies. Start at rest or on
+the coupled periodic steady state of the start speed (<code>start.mode</code>).</p>
+<h2>Coupling</h2>
+<p>The springs connect the compressor's spring tops <code>r_i</code> to the shell points <code>rho_i</code>
+(relative to B): their deflections are <code>T(r_i) q - T(rho_i) q_s</code>. The shell obeys
+<code>M_s q_s'' + C_g q_s' + K_g q_s = f_B</code> (see CompressorShell).</p>
+"#;
+    page(
+        model,
+        "the compressor in its shell on grommets, coupled exactly",
+        &[intro, COMPRESSOR_BODY, NUMERICS].concat(),
+    )
+}
+
+const COMPRESSOR_BODY: &str = r#"
 <h2>Equations</h2>
 <p><code>M q'' + C q' + K q = T(r_F)^T F(angle, w, alpha)</code> with <code>q = [X, Y, Z, phi, theta, psi]</code>.</p>
 <ul>
@@ -75,14 +167,6 @@ loaded length <code>h_s = L_s + xi m g / K</code>; lateral rate <code>k' = K / (
 <li>Damping: none, mount dampers <code>c = beta k</code>, or Rayleigh <code>alpha M + beta K</code>.</li>
 <li>Sensor: <code>a_P = T(r_P) q''</code>; objective (the paper's Eq. 17) <code>sqrt(rms.x^2 + rms.y^2 + rms.z^2)</code>.</li>
 </ul>
-<h2>Numerics</h2>
-<p>The state is advanced with the exact transition matrix <code>exp(A h)</code> of the linear system. At constant
-speed the step is exact for any step size (the periodic solution is known in closed form). While the speed
-changes (input derivative set with <code>fmi2SetRealInputDerivatives</code>, order 1), the forcing is integrated
-with 5-point Gauss-Legendre quadrature on substeps short enough for a relative error below 4e-13 per substep.
-The tolerance of <code>fmi2SetupExperiment</code> is not needed and not used. The crank speed input is held over
-each step unless its first derivative is set for that step. Running RMS values use the samples at the end of each
-step later than <code>rms.startTime</code>.</p>
 <h2>Assumptions (defaults: the paper's Table 3 with the assumptions of its reproduction)</h2>
 <ul>
 <li>Inertias read as kg cm^2 (the paper prints kg mm^2, which is physically impossible).</li>
@@ -92,20 +176,15 @@ step later than <code>rms.startTime</code>.</p>
 <li>Mount dampers with beta = 1.5 ms (the paper has no damping).</li>
 <li>Arrangements 1-3 are assumptions; only No. 4 is the paper's.</li>
 </ul>
-<h2>Using it from FMPy</h2>
+"#;
+
+/// The compressor FMU's example.
+const FMPY_EXAMPLE: &str = r#"<h2>Using it from FMPy</h2>
 <pre>
 from fmpy import simulate_fmu
 result = simulate_fmu('CompressorSuspension.fmu', stop_time=1.0, output_interval=1e-3,
-                      start_values={{'spring.d': 1.8e-3, 'spring.mode': 1, 'spring.material': 4}},
+                      start_values={'spring.d': 1.8e-3, 'spring.mode': 1, 'spring.material': 4},
                       output=['sensor.ax', 'sensor.ay', 'sensor.az', 'rms.objective', 'base.Fx'])
 print(result['rms.objective'][-1])
 </pre>
-<h2>Variables</h2>
-<table>
-<tr><th>name</th><th>vr</th><th>causality</th><th>variability</th><th>type</th><th>start</th><th>unit</th><th>range</th><th>description</th></tr>
-{rows}</table>
-</body></html>
-"#,
-        rows = variable_rows(model)
-    )
-}
+"#;

@@ -1,24 +1,23 @@
 //! The CompressorSuspension binding: the compressor block on its springs in
-//! a rigid shell, as the generic FMI layer serves it.
+//! a shell whose motion at B is an input (zero: the rigid shell), as the
+//! generic FMI layer serves it.
 //!
-//! Inputs: `crank.speed` (with its first derivative). The outputs at the end
-//! of a step are computed once by the step and read from a cache until a
-//! value changes.
+//! Inputs: `crank.speed` and the twelve `shell.*` values, each with its first
+//! derivative over the next step. A step advances the state only; the
+//! outputs are computed when first read and kept until a value changes.
 
 use std::f64::consts::TAU;
 
 use crate::fmi2::binding::Binding;
 use crate::fmi2::clock::Clock;
-use crate::fmi2::models::compressor_state::{CompressorState, MotionState};
+use crate::fmi2::models::common::{self, bounded, omega_of, start_mode};
+use crate::fmi2::models::compressor_state::{CompressorState, MotionState, SHELL_INPUTS};
 use crate::fmi2::models::compressor_variables::{
-    self as variables, Derived, Setting, Signal, Source,
+    self as variables, Derived, Input, Setting, Signal, Source,
 };
 use crate::fmi2::table::Variable;
 use crate::model::params::{check_value, Param};
 use crate::model::{Integrator, Model, ModelError, Outputs, StartMode, State};
-
-/// Largest |rms.startTime| [s], as its declared range.
-const RMS_START_LIMIT: f64 = 1e9;
 
 /// The compressor model of one instance.
 pub struct Compressor {
@@ -31,22 +30,19 @@ pub struct Compressor {
     outputs: Option<Outputs>,
 }
 
-/// The start mode numbered `value` (as `fmi2SetInteger` passes it).
-fn start_mode(value: f64) -> Result<StartMode, ModelError> {
-    let whole = value as i32;
-    if f64::from(whole) != value {
-        return Err(StartMode::ENUMERATION.not_a_choice("start.mode", &value.to_string()));
-    }
-    StartMode::try_from(whole)
-        .map_err(|_| StartMode::ENUMERATION.not_a_choice("start.mode", &value.to_string()))
-}
-
 /// Whether every output of one instant is finite: their sum is, unless one
 /// is NaN or infinite (or they are so large that the sum overflows, which
 /// is refused too).
 fn outputs_are_finite(o: &Outputs) -> bool {
     let sum = o.sensor_acc.sum() + o.cg_acc.sum() + o.q.sum() + o.v.sum() + o.base.sum();
     sum.is_finite()
+}
+
+fn shell_input_name(k: usize) -> String {
+    variables::table()
+        .iter()
+        .find(|v| v.source == Source::Input(Input::ShellMotion(k as u8)))
+        .map_or_else(|| format!("shell input {k}"), |v| v.name.to_string())
 }
 
 impl Compressor {
@@ -68,11 +64,11 @@ impl Compressor {
     }
 
     fn omega(&self) -> f64 {
-        TAU * self.state.params[Param::CrankSpeed]
+        omega_of(self.state.params[Param::CrankSpeed])
     }
 
     fn alpha_now(&self) -> f64 {
-        TAU * self.state.speed_rate_now
+        omega_of(self.state.speed_rate_now)
     }
 
     /// The state the run starts from with the current values.
@@ -102,7 +98,10 @@ impl Compressor {
             None => {
                 let state = self.current_state(clock)?;
                 let (omega, alpha) = (self.omega(), self.alpha_now());
-                let outputs = self.integrator()?.outputs(&state, omega, alpha);
+                let shell = self.state.shell_now();
+                let outputs = self
+                    .integrator()?
+                    .outputs_with_shell(&state, omega, alpha, &shell);
                 self.outputs.insert(outputs)
             }
         })
@@ -110,44 +109,24 @@ impl Compressor {
 
     fn derived(&mut self, which: Derived) -> Result<f64, ModelError> {
         if let Derived::NaturalFrequency(k) = which {
-            if self.frequencies.is_none() {
-                let model = self.integrator()?.model();
-                self.frequencies = Some(
-                    crate::model::modes(model)
-                        .iter()
-                        .map(|m| m.frequency)
-                        .collect(),
-                );
-            }
-            return Ok(self
-                .frequencies
-                .as_ref()
-                .and_then(|f| f.get(k as usize).copied())
-                .unwrap_or(0.0));
+            let model = self.integrator()?.model().clone();
+            return common::frequency(&mut self.frequencies, k, || {
+                Ok(crate::model::modes(&model)
+                    .iter()
+                    .map(|m| m.frequency)
+                    .collect())
+            });
         }
-        let spring = &self.integrator()?.model().spring;
-        let design = spring.design;
-        Ok(match which {
-            Derived::AxialRate => spring.axial_rate,
-            Derived::LateralRate => spring.lateral_rate,
-            Derived::LoadedLength => spring.loaded_length.unwrap_or(0.0),
-            Derived::FreeLength => design.map_or(0.0, |d| d.free_length),
-            Derived::SpringIndex => design.map_or(0.0, |d| d.index),
-            Derived::SafetyFactor => design.map_or(0.0, |d| d.safety_factor),
-            Derived::BucklingMargin => design.map_or(0.0, |d| d.buckling_margin),
-            Derived::StaticSag => spring.static_sag,
-            // Answered above from the cache.
-            Derived::NaturalFrequency(_) => 0.0,
-        })
+        Ok(common::spring_value(self.integrator()?.model(), which))
     }
 
     fn signal(&mut self, clock: &Clock, signal: Signal) -> Result<f64, ModelError> {
         Ok(match signal {
             Signal::Rms(axis) => self.state.rms(clock, axis as usize),
-            Signal::Objective => (0..3)
-                .map(|a| self.state.rms(clock, a).powi(2))
-                .sum::<f64>()
-                .sqrt(),
+            Signal::Objective => self
+                .state
+                .rms
+                .combined(0..3, self.state.rms_duration(clock)),
             Signal::CrankAngle => self.current_state(clock)?.angle,
             Signal::SensorAcceleration(i) => self.outputs(clock)?.sensor_acc[i as usize],
             Signal::CgAcceleration(i) => self.outputs(clock)?.cg_acc[i as usize],
@@ -159,9 +138,9 @@ impl Compressor {
                 self.integrator()?.model().mount_excursion(&q)
             }
             other => {
-                return Err(ModelError::InvalidRequest(format!(
-                    "{other:?} is not a variable of {}",
-                    variables::MODEL_IDENTIFIER
+                return Err(ModelError::InvalidRequest(common::not_served(
+                    Source::Signal(other),
+                    variables::MODEL_IDENTIFIER,
                 )))
             }
         })
@@ -179,41 +158,18 @@ impl Compressor {
 /// parameters were checked one by one while decoding; whether they form a
 /// valid model is checked by building it.
 fn check_saved(state: &CompressorState, clock: &Clock) -> Result<(), String> {
-    if !(state.rms_start.is_finite() && state.rms_start.abs() <= RMS_START_LIMIT) {
-        return Err(format!(
-            "rms.startTime = {} is outside [-1e9, 1e9] s",
-            state.rms_start
-        ));
-    }
-    for rate in [state.speed_rate, state.speed_rate_now] {
-        if !(rate.is_finite() && rate.abs() <= 1e9) {
-            return Err(format!("crank-speed derivative {rate} Hz/s is not finite"));
-        }
-    }
+    common::check_rms_start(state.rms_start)?;
+    common::check_speed_rates([state.speed_rate, state.speed_rate_now])?;
     check_value(Param::CrankSpeed, state.params[Param::CrankSpeed]).map_err(|e| e.to_string())?;
+    state.shell.check(SHELL_INPUTS)?;
     if !state.motion.is_finite() || !(0.0..TAU).contains(&state.motion.angle) {
         return Err(
             "the body motion is not finite or the crank angle is outside [0, 2 pi)".to_string(),
         );
     }
-    for axis in 0..3 {
-        let (integral, error) = (state.rms_integral[axis], state.rms_error[axis]);
-        if !(integral.is_finite() && integral >= 0.0 && error.is_finite()) {
-            return Err(format!(
-                "the RMS integral {integral} is not finite and non-negative"
-            ));
-        }
-        if error.abs() > 4.0 * f64::EPSILON * integral.max(f64::MIN_POSITIVE) {
-            return Err(format!(
-                "the RMS compensation {error} exceeds the rounding of {integral}"
-            ));
-        }
-        if state.rms_duration(clock) == 0.0 && integral != 0.0 {
-            return Err("an RMS integral before rms.startTime".to_string());
-        }
-    }
+    state.rms.check(3, state.rms_duration(clock))?;
     // start.mode needs no check here: decoding refuses a number that names no item.
-    if !clock.is_initialised() && state.rms_integral != [0.0; 3] {
+    if !clock.is_initialised() && !state.rms.is_zero() {
         return Err("a state before initialisation holds a run".to_string());
     }
     Ok(())
@@ -246,32 +202,22 @@ impl Binding for Compressor {
             Source::Parameter(p) => self.state.params[p],
             Source::Setting(Setting::StartMode) => f64::from(self.state.start_mode.value()),
             Source::Setting(Setting::RmsStartTime) => self.state.rms_start,
+            Source::Input(Input::ShellMotion(k)) => self.state.shell.value[k as usize],
             Source::Derived(d) => self.derived(d).map_err(|e| e.to_string())?,
             Source::Signal(s) => self.signal(clock, s).map_err(|e| e.to_string())?,
-            Source::Input(_) => return Err(format!("{source:?} is not a variable of this model")),
+            Source::Input(Input::Load(_)) => {
+                return Err(common::not_served(source, Self::IDENTIFIER))
+            }
         };
         Ok(value)
     }
 
     fn validate(source: Source, value: f64) -> Result<(), String> {
-        match source {
-            Source::Parameter(p) => check_value(p, value).map_err(|e| e.to_string()),
-            Source::Setting(Setting::StartMode) => {
-                start_mode(value).map(|_| ()).map_err(|e| e.to_string())
-            }
-            Source::Setting(Setting::RmsStartTime) => {
-                if value.is_finite() && value.abs() <= RMS_START_LIMIT {
-                    Ok(())
-                } else {
-                    Err(format!(
-                        "rms.startTime = {value} is out of range: valid is [-1e9, 1e9] s"
-                    ))
-                }
-            }
-            Source::Time | Source::Derived(_) | Source::Signal(_) | Source::Input(_) => {
-                Err("the variable cannot be set".to_string())
-            }
-        }
+        let name = match source {
+            Source::Input(Input::ShellMotion(k)) => shell_input_name(k as usize),
+            _ => String::new(),
+        };
+        common::validate(source, value, &name)
     }
 
     fn check_combination(&self, changes: &[(Source, f64)]) -> Result<(), String> {
@@ -311,6 +257,7 @@ impl Binding for Compressor {
                 self.state.start_mode = start_mode(value).map_err(|e| e.to_string())?;
             }
             Source::Setting(Setting::RmsStartTime) => self.state.rms_start = value,
+            Source::Input(Input::ShellMotion(k)) => self.state.shell.value[k as usize] = value,
             Source::Time | Source::Derived(_) | Source::Signal(_) | Source::Input(_) => {
                 return Err("the variable cannot be set".to_string())
             }
@@ -318,16 +265,19 @@ impl Binding for Compressor {
         Ok(())
     }
 
-    /// The first derivative of `crank.speed` [Hz/s] for the next step only.
-    /// The speed ramps linearly over that step; afterwards `crank.speed`
-    /// reads the ramp's end value and the outputs use the ramp's rate, until
-    /// the importer sets the input again.
+    /// The first derivative of `crank.speed` [Hz/s] or of a `shell.*` input
+    /// for the next step only. The input ramps linearly over that step;
+    /// afterwards it reads the ramp's end value (and the outputs use the
+    /// speed ramp's rate) until the importer sets it again.
     fn set_input_derivative(&mut self, source: Source, value: f64) -> Result<(), String> {
-        if source != Source::Parameter(Param::CrankSpeed) {
-            return Err("only crank.speed is an input".to_string());
+        match source {
+            Source::Parameter(Param::CrankSpeed) => {
+                self.state.speed_rate = value;
+                self.state.speed_rate_now = value;
+            }
+            Source::Input(Input::ShellMotion(k)) => self.state.shell.rate[k as usize] = value,
+            _ => return Err("only crank.speed and shell.* are inputs".to_string()),
         }
-        self.state.speed_rate = value;
-        self.state.speed_rate_now = value;
         self.outputs = None;
         Ok(())
     }
@@ -337,72 +287,63 @@ impl Binding for Compressor {
     fn initialize(&mut self, clock: &Clock) -> Result<(), String> {
         let start = self.initial_state(clock).map_err(|e| e.to_string())?;
         self.state.motion = MotionState::from(&start);
-        self.state.rms_integral = [0.0; 3];
-        self.state.rms_error = [0.0; 3];
+        self.state.rms = common::RunningSquares::zero(3);
         self.outputs = None;
         Ok(())
     }
 
-    /// A step that would leave the state or the outputs non-finite is
-    /// refused and changes nothing.
+    /// A step that would leave the state (and so the outputs, see
+    /// [`common::STATE_LIMIT`]) non-finite is refused and changes nothing.
     fn step(&mut self, clock: &Clock, h: f64) -> Result<(), String> {
         let now = clock.time;
         let speed = self.state.params[Param::CrankSpeed];
         let rate = self.state.speed_rate;
-        let end_speed = speed + rate * h;
-        if rate != 0.0 {
-            let valid = Param::CrankSpeed.spec().range;
-            if !valid.contains(end_speed) {
-                return Err(format!(
-                    "crank.speed ramps from {speed} Hz at {rate} Hz/s to {end_speed} Hz, outside {valid} Hz"
-                ));
-            }
-        }
-        let (omega, alpha) = (TAU * speed, TAU * rate);
+        let end_speed = common::speed_ramp(speed, rate, h)?;
+        self.state.shell.check_step(h, shell_input_name)?;
+        let shell = self.state.shell_motion();
+        let (omega, alpha) = (omega_of(speed), omega_of(rate));
         // The part of the step before rms.startTime is not counted.
-        let uncounted = (self.state.rms_begin(clock) - now).clamp(0.0, h);
+        let uncounted = common::uncounted(self.state.rms_start, clock, h);
         let mut state = self.state.motion.state(now);
         let integrator = self.integrator().map_err(|e| e.to_string())?;
         let mut integral = [0.0; 3];
         if uncounted > 0.0 {
             integrator
-                .step(&mut state, uncounted, omega, alpha)
+                .step_with_shell(&mut state, uncounted, omega, alpha, &shell)
                 .map_err(|e| e.to_string())?;
         }
         if uncounted < h {
             integral = integrator
-                .step_with_square_integral(
+                .step_with_shell_and_square_integral(
                     &mut state,
                     h - uncounted,
                     omega + alpha * uncounted,
                     alpha,
+                    &shell.after(uncounted),
                 )
                 .map_err(|e| e.to_string())?;
         }
-        let end_omega = if rate == 0.0 { omega } else { TAU * end_speed };
-        let outputs = integrator.outputs(&state, end_omega, alpha);
         let motion = MotionState::from(&state);
-        if !(motion.is_finite() && outputs_are_finite(&outputs))
-            || integral.iter().any(|x| !x.is_finite())
-        {
+        if !(bounded(motion.q.iter().chain(&motion.v)) && integral.iter().all(|x| x.is_finite())) {
             return Err(format!(
-                "the step from {now} s by {h} s gives a state or outputs that are not finite; \
+                "the step from {now} s by {h} s gives a state that is not finite; \
                  nothing was changed"
             ));
         }
-        // The input followed its derivative over the step: the FMU's value of
-        // crank.speed is now the ramp's end, until the importer sets it again.
+        // The inputs followed their derivatives over the step: the FMU's values
+        // are now the ramps' ends, until the importer sets them again.
         if rate != 0.0 {
             self.state
                 .params
                 .set(Param::CrankSpeed, end_speed)
                 .map_err(|e| e.to_string())?;
         }
+        self.state.shell.advance(h);
         self.state.motion = motion;
         self.state.speed_rate_now = rate;
         self.state.speed_rate = 0.0;
-        self.state.add_rms_integral(&integral);
-        self.outputs = Some(outputs);
+        self.state.rms.add(&integral);
+        self.outputs = None;
         Ok(())
     }
 
@@ -426,12 +367,14 @@ impl Binding for Compressor {
         let refused = |e: ModelError| format!("the saved parameters are refused: {e}");
         let integrator =
             Integrator::new(&Model::new(&model.state.params).map_err(refused)?).map_err(refused)?;
-        let outputs = integrator.outputs(
+        let outputs = integrator.outputs_with_shell(
             &model.state.motion.state(clock.time),
             model.omega(),
             model.alpha_now(),
+            &model.state.shell_now(),
         );
-        if !outputs_are_finite(&outputs) {
+        let motion = &model.state.motion;
+        if !(outputs_are_finite(&outputs) && bounded(motion.q.iter().chain(&motion.v))) {
             return Err("the saved state gives outputs that are not finite".to_string());
         }
         model.integrator = Some(integrator);
@@ -591,6 +534,71 @@ mod tests {
     }
 
     #[test]
+    fn shell_inputs_step_as_the_library_and_read_their_ramp_end() {
+        use crate::fmi2::models::testing::{reals, set_derivatives, set_reals};
+        use crate::model::ShellMotion;
+        use nalgebra::Vector6;
+        let mut i = started();
+        let before = i.model().state().motion.state(0.0);
+        set_reals(&mut i, &[("shell.z", 1e-4), ("shell.vx", -2e-3)]);
+        set_derivatives(&mut i, &[("shell.z", 0.05), ("shell.omegaY", 0.3)]);
+        i.do_step(0.0, 1e-3).unwrap();
+        let model = Model::new(&i.model().state().params).unwrap();
+        let mut reference = Integrator::new(&model).unwrap();
+        let mut shell = ShellMotion::at_rest();
+        shell.q[2] = 1e-4;
+        shell.v[0] = -2e-3;
+        shell.dq[2] = 0.05;
+        shell.dv[4] = 0.3;
+        let mut state = before;
+        let omega = model.omega;
+        let integral = reference
+            .step_with_shell_and_square_integral(&mut state, 1e-3, omega, 0.0, &shell)
+            .unwrap();
+        let end = ShellMotion {
+            dq: Vector6::zeros(),
+            dv: Vector6::zeros(),
+            ..shell.after(1e-3)
+        };
+        let want = reference.outputs_with_shell(&state, omega, 0.0, &end);
+        let names = [
+            "sensor.ax",
+            "base.Fz",
+            "cg.alphaY",
+            "shell.z",
+            "shell.omegaY",
+            "rms.z",
+        ];
+        let got = reals(&mut i, &names);
+        assert_eq!(got[0].to_bits(), want.sensor_acc[0].to_bits());
+        assert_eq!(got[1].to_bits(), want.base[2].to_bits());
+        assert_eq!(got[2].to_bits(), want.cg_acc[4].to_bits());
+        assert_eq!(got[3], 1e-4 + 0.05 * 1e-3);
+        assert_eq!(got[4], 0.3 * 1e-3);
+        assert_eq!(got[5].to_bits(), (integral[2] / 1e-3).sqrt().to_bits());
+    }
+
+    #[test]
+    fn the_load_on_the_shell_follows_the_shell_at_once() {
+        // Declared in ModelStructure: base.* and the accelerations depend on
+        // the shell inputs directly, the body's motion does not.
+        use crate::fmi2::models::testing::{reals, set_reals};
+        let mut i = started();
+        let names = ["base.Fz", "sensor.az", "cg.z", "cg.vz"];
+        let before = reals(&mut i, &names);
+        set_reals(&mut i, &[("shell.z", 1e-3)]);
+        let after = reals(&mut i, &names);
+        // The shell 1 mm up compresses four springs of K = 4838 N/m: they push
+        // it down by 4 K 1 mm (the dampers see no velocity).
+        assert!(
+            (after[0] - before[0] + 4.0 * 4838.0e-3).abs() < 1e-9,
+            "{before:?} {after:?}"
+        );
+        assert!(after[1] > before[1]);
+        assert_eq!(after[2..], before[2..]);
+    }
+
+    #[test]
     fn cached_outputs_equal_outputs_computed_afresh() {
         // The step caches its end outputs; a restored instance computes them
         // from the saved state and speed. Both must agree bit for bit.
@@ -734,7 +742,7 @@ mod tests {
         clock.last_successful_time = 0.5;
         clock.time_magnitude_sum = 125.25;
         let mut state = CompressorState::fresh();
-        state.rms_integral = [1.0, 2.0, 3.0];
+        state.rms.integral = vec![1.0, 2.0, 3.0];
         (clock, state)
     }
 
@@ -760,7 +768,7 @@ mod tests {
             |_, s| s.motion.angle = 7.0,
             |c, _| c.time = -1.0,
             |c, _| c.last_successful_time = 0.25,
-            |_, s| s.rms_integral[1] = -1.0,
+            |_, s| s.rms.integral[1] = -1.0,
             |c, _| c.time_error = 1e-3,
             |_, s| s.speed_rate = f64::INFINITY,
             |_, s| s.rms_start = f64::NAN,

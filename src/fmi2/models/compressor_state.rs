@@ -1,10 +1,16 @@
 //! The CompressorSuspension model's values that `fmi2Reset` restores and an
 //! FMU state saves (the clock is the generic layer's).
 
-use crate::fmi2::clock::Clock;
-use crate::model::{Parameters, StartMode, State};
+use nalgebra::Vector6;
 
-/// The model's part of an instance: parameters, settings, motion, RMS.
+use crate::fmi2::clock::Clock;
+use crate::fmi2::models::common::{self, RampedInputs, RunningSquares};
+use crate::model::{Parameters, ShellMotion, StartMode, State};
+
+/// Number of shell-motion inputs: displacement and velocity at B.
+pub const SHELL_INPUTS: usize = 12;
+
+/// The model's part of an instance: parameters, settings, inputs, motion, RMS.
 #[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct CompressorState {
     /// Model parameters and the crank-speed input.
@@ -18,13 +24,13 @@ pub struct CompressorState {
     /// Crank-speed derivative now, for the outputs [Hz/s]: the one the last
     /// step ramped with, or the one set for the coming step.
     pub speed_rate_now: f64,
+    /// The shell motion at B (`shell.x` to `shell.omegaZ`) and its derivatives.
+    pub shell: RampedInputs,
     /// Body motion and crank angle.
     pub motion: MotionState,
     /// Integral of the squared sensor acceleration per axis since
-    /// `max(rms.startTime, startTime)` [m^2/s^3], a compensated sum.
-    pub rms_integral: [f64; 3],
-    /// Kahan compensation of `rms_integral`.
-    pub rms_error: [f64; 3],
+    /// `max(rms.startTime, startTime)` [m^2/s^3].
+    pub rms: RunningSquares,
 }
 
 /// The serialisable part of a [`State`].
@@ -74,41 +80,40 @@ impl CompressorState {
             rms_start: 0.0,
             speed_rate: 0.0,
             speed_rate_now: 0.0,
+            shell: RampedInputs::zero(SHELL_INPUTS),
             motion: MotionState::from(&State::rest(0.0)),
-            rms_integral: [0.0; 3],
-            rms_error: [0.0; 3],
+            rms: RunningSquares::zero(3),
         }
-    }
-
-    /// When the running RMS starts counting [s].
-    pub fn rms_begin(&self, clock: &Clock) -> f64 {
-        self.rms_start.max(clock.start_time)
     }
 
     /// Time covered by the running RMS so far [s].
     pub fn rms_duration(&self, clock: &Clock) -> f64 {
-        (clock.time - self.rms_begin(clock)).max(0.0)
+        common::rms_duration(self.rms_start, clock)
     }
 
-    /// Adds `integral` (per axis) to the running integral, compensated.
-    pub fn add_rms_integral(&mut self, integral: &[f64; 3]) {
-        let totals = self.rms_integral.iter_mut().zip(&mut self.rms_error);
-        for ((total, error), value) in totals.zip(integral) {
-            let y = value - *error;
-            let sum = *total + y;
-            *error = (sum - *total) - y;
-            *total = sum;
+    /// Running RMS of the sensor acceleration along `axis` [m/s^2].
+    pub fn rms(&self, clock: &Clock, axis: usize) -> f64 {
+        self.rms.rms(axis, self.rms_duration(clock))
+    }
+
+    /// The shell motion over the next step: values now and their derivatives.
+    pub fn shell_motion(&self) -> ShellMotion {
+        let part =
+            |values: &[f64], from: usize| Vector6::from_column_slice(&values[from..from + 6]);
+        ShellMotion {
+            q: part(&self.shell.value, 0),
+            v: part(&self.shell.value, 6),
+            dq: part(&self.shell.rate, 0),
+            dv: part(&self.shell.rate, 6),
         }
     }
 
-    /// Running RMS of the sensor acceleration along `axis` [m/s^2]: the time
-    /// average of its square since [`CompressorState::rms_begin`].
-    pub fn rms(&self, clock: &Clock, axis: usize) -> f64 {
-        let duration = self.rms_duration(clock);
-        if duration > 0.0 {
-            (self.rms_integral[axis].max(0.0) / duration).sqrt()
-        } else {
-            0.0
+    /// The shell motion now, held (for the outputs at this instant).
+    pub fn shell_now(&self) -> ShellMotion {
+        ShellMotion {
+            dq: Vector6::zeros(),
+            dv: Vector6::zeros(),
+            ..self.shell_motion()
         }
     }
 }

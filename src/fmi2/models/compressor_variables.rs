@@ -12,8 +12,8 @@ use std::sync::LazyLock;
 
 use crate::fmi2::models::rows;
 pub use crate::fmi2::models::rows::{Variable, UNITS};
-use crate::fmi2::models::sources::CRANK_SPEED;
 pub use crate::fmi2::models::sources::{Derived, Input, Setting, Signal, Source};
+use crate::fmi2::models::sources::{CRANK_SPEED_AND_SHELL_MOTION, SHELL_MOTION};
 use crate::fmi2::table::{self, Interface};
 pub use crate::fmi2::table::{Causality, UnitDefinition, ValueType, Variability};
 use crate::model::choices::ENUMERATIONS;
@@ -44,10 +44,16 @@ fn build_table() -> Vec<Variable> {
     ));
     table.extend(rows::spring_values());
     table.extend(rows::mode_frequencies(6));
-    // The crank force acts on the accelerations at once.
-    table.extend(rows::compressor_outputs(&[CRANK_SPEED], &[]));
-    // New variables are appended: parameters added after the first release.
+    // The spring deflections T(r_i) q - T(rho_i) q_s: the accelerations and
+    // the load on the shell follow the shell motion at once (docs/model.md §11.2).
+    table.extend(rows::compressor_outputs(
+        &CRANK_SPEED_AND_SHELL_MOTION,
+        &SHELL_MOTION,
+    ));
+    // New variables are appended: parameters added after the first release,
+    // then the shell-motion inputs.
     table.extend(added.iter().map(|p| rows::parameter(*p, &defaults)));
+    table.extend(rows::shell_motion_inputs());
     table
 }
 
@@ -65,7 +71,8 @@ pub fn interface() -> Interface<Source> {
     Interface {
         identifier: MODEL_IDENTIFIER,
         description: "Hermetic refrigerator compressor on four helical springs: 6-DoF rigid body, \
-             slider-crank and unbalance excitation, exact linear time integration",
+             slider-crank and unbalance excitation, the shell motion at the base centre as an input \
+             (zero: a rigid shell), exact linear time integration",
         variables: table(),
         units: UNITS,
         enumerations: &ENUMERATIONS,

@@ -3,13 +3,18 @@
 //! binding and variable table here, one line in `build.rs` and one in
 //! [`REGISTRY`].
 
+pub mod common;
 pub mod compressor;
 pub mod compressor_state;
 pub mod compressor_variables;
+pub mod coupled;
 pub mod coupled_variables;
 pub mod rows;
+pub mod shell;
 pub mod shell_variables;
 pub mod sources;
+#[cfg(test)]
+mod testing;
 
 use crate::fmi2::binding::Binding;
 use crate::fmi2::instance::{Fmu, Instance, LogSink};
@@ -69,7 +74,11 @@ impl Entry {
 }
 
 /// Every model the library serves.
-pub static REGISTRY: &[Entry] = &[Entry::of::<compressor::Compressor>()];
+pub static REGISTRY: &[Entry] = &[
+    Entry::of::<compressor::Compressor>(),
+    Entry::of::<shell::CompressorShell>(),
+    Entry::of::<coupled::CompressorInShell>(),
+];
 
 /// The model whose GUID is `guid`.
 pub fn by_guid(guid: &str) -> Option<&'static Entry> {

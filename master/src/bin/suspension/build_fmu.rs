@@ -11,7 +11,9 @@ use crate::CliResult;
 /// Options of `suspension build-fmu`.
 #[derive(clap::Args, Debug)]
 pub struct Args {
-    /// The model to package (its model identifier); the library serves every model.
+    /// The model to package: CompressorSuspension (the compressor with the
+    /// shell motion as an input), CompressorShell (the shell on its grommets)
+    /// or CompressorInShell (the coupled system); the library serves all three.
     #[arg(long, default_value = package::DEFAULT_MODEL)]
     model: String,
     /// Where to write the FMU [default: fmu/<MODEL>.fmu].
