@@ -107,7 +107,7 @@ impl RampedInputs {
     pub fn check_step(&self, h: f64, names: impl Fn(usize) -> String) -> Result<(), String> {
         for (k, (value, rate)) in self.value.iter().zip(&self.rate).enumerate() {
             let end = value + rate * h;
-            if !(end.abs() <= INPUT_LIMIT) {
+            if !(end.is_finite() && end.abs() <= INPUT_LIMIT) {
                 return Err(format!(
                     "{} ramps from {value} at {rate} per s to {end}, outside [-1e9, 1e9]",
                     names(k)
