@@ -3,11 +3,14 @@
 //! Prints ns per `fmi2DoStep` + `fmi2GetReal` (the three sensor accelerations)
 //! cycle at a 1 kHz communication step, in one run:
 //!
-//! * through the `fmi` crate, for this build's FMU and for the FMU of commit
-//!   012cb18 (before the generic FMI layer: "today's figure"), measured
-//!   alternately in the same process;
-//! * the same cycle in-process without the C ABI (the generic layer and the
-//!   binding), and the library's own step + outputs (the physics), so the
+//! * through the `fmi` crate: the CompressorSuspension FMU of commit 012cb18
+//!   (before the generic FMI layer: "today's figure"), this build's
+//!   CompressorSuspension, the same with its 12 shell-motion inputs set to
+//!   changing non-zero values every step (`fmi2SetReal` of 12 values added to
+//!   the cycle), and CompressorInShell, measured alternately in the same
+//!   process;
+//! * the same cycles in-process without the C ABI (the generic layer and the
+//!   bindings), and the library's own steps + outputs (the physics), so the
 //!   figures above split into importer, layer and physics;
 //! * through FMPy (the pinned one in `.venv`, made by `scripts/setup`).
 //!
@@ -21,24 +24,31 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::time::Instant;
 
+use compressor_suspension::fmi2::binding::Binding;
 use compressor_suspension::fmi2::instance::{Fmu, Instance, LogSink};
 use compressor_suspension::fmi2::models::compressor::Compressor;
-use compressor_suspension::fmi2::table::CallKind;
-use compressor_suspension::fmi2::variables::value_reference;
-use compressor_suspension::model::{Integrator, Model, Parameters, State};
+use compressor_suspension::fmi2::models::coupled::CompressorInShell;
+use compressor_suspension::fmi2::table::{value_reference_in, CallKind};
+use compressor_suspension::model::{
+    Coupled, CoupledIntegrator, CoupledState, Integrator, Model, Parameters, ShellMotion, State,
+};
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common};
+use nalgebra::Vector6;
 
 const STEPS: usize = 1_000_000;
 const H: f64 = 1e-3;
 /// The commit before the generic FMI layer.
 const BASELINE: &str = "012cb18";
+/// Rows of precomputed shell-motion inputs, cycled through.
+const INPUT_ROWS: usize = 1000;
 
-fn build_fmu() -> PathBuf {
-    let path = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("bench.fmu");
+fn build_fmu(identifier: &str) -> PathBuf {
+    let path = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(format!("bench-{identifier}.fmu"));
     let library =
         suspension_master::package::default_library().expect("cargo built the FMU library");
-    suspension_master::package::build_fmu(&library, &path).expect("the FMU packages");
+    suspension_master::package::build_model_fmu(identifier, &library, &path)
+        .expect("the FMU packages");
     path
 }
 
@@ -97,16 +107,57 @@ fn baseline_fmu() -> Result<PathBuf, String> {
     Ok(path)
 }
 
-fn sensor_references() -> Vec<u32> {
-    ["sensor.ax", "sensor.ay", "sensor.az"]
+/// Value references of `names` in model `M`'s table.
+fn references<M: Binding>(names: &[&str]) -> Vec<u32> {
+    names
         .iter()
-        .map(|n| value_reference(n).unwrap())
+        .map(|n| value_reference_in(M::table(), n).expect("a variable of the model"))
         .collect()
 }
 
-/// ns per doStep + getReal(3) through the `fmi` crate, one timing of `STEPS`.
-fn through_fmi_crate(import: &Fmi2Import) -> f64 {
-    let vrs = sensor_references();
+const SENSOR: [&str; 3] = ["sensor.ax", "sensor.ay", "sensor.az"];
+const SHELL_INPUTS: [&str; 12] = [
+    "shell.x",
+    "shell.y",
+    "shell.z",
+    "shell.phi",
+    "shell.theta",
+    "shell.psi",
+    "shell.vx",
+    "shell.vy",
+    "shell.vz",
+    "shell.omegaX",
+    "shell.omegaY",
+    "shell.omegaZ",
+];
+
+/// Changing non-zero shell motions, `INPUT_ROWS` rows of 12 (computed before
+/// the timing, so that the cycle measures the FMU and not `sin`).
+fn shell_rows() -> Vec<[f64; 12]> {
+    (0..INPUT_ROWS)
+        .map(|n| {
+            let t = n as f64 * H;
+            std::array::from_fn(|k| {
+                let scale = if k % 6 < 3 { 1e-5 } else { 1e-4 };
+                let phase = 2.0 * std::f64::consts::PI * 30.0 * t + k as f64;
+                if k < 6 {
+                    scale * phase.sin()
+                } else {
+                    scale * 190.0 * phase.cos()
+                }
+            })
+        })
+        .collect()
+}
+
+/// ns per doStep + getReal(3) through the `fmi` crate, one timing of
+/// `STEPS`; with `shell` (its references and rows), the 12 inputs are set
+/// before every step.
+fn through_fmi_crate(
+    import: &Fmi2Import,
+    sensor: &[u32],
+    shell: Option<(&[u32], &[[f64; 12]])>,
+) -> f64 {
     let mut inst = import.instantiate_cs("bench", false, false).unwrap();
     inst.setup_experiment(None, 0.0, None).unwrap();
     Common::enter_initialization_mode(&mut inst).unwrap();
@@ -114,36 +165,52 @@ fn through_fmi_crate(import: &Fmi2Import) -> f64 {
     let mut values = [0.0; 3];
     let start = Instant::now();
     for n in 0..STEPS {
+        if let Some((vrs, rows)) = shell {
+            inst.set_real(vrs, &rows[n % INPUT_ROWS]).unwrap();
+        }
         inst.do_step(n as f64 * H, H, true).unwrap();
-        inst.get_real(&vrs, &mut values).unwrap();
+        inst.get_real(sensor, &mut values).unwrap();
     }
     black_box(values);
     start.elapsed().as_secs_f64() / STEPS as f64 * 1e9
 }
 
-/// ns per cycle of the generic layer and the binding called in-process.
-fn in_process() -> f64 {
-    let vrs = sensor_references();
+/// ns per cycle of the generic layer and the binding of `M` called
+/// in-process, as [`through_fmi_crate`].
+fn in_process<M: Binding>(shell: Option<&[[f64; 12]]>) -> f64 {
+    let sensor = references::<M>(&SENSOR);
+    let shell_vrs = shell.map(|_| references::<M>(&SHELL_INPUTS));
     let log: LogSink = Box::new(|_, _, _| {});
-    let mut inst: Box<dyn Fmu> = Box::new(Instance::<Compressor>::new("bench", log, false));
+    let mut inst: Box<dyn Fmu> = Box::new(Instance::<M>::new("bench", log, false));
     inst.setup_experiment(None, 0.0, None).unwrap();
     inst.enter_initialization_mode().unwrap();
     inst.exit_initialization_mode().unwrap();
     let mut values = [0.0; 3];
     let start = Instant::now();
     for n in 0..STEPS {
+        if let (Some(rows), Some(vrs)) = (shell, &shell_vrs) {
+            let row = &rows[n % INPUT_ROWS];
+            inst.set("fmi2SetReal", CallKind::Real, vrs, &|k| row[k])
+                .unwrap();
+        }
         inst.do_step(n as f64 * H, H).unwrap();
-        inst.get("fmi2GetReal", CallKind::Real, &vrs, &mut values)
+        inst.get("fmi2GetReal", CallKind::Real, &sensor, &mut values)
             .unwrap();
     }
     black_box(values);
     start.elapsed().as_secs_f64() / STEPS as f64 * 1e9
 }
 
-/// ns per step of the library's own calls, without the FMI layer: the state
-/// update alone, with the outputs, and with the exact RMS integral and the
-/// outputs (what the binding's step calls).
-fn library_step() -> [f64; 3] {
+fn per_step(start: Instant) -> f64 {
+    start.elapsed().as_secs_f64() / STEPS as f64 * 1e9
+}
+
+/// ns per step of the library's own calls, without the FMI layer: the
+/// compressor's state update alone, with the outputs, with the exact RMS
+/// integral and the outputs (what the binding's step and read call), the
+/// same with the shell moving, and the coupled system's step with its
+/// square integrals and outputs.
+fn library_step(rows: &[[f64; 12]]) -> [f64; 5] {
     let model = Model::new(&Parameters::default()).unwrap();
     let omega = model.omega;
     let mut integrator = Integrator::new(&model).unwrap();
@@ -154,7 +221,7 @@ fn library_step() -> [f64; 3] {
             .step(black_box(&mut state), H, omega, 0.0)
             .unwrap();
     }
-    let update = start.elapsed().as_secs_f64() / STEPS as f64 * 1e9;
+    let update = per_step(start);
     let start = Instant::now();
     for _ in 0..STEPS {
         integrator
@@ -162,7 +229,7 @@ fn library_step() -> [f64; 3] {
             .unwrap();
         black_box(integrator.outputs(&state, omega, 0.0));
     }
-    let plain = start.elapsed().as_secs_f64() / STEPS as f64 * 1e9;
+    let plain = per_step(start);
     let start = Instant::now();
     for _ in 0..STEPS {
         let integral = integrator
@@ -171,8 +238,42 @@ fn library_step() -> [f64; 3] {
         black_box(integral);
         black_box(integrator.outputs(&state, omega, 0.0));
     }
-    let with_integral = start.elapsed().as_secs_f64() / STEPS as f64 * 1e9;
-    [update, plain, with_integral]
+    let with_integral = per_step(start);
+    let motions: Vec<ShellMotion> = rows
+        .iter()
+        .map(|row| ShellMotion {
+            q: Vector6::from_column_slice(&row[..6]),
+            v: Vector6::from_column_slice(&row[6..]),
+            ..ShellMotion::at_rest()
+        })
+        .collect();
+    let start = Instant::now();
+    for n in 0..STEPS {
+        let shell = &motions[n % INPUT_ROWS];
+        let integral = integrator
+            .step_with_shell_and_square_integral(black_box(&mut state), H, omega, 0.0, shell)
+            .unwrap();
+        black_box(integral);
+        black_box(integrator.outputs_with_shell(&state, omega, 0.0, shell));
+    }
+    let with_shell = per_step(start);
+    let coupled = Coupled::new(&Parameters::default()).unwrap();
+    let mut integrator = CoupledIntegrator::new(&coupled).unwrap();
+    let mut state = CoupledState::periodic(&coupled, omega, 0.0).unwrap();
+    let start = Instant::now();
+    for _ in 0..STEPS {
+        let integral = integrator
+            .step_with_square_integral(black_box(&mut state), H, omega, 0.0)
+            .unwrap();
+        black_box(integral);
+        black_box(integrator.outputs(&state, omega, 0.0));
+    }
+    let coupled_step = per_step(start);
+    [update, plain, with_integral, with_shell, coupled_step]
+}
+
+fn best_of_3(mut measure: impl FnMut() -> f64) -> f64 {
+    (0..3).map(|_| measure()).fold(f64::INFINITY, f64::min)
 }
 
 const FMPY: &str = r#"
@@ -215,8 +316,10 @@ fn through_fmpy(fmu: &Path) -> Result<f64, String> {
 }
 
 fn main() {
-    let fmu = build_fmu();
+    let fmu = build_fmu("CompressorSuspension");
     let import: Fmi2Import = fmi::import::from_path(&fmu).expect("the FMU opens");
+    let coupled_fmu = build_fmu("CompressorInShell");
+    let coupled_import: Fmi2Import = fmi::import::from_path(&coupled_fmu).expect("the FMU opens");
     let baseline = baseline_fmu();
     let old_import: Option<Fmi2Import> = match &baseline {
         Ok(path) => Some(fmi::import::from_path(path).expect("the baseline FMU opens")),
@@ -225,36 +328,66 @@ fn main() {
             None
         }
     };
-    // Alternate the two FMUs so that both see the same machine load; best of 3.
-    let (mut new, mut old) = (f64::INFINITY, f64::INFINITY);
+    let rows = shell_rows();
+    let sensor = references::<Compressor>(&SENSOR);
+    let shell = references::<Compressor>(&SHELL_INPUTS);
+    let coupled_sensor = references::<CompressorInShell>(&SENSOR);
+    // Alternate the FMUs so that all see the same machine load; best of 3.
+    let mut best = [f64::INFINITY; 4];
     for _ in 0..3 {
-        new = new.min(through_fmi_crate(&import));
         if let Some(old_import) = &old_import {
-            old = old.min(through_fmi_crate(old_import));
+            // Its first-release table has the same sensor references.
+            best[0] = best[0].min(through_fmi_crate(old_import, &sensor, None));
         }
+        best[1] = best[1].min(through_fmi_crate(&import, &sensor, None));
+        best[2] = best[2].min(through_fmi_crate(&import, &sensor, Some((&shell, &rows))));
+        best[3] = best[3].min(through_fmi_crate(&coupled_import, &coupled_sensor, None));
     }
+    let cycle = "ns per doStep + getReal(3) at a 1 kHz step";
+    let runs = format!("{STEPS} steps, best of 3");
     if old_import.is_some() {
         println!(
-            "fmi crate, {BASELINE} FMU:  {old:7.1} ns per doStep + getReal(3) at a 1 kHz step ({STEPS} steps, best of 3)"
+            "fmi crate, {BASELINE} CompressorSuspension:        {:7.1} {cycle} ({runs}; today's figure)",
+            best[0]
         );
     }
     println!(
-        "fmi crate, this FMU:    {new:7.1} ns per doStep + getReal(3) at a 1 kHz step ({STEPS} steps, best of 3; target <= 100)"
+        "fmi crate, CompressorSuspension:                {:7.1} {cycle} ({runs}; target <= 100)",
+        best[1]
     );
-    let layer = (0..3).map(|_| in_process()).fold(f64::INFINITY, f64::min);
-    println!("in-process layer+model: {layer:7.1} ns per do_step + get(3), no C ABI (best of 3)");
-    let [update, plain, with_integral] = (0..3)
-        .map(|_| library_step())
-        .fold([f64::INFINITY; 3], |best, t| {
+    println!(
+        "fmi crate, CompressorSuspension + shell inputs: {:7.1} {cycle}, 12 inputs set every step ({runs}; target <= 150)",
+        best[2]
+    );
+    println!(
+        "fmi crate, CompressorInShell:                   {:7.1} {cycle} ({runs}; target <= 200)",
+        best[3]
+    );
+    let layer = [
+        best_of_3(|| in_process::<Compressor>(None)),
+        best_of_3(|| in_process::<Compressor>(Some(&rows))),
+        best_of_3(|| in_process::<CompressorInShell>(None)),
+    ];
+    println!(
+        "in-process layer+model:  {:7.1} CompressorSuspension, {:7.1} with the shell inputs, \
+         {:7.1} CompressorInShell (ns per cycle, no C ABI, best of 3)",
+        layer[0], layer[1], layer[2]
+    );
+    let [update, plain, with_integral, with_shell, coupled] = (0..3)
+        .map(|_| library_step(&rows))
+        .fold([f64::INFINITY; 5], |best, t| {
             std::array::from_fn(|k| best[k].min(t[k]))
         });
     println!(
-        "library:                {update:7.1} ns per state update, {plain:7.1} with the outputs, \
-         {with_integral:7.1} with the exact RMS integral too (best of 3)"
+        "library, compressor:     {update:7.1} ns per state update, {plain:7.1} with the outputs, \
+         {with_integral:7.1} with the exact RMS integral too, {with_shell:7.1} with the shell moving (best of 3)"
+    );
+    println!(
+        "library, coupled:        {coupled:7.1} ns per step with the square integrals and the outputs (best of 3)"
     );
     match through_fmpy(&fmu) {
         Ok(ns) => println!(
-            "FMPy, this FMU:         {ns:7.1} ns per doStep + getReal(3) at a 1 kHz step (100000 steps)"
+            "FMPy, CompressorSuspension:                     {ns:7.1} {cycle} (100000 steps)"
         ),
         Err(e) => println!("FMPy:      not measured: {e}"),
     }
