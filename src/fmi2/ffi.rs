@@ -470,7 +470,14 @@ pub unsafe extern "C" fn fmi2GetReal(
     nvr: usize,
     value: *mut fmi2Real,
 ) -> fmi2Status {
-    get_values(c, "fmi2GetReal", CallKind::Real, vr, nvr, value, |v| v)
+    let function = "fmi2GetReal";
+    // The values are f64 already: read straight into the importer's array.
+    call(c, function, |inst| {
+        check_count(function, "nvr", nvr, inst.variable_count(), "variables")?;
+        // SAFETY: vr and value hold nvr elements per the FMI contract.
+        let (vrs, out) = unsafe { (input(vr, nvr)?, output(value, nvr)?) };
+        inst.get(function, CallKind::Real, vrs, out)
+    })
 }
 const _: fmi2GetRealTYPE = Some(fmi2GetReal);
 

@@ -40,8 +40,13 @@ pub fn start_mode(value: f64) -> Result<StartMode, ModelError> {
 }
 
 /// Checks one value of a settable source on its own, whatever the model:
-/// a parameter's range, a setting's choice or range, an input's range.
-pub fn validate(source: Source, value: f64, input_name: &str) -> Result<(), String> {
+/// a parameter's range, a setting's choice or range, an input's range
+/// (`input_name` names the input, only asked for a refusal).
+pub fn validate(
+    source: Source,
+    value: f64,
+    input_name: impl FnOnce() -> String,
+) -> Result<(), String> {
     match source {
         Source::Parameter(p) => check_value(p, value).map_err(|e| e.to_string()),
         Source::Setting(Setting::StartMode) => {
@@ -61,7 +66,8 @@ pub fn validate(source: Source, value: f64, input_name: &str) -> Result<(), Stri
                 Ok(())
             } else {
                 Err(format!(
-                    "{input_name} = {value} is out of range: valid is [-1e9, 1e9]"
+                    "{} = {value} is out of range: valid is [-1e9, 1e9]",
+                    input_name()
                 ))
             }
         }

@@ -263,7 +263,7 @@ impl Binding for CompressorInShell {
     }
 
     fn validate(source: Source, value: f64) -> Result<(), String> {
-        common::validate(source, value, "")
+        common::validate(source, value, || format!("{source:?}"))
     }
 
     fn check_combination(&self, changes: &[(Source, f64)]) -> Result<(), String> {

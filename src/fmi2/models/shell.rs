@@ -209,11 +209,10 @@ impl Binding for CompressorShell {
     }
 
     fn validate(source: Source, value: f64) -> Result<(), String> {
-        let name = match source {
+        common::validate(source, value, || match source {
             Source::Input(Input::Load(k)) => load_name(k as usize),
-            _ => String::new(),
-        };
-        common::validate(source, value, &name)
+            _ => format!("{source:?}"),
+        })
     }
 
     fn check_combination(&self, changes: &[(Source, f64)]) -> Result<(), String> {
