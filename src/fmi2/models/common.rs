@@ -6,10 +6,11 @@
 use std::f64::consts::TAU;
 
 use crate::fmi2::clock::Clock;
+use crate::fmi2::models::rows::Variable;
 use crate::fmi2::models::rows::INPUT_LIMIT;
 use crate::fmi2::models::sources::{Derived, Setting, Source};
 use crate::model::params::{check_value, Param};
-use crate::model::{Model, ModelError, StartMode};
+use crate::model::{Model, ModelError, Parameters, StartMode};
 
 /// Largest |rms.startTime| [s], as its declared range.
 pub const RMS_START_LIMIT: f64 = 1e9;
@@ -309,4 +310,44 @@ pub fn frequency(
         .as_ref()
         .and_then(|f| f.get(k as usize).copied())
         .unwrap_or(0.0))
+}
+
+/// Checks that `changes`, applied together to `params`, leave a model that
+/// `build` accepts. A change of the crank-speed input alone needs no check.
+pub fn check_parameter_changes<T>(
+    params: &Parameters,
+    changes: &[(Source, f64)],
+    build: impl FnOnce(&Parameters) -> Result<T, ModelError>,
+) -> Result<(), String> {
+    let touches_model = changes
+        .iter()
+        .any(|(s, _)| matches!(s, Source::Parameter(p) if *p != Param::CrankSpeed));
+    if !touches_model {
+        return Ok(());
+    }
+    let mut candidate = params.clone();
+    for (source, value) in changes {
+        if let Source::Parameter(p) = source {
+            candidate.set(*p, *value).map_err(|e| e.to_string())?;
+        }
+    }
+    build(&candidate).map(|_| ()).map_err(|e| e.to_string())
+}
+
+/// Writes parameter `p`; true when the model built from the parameters must
+/// be rebuilt (a new value of anything but the crank-speed input).
+pub fn write_parameter(params: &mut Parameters, p: Param, value: f64) -> Result<bool, String> {
+    if params[p] == value {
+        return Ok(false);
+    }
+    params.set(p, value).map_err(|e| e.to_string())?;
+    Ok(p != Param::CrankSpeed)
+}
+
+/// The name of the variable of `table` that reads `source` (for messages).
+pub fn name_of(table: &[Variable], source: Source) -> String {
+    table
+        .iter()
+        .find(|v| v.source == source)
+        .map_or_else(|| format!("{source:?}"), |v| v.name.to_string())
 }

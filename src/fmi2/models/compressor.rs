@@ -39,10 +39,10 @@ fn outputs_are_finite(o: &Outputs) -> bool {
 }
 
 fn shell_input_name(k: usize) -> String {
-    variables::table()
-        .iter()
-        .find(|v| v.source == Source::Input(Input::ShellMotion(k as u8)))
-        .map_or_else(|| format!("shell input {k}"), |v| v.name.to_string())
+    common::name_of(
+        variables::table(),
+        Source::Input(Input::ShellMotion(k as u8)),
+    )
 }
 
 impl Compressor {
@@ -213,28 +213,13 @@ impl Binding for Compressor {
     }
 
     fn validate(source: Source, value: f64) -> Result<(), String> {
-        common::validate(source, value, || match source {
-            Source::Input(Input::ShellMotion(k)) => shell_input_name(k as usize),
-            _ => format!("{source:?}"),
+        common::validate(source, value, || {
+            common::name_of(variables::table(), source)
         })
     }
 
     fn check_combination(&self, changes: &[(Source, f64)]) -> Result<(), String> {
-        let touches_model = changes
-            .iter()
-            .any(|(s, _)| matches!(s, Source::Parameter(p) if *p != Param::CrankSpeed));
-        if !touches_model {
-            return Ok(());
-        }
-        let mut candidate = self.state.params.clone();
-        for (source, value) in changes {
-            if let Source::Parameter(p) = source {
-                candidate.set(*p, *value).map_err(|e| e.to_string())?;
-            }
-        }
-        Model::new(&candidate)
-            .map(|_| ())
-            .map_err(|e| e.to_string())
+        common::check_parameter_changes(&self.state.params, changes, Model::new)
     }
 
     fn write(&mut self, source: Source, value: f64) -> Result<(), String> {
@@ -245,11 +230,8 @@ impl Binding for Compressor {
                     // A new input value: the speed holds unless a derivative is set.
                     self.state.speed_rate_now = self.state.speed_rate;
                 }
-                if self.state.params[p] != value {
-                    self.state.params.set(p, value).map_err(|e| e.to_string())?;
-                    if p != Param::CrankSpeed {
-                        self.parameters_changed();
-                    }
+                if common::write_parameter(&mut self.state.params, p, value)? {
+                    self.parameters_changed();
                 }
             }
             Source::Setting(Setting::StartMode) => {
@@ -575,6 +557,29 @@ mod tests {
         assert_eq!(got[3], 1e-4 + 0.05 * 1e-3);
         assert_eq!(got[4], 0.3 * 1e-3);
         assert_eq!(got[5].to_bits(), (integral[2] / 1e-3).sqrt().to_bits());
+    }
+
+    #[test]
+    fn a_shell_input_out_of_range_is_refused_by_name() {
+        let mut i = started();
+        let err = set(&mut i, CallKind::Real, &[vr("shell.theta")], &[f64::NAN]).unwrap_err();
+        assert!(
+            err.message
+                .contains("shell.theta = NaN is out of range: valid is [-1e9, 1e9]"),
+            "{}",
+            err.message
+        );
+        // A ramp that would leave the range is refused before the step.
+        set(&mut i, CallKind::Real, &[vr("shell.x")], &[9e8]).unwrap();
+        i.set_input_derivatives(&[vr("shell.x")], &[1], &[1e12])
+            .unwrap();
+        let err = i.do_step(0.0, 1e-3).unwrap_err();
+        assert!(
+            err.message.contains("shell.x ramps from"),
+            "{}",
+            err.message
+        );
+        assert_eq!(i.clock().time, 0.0);
     }
 
     #[test]

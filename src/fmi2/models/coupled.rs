@@ -263,25 +263,13 @@ impl Binding for CompressorInShell {
     }
 
     fn validate(source: Source, value: f64) -> Result<(), String> {
-        common::validate(source, value, || format!("{source:?}"))
+        common::validate(source, value, || {
+            common::name_of(variables::table(), source)
+        })
     }
 
     fn check_combination(&self, changes: &[(Source, f64)]) -> Result<(), String> {
-        let touches_model = changes
-            .iter()
-            .any(|(s, _)| matches!(s, Source::Parameter(p) if *p != Param::CrankSpeed));
-        if !touches_model {
-            return Ok(());
-        }
-        let mut candidate = self.state.params.clone();
-        for (source, value) in changes {
-            if let Source::Parameter(p) = source {
-                candidate.set(*p, *value).map_err(|e| e.to_string())?;
-            }
-        }
-        Coupled::new(&candidate)
-            .map(|_| ())
-            .map_err(|e| e.to_string())
+        common::check_parameter_changes(&self.state.params, changes, Coupled::new)
     }
 
     fn write(&mut self, source: Source, value: f64) -> Result<(), String> {
@@ -292,12 +280,9 @@ impl Binding for CompressorInShell {
                     // A new input value: the speed holds unless a derivative is set.
                     self.state.speed_rate_now = self.state.speed_rate;
                 }
-                if self.state.params[p] != value {
-                    self.state.params.set(p, value).map_err(|e| e.to_string())?;
-                    if p != Param::CrankSpeed {
-                        self.integrator = None;
-                        self.frequencies = None;
-                    }
+                if common::write_parameter(&mut self.state.params, p, value)? {
+                    self.integrator = None;
+                    self.frequencies = None;
                 }
             }
             Source::Setting(Setting::StartMode) => {

@@ -61,6 +61,23 @@ fn variables<M: Binding>() -> Vec<Variable<()>> {
 }
 
 impl Entry {
+    /// Checks that the committed copy `<dir>/<identifier>.xml` is this
+    /// build's description; the error says how to regenerate it.
+    pub fn check_committed_description(&self, dir: &std::path::Path) -> Result<(), String> {
+        let path = dir.join(format!("{}.xml", self.identifier));
+        let committed = std::fs::read_to_string(&path).unwrap_or_default();
+        if committed == self.description {
+            return Ok(());
+        }
+        Err(format!(
+            "{} is missing or stale: run `cargo run --release -- build-fmu --model {id} \
+             --output fmu/{id}.fmu --write-description {}`",
+            path.display(),
+            path.display(),
+            id = self.identifier
+        ))
+    }
+
     /// The entry of model `M`.
     pub const fn of<M: Binding>() -> Entry {
         Entry {

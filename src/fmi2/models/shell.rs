@@ -82,10 +82,7 @@ pub struct CompressorShell {
 }
 
 fn load_name(k: usize) -> String {
-    variables::table()
-        .iter()
-        .find(|v| v.source == Source::Input(Input::Load(k as u8)))
-        .map_or_else(|| format!("load {k}"), |v| v.name.to_string())
+    common::name_of(variables::table(), Source::Input(Input::Load(k as u8)))
 }
 
 impl CompressorShell {
@@ -209,36 +206,20 @@ impl Binding for CompressorShell {
     }
 
     fn validate(source: Source, value: f64) -> Result<(), String> {
-        common::validate(source, value, || match source {
-            Source::Input(Input::Load(k)) => load_name(k as usize),
-            _ => format!("{source:?}"),
+        common::validate(source, value, || {
+            common::name_of(variables::table(), source)
         })
     }
 
     fn check_combination(&self, changes: &[(Source, f64)]) -> Result<(), String> {
-        if !changes
-            .iter()
-            .any(|(s, _)| matches!(s, Source::Parameter(_)))
-        {
-            return Ok(());
-        }
-        let mut candidate = self.state.params.clone();
-        for (source, value) in changes {
-            if let Source::Parameter(p) = source {
-                candidate.set(*p, *value).map_err(|e| e.to_string())?;
-            }
-        }
-        Shell::new(&candidate)
-            .map(|_| ())
-            .map_err(|e| e.to_string())
+        common::check_parameter_changes(&self.state.params, changes, Shell::new)
     }
 
     fn write(&mut self, source: Source, value: f64) -> Result<(), String> {
         self.outputs = None;
         match source {
             Source::Parameter(p) => {
-                if self.state.params[p] != value {
-                    self.state.params.set(p, value).map_err(|e| e.to_string())?;
+                if common::write_parameter(&mut self.state.params, p, value)? {
                     self.integrator = None;
                     self.frequencies = None;
                 }
