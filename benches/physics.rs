@@ -55,7 +55,27 @@ fn constant_speed(model: &Model) {
         integrator.step(&mut state, STEP, omega, 0.0).unwrap();
         black_box(integrator.outputs(&state, omega, 0.0));
     });
+    let mut fmu_path = |integrator: &mut Integrator, state: &mut State| {
+        black_box(
+            integrator
+                .step_with_square_integral(state, STEP, omega, 0.0)
+                .unwrap(),
+        );
+        black_box(integrator.sensor_acceleration(state, omega, 0.0));
+    };
+    let with_rms = ns_per_step(steps, || fmu_path(&mut integrator, &mut state));
+    // From rest the transient is not negligible: its Gramian terms enter.
+    let mut from_rest = State::rest(0.0);
+    let with_rms_transient = ns_per_step(steps / 10, || {
+        if from_rest.time > 0.5 {
+            from_rest = State::rest(0.0);
+        }
+        fmu_path(&mut integrator, &mut from_rest)
+    });
     println!("constant speed, 1 kHz step: {step_only:7.1} ns/step (state update only)");
+    println!(
+        "constant speed, 1 kHz step: {with_rms:7.1} ns/step (FMU path: step + square integral + sensor acceleration), {with_rms_transient:.1} with a transient"
+    );
     // Error against the exact periodic solution over 10 s of 1 kHz steps.
     let exact = PeriodicSolution::solve(model, omega).unwrap();
     let mut integrator = Integrator::new(model).unwrap();
@@ -113,6 +133,23 @@ fn with_shell() {
         seconds / steps as f64 * 1e9
     );
 
+    let seconds = best_of(3, || {
+        for n in 0..steps {
+            motion.q[0] = 1e-6 * (n % 7) as f64;
+            black_box(
+                integrator
+                    .step_with_shell_and_square_integral(&mut state, STEP, omega, 0.0, &motion)
+                    .unwrap(),
+            );
+            let end = motion.after(STEP);
+            black_box(integrator.sensor_acceleration_with_shell(&state, omega, 0.0, &end));
+        }
+    });
+    println!(
+        "with shell inputs, 1 kHz:   {:7.1} ns/step (FMU path: step + square integral + sensor acceleration)",
+        seconds / steps as f64 * 1e9
+    );
+
     let shell = Shell::new(&params).unwrap();
     let mut integrator = ShellIntegrator::new(&shell).unwrap();
     let mut state = ShellState::rest(0.0);
@@ -145,8 +182,19 @@ fn with_shell() {
         integrator.step(&mut state, STEP, omega, 0.0).unwrap();
         black_box(integrator.outputs(&state, omega, 0.0));
     });
+    let with_rms = ns_per_step(steps, || {
+        black_box(
+            integrator
+                .step_with_square_integral(&mut state, STEP, omega, 0.0)
+                .unwrap(),
+        );
+        black_box(integrator.sensor_acceleration(&state, omega, 0.0));
+    });
     println!(
         "coupled, 1 kHz:             {step_only:7.1} ns/step (state update only), {with_outputs:.1} ns/step (step + outputs)"
+    );
+    println!(
+        "coupled, 1 kHz:             {with_rms:7.1} ns/step (FMU path: step + 9 square integrals + sensor acceleration)"
     );
 }
 
@@ -203,11 +251,26 @@ fn objective(params: &compressor_suspension::model::Parameters) {
     );
 }
 
+/// `cargo bench --bench physics [SECTION]`: runs the sections whose name
+/// contains SECTION (all without one), e.g. `coupled` alone under a profiler.
 fn main() {
+    let filter = std::env::args()
+        .skip(1)
+        .find(|a| !a.starts_with("--"))
+        .unwrap_or_default();
     let paper = presets::load("paper").unwrap();
     let model = Model::new(&paper).unwrap();
-    constant_speed(&model);
-    with_shell();
-    run_up(&model);
-    objective(&presets::load("paper-design").unwrap());
+    let sections: [(&str, &dyn Fn()); 4] = [
+        ("constant", &|| constant_speed(&model)),
+        ("shell coupled", &with_shell),
+        ("run-up", &|| run_up(&model)),
+        ("objective", &|| {
+            objective(&presets::load("paper-design").unwrap())
+        }),
+    ];
+    for (name, run) in sections {
+        if name.contains(filter.as_str()) {
+            run();
+        }
+    }
 }

@@ -15,7 +15,7 @@
 // (the coupled step ran twice as slow that way).
 #![allow(clippy::op_ref)]
 
-use nalgebra::{SMatrix, SVector, Vector6};
+use nalgebra::{SMatrix, SVector, Vector3, Vector6};
 
 use crate::model::coupled::{Coupled, COUPLED_DOF};
 use crate::model::error::ModelError;
@@ -235,30 +235,101 @@ impl CoupledIntegrator {
     }
 
     /// Outputs of `state` with the crank at speed `omega`, acceleration `alpha`.
+    /// Each field is also available alone: [`CoupledIntegrator::accelerations`],
+    /// [`CoupledIntegrator::sensor_acceleration`],
+    /// [`CoupledIntegrator::shell_sensor_acceleration`],
+    /// [`CoupledIntegrator::base_load`], [`CoupledIntegrator::cabinet_load`].
     pub fn outputs(&self, state: &CoupledState, omega: f64, alpha: f64) -> CoupledOutputs {
         let c = &self.coupled;
-        let (sin, cos) = self.core.sin_cos(state.angle);
-        let force = c.compressor.excitation.force_trig(sin, cos, omega, alpha);
-        let (x, v) = state.coordinates();
-        let acc = &self.minv_force * force - &self.minv_stiffness * x - &self.minv_damping * v;
-        let cg_acc = acc.fixed_rows::<6>(0).into_owned();
-        let shell_acc = acc.fixed_rows::<6>(6).into_owned();
-        let model = &c.compressor;
+        let (cg_acc, shell_acc) = self.accelerations(state, omega, alpha);
         CoupledOutputs {
             compressor: Outputs {
-                sensor_acc: &model.sensor_map * cg_acc,
+                sensor_acc: &c.compressor.sensor_map * cg_acc,
                 cg_acc,
                 q: state.q,
                 v: state.v,
-                base: model.shell_load(&state.q, &state.v, &state.shell_q, &state.shell_v),
+                base: self.base_load(state),
             },
             shell: ShellOutputs {
                 q: state.shell_q,
                 v: state.shell_v,
                 sensor_acc: &c.shell.sensor_map * shell_acc,
-                cabinet: c.shell.cabinet_load(&state.shell_q, &state.shell_v),
+                cabinet: self.cabinet_load(state),
             },
         }
+    }
+
+    /// The compressor's CG acceleration `q''` and the shell's at B, `q_s''`
+    /// [m/s^2, rad/s^2].
+    pub fn accelerations(
+        &self,
+        state: &CoupledState,
+        omega: f64,
+        alpha: f64,
+    ) -> (Vector6<f64>, Vector6<f64>) {
+        let c = &self.coupled;
+        let (sin, cos) = self.core.sin_cos(state.angle);
+        let force = c.compressor.excitation.force_trig(sin, cos, omega, alpha);
+        let (x, v) = state.coordinates();
+        let acc = &self.minv_force * force - &self.minv_stiffness * x - &self.minv_damping * v;
+        (
+            acc.fixed_rows::<6>(0).into_owned(),
+            acc.fixed_rows::<6>(6).into_owned(),
+        )
+    }
+
+    /// One body's acceleration, the rows `first..first + 6` of
+    /// [`CoupledIntegrator::accelerations`] with the same bits (each row's
+    /// products run in the same order) at half the products.
+    fn body_acceleration(
+        &self,
+        state: &CoupledState,
+        omega: f64,
+        alpha: f64,
+        first: usize,
+    ) -> Vector6<f64> {
+        let c = &self.coupled;
+        let (sin, cos) = self.core.sin_cos(state.angle);
+        let force = c.compressor.excitation.force_trig(sin, cos, omega, alpha);
+        let (x, v) = state.coordinates();
+        &self.minv_force.fixed_rows::<6>(first) * force
+            - &self.minv_stiffness.fixed_rows::<6>(first) * x
+            - &self.minv_damping.fixed_rows::<6>(first) * v
+    }
+
+    /// The compressor's sensor acceleration [m/s^2]
+    /// ([`Outputs::sensor_acc`] of [`CoupledOutputs::compressor`]).
+    pub fn sensor_acceleration(
+        &self,
+        state: &CoupledState,
+        omega: f64,
+        alpha: f64,
+    ) -> Vector3<f64> {
+        &self.coupled.compressor.sensor_map * self.body_acceleration(state, omega, alpha, 0)
+    }
+
+    /// The shell's sensor acceleration [m/s^2] ([`ShellOutputs::sensor_acc`]).
+    pub fn shell_sensor_acceleration(
+        &self,
+        state: &CoupledState,
+        omega: f64,
+        alpha: f64,
+    ) -> Vector3<f64> {
+        &self.coupled.shell.sensor_map * self.body_acceleration(state, omega, alpha, 6)
+    }
+
+    /// The springs' load on the moving shell at B, `f_B` [N, N m] ([`Outputs::base`]).
+    pub fn base_load(&self, state: &CoupledState) -> Vector6<f64> {
+        self.coupled
+            .compressor
+            .shell_load(&state.q, &state.v, &state.shell_q, &state.shell_v)
+    }
+
+    /// Force [N] and moment [N m] into the cabinet ([`ShellOutputs::cabinet`]).
+    pub fn cabinet_load(&self, state: &CoupledState) -> Vector6<f64> {
+        self.coupled
+            .shell
+            .cabinet_load(&state.shell_q, &state.shell_v)
     }
 
     /// Total mechanical energy `x'^T M_c x' / 2 + x^T K_c x / 2` [J].

@@ -311,26 +311,46 @@ impl Integrator {
     }
 
     /// Outputs of `state` with the crank at speed `omega`, acceleration `alpha`
-    /// and the shell at rest.
+    /// and the shell at rest. Each field is also available alone, with the
+    /// same arithmetic and so the same bits: [`Integrator::cg_acceleration`],
+    /// [`Integrator::sensor_acceleration`], [`Integrator::base_load`].
     pub fn outputs(&self, state: &State, omega: f64, alpha: f64) -> Outputs {
-        let (sin, cos) = self.core.sin_cos(state.angle);
-        let force = self.model.excitation.force_trig(sin, cos, omega, alpha);
-        let cg_acc = &self.minv_force * force
-            - &self.minv_stiffness * state.q
-            - &self.minv_damping * state.v;
+        let cg_acc = self.cg_acceleration(state, omega, alpha);
         Outputs {
-            sensor_acc: &self.model.sensor_map * cg_acc,
+            sensor_acc: self.sensor_of(&cg_acc),
             cg_acc,
             q: state.q,
             v: state.v,
-            base: &self.model.base_stiffness * (state.q + state.v * self.model.beta),
+            base: self.base_load(state),
         }
+    }
+
+    /// CG linear [m/s^2] and angular [rad/s^2] acceleration `q''` of `state`,
+    /// the shell at rest ([`Outputs::cg_acc`]).
+    pub fn cg_acceleration(&self, state: &State, omega: f64, alpha: f64) -> Vector6<f64> {
+        let (sin, cos) = self.core.sin_cos(state.angle);
+        let force = self.model.excitation.force_trig(sin, cos, omega, alpha);
+        &self.minv_force * force - &self.minv_stiffness * state.q - &self.minv_damping * state.v
+    }
+
+    /// Sensor-point acceleration [m/s^2] of `state`, the shell at rest
+    /// ([`Outputs::sensor_acc`], without the base load's products).
+    pub fn sensor_acceleration(&self, state: &State, omega: f64, alpha: f64) -> Vector3<f64> {
+        self.sensor_of(&self.cg_acceleration(state, omega, alpha))
+    }
+
+    /// Force [N] and moment about the base centre [N m] on the rigid shell,
+    /// `f_B` ([`Outputs::base`]).
+    pub fn base_load(&self, state: &State) -> Vector6<f64> {
+        &self.model.base_stiffness * (state.q + state.v * self.model.beta)
     }
 
     /// Outputs of `state` with the shell at B moving as `shell` at the same
     /// instant (its values `q`, `v`; the derivatives do not enter): the
     /// spring deflections `T(r_i) q - T(rho_i) q_s` set the accelerations and
-    /// the load on the shell `f_B` (docs/model.md §11.2).
+    /// the load on the shell `f_B` (docs/model.md §11.2). Each field is also
+    /// available alone with the same bits: [`Integrator::cg_acceleration_with_shell`],
+    /// [`Integrator::sensor_acceleration_with_shell`], [`Integrator::base_load_with_shell`].
     pub fn outputs_with_shell(
         &self,
         state: &State,
@@ -338,14 +358,55 @@ impl Integrator {
         alpha: f64,
         shell: &ShellMotion,
     ) -> Outputs {
-        let mut out = self.outputs(state, omega, alpha);
-        if shell.q.iter().chain(shell.v.iter()).all(|c| *c == 0.0) {
-            return out;
+        let cg_acc = self.cg_acceleration_with_shell(state, omega, alpha, shell);
+        Outputs {
+            sensor_acc: self.sensor_of(&cg_acc),
+            cg_acc,
+            q: state.q,
+            v: state.v,
+            base: self.base_load_with_shell(state, shell),
         }
-        out.cg_acc += &self.minv_coupling[0] * shell.q + &self.minv_coupling[1] * shell.v;
-        out.sensor_acc = &self.model.sensor_map * out.cg_acc;
-        out.base -= &self.model.shell_stiffness * shell.q + &self.model.shell_damping * shell.v;
-        out
+    }
+
+    /// [`Integrator::cg_acceleration`] with the shell moving as `shell`.
+    pub fn cg_acceleration_with_shell(
+        &self,
+        state: &State,
+        omega: f64,
+        alpha: f64,
+        shell: &ShellMotion,
+    ) -> Vector6<f64> {
+        let cg_acc = self.cg_acceleration(state, omega, alpha);
+        if shell_at_rest(shell) {
+            return cg_acc;
+        }
+        cg_acc + (&self.minv_coupling[0] * shell.q + &self.minv_coupling[1] * shell.v)
+    }
+
+    /// [`Integrator::sensor_acceleration`] with the shell moving as `shell`.
+    pub fn sensor_acceleration_with_shell(
+        &self,
+        state: &State,
+        omega: f64,
+        alpha: f64,
+        shell: &ShellMotion,
+    ) -> Vector3<f64> {
+        self.sensor_of(&self.cg_acceleration_with_shell(state, omega, alpha, shell))
+    }
+
+    /// [`Integrator::base_load`] with the shell moving as `shell`: the load of
+    /// the springs and dampers on it, `f_B`.
+    pub fn base_load_with_shell(&self, state: &State, shell: &ShellMotion) -> Vector6<f64> {
+        let base = self.base_load(state);
+        if shell_at_rest(shell) {
+            return base;
+        }
+        base - (&self.model.shell_stiffness * shell.q + &self.model.shell_damping * shell.v)
+    }
+
+    /// Sensor-point acceleration from the CG acceleration.
+    fn sensor_of(&self, cg_acc: &Vector6<f64>) -> Vector3<f64> {
+        &self.model.sensor_map * cg_acc
     }
 
     /// Total mechanical energy `q'^T M q' / 2 + q^T K q / 2` [J].
@@ -353,6 +414,12 @@ impl Integrator {
         0.5 * state.v.dot(&(self.model.mass * state.v))
             + 0.5 * state.q.dot(&(self.model.stiffness * state.q))
     }
+}
+
+/// Whether the shell's displacement and velocity are zero (its derivatives do
+/// not enter the outputs).
+fn shell_at_rest(shell: &ShellMotion) -> bool {
+    shell.q.iter().chain(shell.v.iter()).all(|c| *c == 0.0)
 }
 
 /// The compressor's periodic state and sensor acceleration at `omega` from its

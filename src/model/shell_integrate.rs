@@ -160,16 +160,28 @@ impl ShellIntegrator {
         Ok(())
     }
 
-    /// Outputs of `state` under the load `load` [N, N m] at the same instant.
+    /// Outputs of `state` under the load `load` [N, N m] at the same instant;
+    /// the fields alone: [`ShellIntegrator::sensor_acceleration`],
+    /// [`ShellIntegrator::cabinet_load`].
     pub fn outputs(&self, state: &ShellState, load: &Vector6<f64>) -> ShellOutputs {
-        let [minv, minv_stiffness, minv_damping] = &self.minv;
-        let acc = minv * load - minv_stiffness * state.q - minv_damping * state.v;
         ShellOutputs {
             q: state.q,
             v: state.v,
-            sensor_acc: self.shell.sensor_map * acc,
-            cabinet: self.shell.cabinet_load(&state.q, &state.v),
+            sensor_acc: self.sensor_acceleration(state, load),
+            cabinet: self.cabinet_load(state),
         }
+    }
+
+    /// Shell sensor-point acceleration [m/s^2] under the load `load` [N, N m].
+    pub fn sensor_acceleration(&self, state: &ShellState, load: &Vector6<f64>) -> Vector3<f64> {
+        let [minv, minv_stiffness, minv_damping] = &self.minv;
+        let acc = minv * load - minv_stiffness * state.q - minv_damping * state.v;
+        self.shell.sensor_map * acc
+    }
+
+    /// Force [N] and moment about B's rest position [N m] into the cabinet.
+    pub fn cabinet_load(&self, state: &ShellState) -> Vector6<f64> {
+        self.shell.cabinet_load(&state.q, &state.v)
     }
 
     /// Mechanical energy `q_s'^T M_s q_s' / 2 + q_s^T K_g q_s / 2` [J].
