@@ -20,7 +20,7 @@ use nalgebra::{SMatrix, SVector, Vector3, Vector6};
 use crate::model::coupled::{Coupled, COUPLED_DOF};
 use crate::model::error::ModelError;
 use crate::model::integrate::Outputs;
-use crate::model::linear::{second_order_system, side_by_side, LinearCore, LinearSystem};
+use crate::model::linear::{mat_vec, second_order_system, side_by_side, LinearCore, LinearSystem};
 use crate::model::modes::modes;
 use crate::model::shell_integrate::ShellOutputs;
 use crate::model::steady::PeriodicSolution;
@@ -125,6 +125,16 @@ pub struct CoupledIntegrator {
     minv_stiffness: Matrix12,
     minv_damping: Matrix12,
     minv_force: SMatrix<f64, COUPLED_DOF, 2>,
+    /// Those maps' rows per body (compressor, shell), for one body's acceleration alone.
+    body_rows: [BodyRows; 2],
+}
+
+/// Rows `6 b..6 b + 6` of `M^-1 F_map`, `M^-1 K`, `M^-1 C` for body `b`.
+#[derive(Clone, Debug)]
+struct BodyRows {
+    force: SMatrix<f64, 6, 2>,
+    stiffness: SMatrix<f64, 6, COUPLED_DOF>,
+    damping: SMatrix<f64, 6, COUPLED_DOF>,
 }
 
 impl CoupledIntegrator {
@@ -166,9 +176,15 @@ impl CoupledIntegrator {
             output_force,
             output_input: SMatrix::zeros(),
         })?;
+        let body_rows = [0, 6].map(|first| BodyRows {
+            force: minv_force.fixed_rows::<6>(first).into_owned(),
+            stiffness: minv_stiffness.fixed_rows::<6>(first).into_owned(),
+            damping: minv_damping.fixed_rows::<6>(first).into_owned(),
+        });
         Ok(CoupledIntegrator {
             coupled: coupled.clone(),
             core,
+            body_rows,
             minv_stiffness,
             minv_damping,
             minv_force,
@@ -244,7 +260,7 @@ impl CoupledIntegrator {
         let (cg_acc, shell_acc) = self.accelerations(state, omega, alpha);
         CoupledOutputs {
             compressor: Outputs {
-                sensor_acc: &c.compressor.sensor_map * cg_acc,
+                sensor_acc: mat_vec(&c.compressor.sensor_map, &cg_acc),
                 cg_acc,
                 q: state.q,
                 v: state.v,
@@ -253,7 +269,7 @@ impl CoupledIntegrator {
             shell: ShellOutputs {
                 q: state.shell_q,
                 v: state.shell_v,
-                sensor_acc: &c.shell.sensor_map * shell_acc,
+                sensor_acc: mat_vec(&c.shell.sensor_map, &shell_acc),
                 cabinet: self.cabinet_load(state),
             },
         }
@@ -271,14 +287,16 @@ impl CoupledIntegrator {
         let (sin, cos) = self.core.sin_cos(state.angle);
         let force = c.compressor.excitation.force_trig(sin, cos, omega, alpha);
         let (x, v) = state.coordinates();
-        let acc = &self.minv_force * force - &self.minv_stiffness * x - &self.minv_damping * v;
+        let acc = mat_vec(&self.minv_force, &force)
+            - mat_vec(&self.minv_stiffness, &x)
+            - mat_vec(&self.minv_damping, &v);
         (
             acc.fixed_rows::<6>(0).into_owned(),
             acc.fixed_rows::<6>(6).into_owned(),
         )
     }
 
-    /// One body's acceleration, the rows `first..first + 6` of
+    /// One body's acceleration (`first` 0: the compressor, 6: the shell), the rows `first..first + 6` of
     /// [`CoupledIntegrator::accelerations`] with the same bits (each row's
     /// products run in the same order) at half the products.
     fn body_acceleration(
@@ -292,9 +310,8 @@ impl CoupledIntegrator {
         let (sin, cos) = self.core.sin_cos(state.angle);
         let force = c.compressor.excitation.force_trig(sin, cos, omega, alpha);
         let (x, v) = state.coordinates();
-        &self.minv_force.fixed_rows::<6>(first) * force
-            - &self.minv_stiffness.fixed_rows::<6>(first) * x
-            - &self.minv_damping.fixed_rows::<6>(first) * v
+        let body = &self.body_rows[first / 6];
+        mat_vec(&body.force, &force) - mat_vec(&body.stiffness, &x) - mat_vec(&body.damping, &v)
     }
 
     /// The compressor's sensor acceleration [m/s^2]
@@ -305,7 +322,10 @@ impl CoupledIntegrator {
         omega: f64,
         alpha: f64,
     ) -> Vector3<f64> {
-        &self.coupled.compressor.sensor_map * self.body_acceleration(state, omega, alpha, 0)
+        mat_vec(
+            &self.coupled.compressor.sensor_map,
+            &self.body_acceleration(state, omega, alpha, 0),
+        )
     }
 
     /// The shell's sensor acceleration [m/s^2] ([`ShellOutputs::sensor_acc`]).
@@ -315,7 +335,10 @@ impl CoupledIntegrator {
         omega: f64,
         alpha: f64,
     ) -> Vector3<f64> {
-        &self.coupled.shell.sensor_map * self.body_acceleration(state, omega, alpha, 6)
+        mat_vec(
+            &self.coupled.shell.sensor_map,
+            &self.body_acceleration(state, omega, alpha, 6),
+        )
     }
 
     /// The springs' load on the moving shell at B, `f_B` [N, N m] ([`Outputs::base`]).
