@@ -55,7 +55,7 @@ fn constant_speed(model: &Model) {
         integrator.step(&mut state, STEP, omega, 0.0).unwrap();
         black_box(integrator.outputs(&state, omega, 0.0));
     });
-    let mut fmu_path = |integrator: &mut Integrator, state: &mut State| {
+    let fmu_path = |integrator: &mut Integrator, state: &mut State| {
         black_box(
             integrator
                 .step_with_square_integral(state, STEP, omega, 0.0)

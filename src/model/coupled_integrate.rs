@@ -20,7 +20,10 @@ use nalgebra::{SMatrix, SVector, Vector3, Vector6};
 use crate::model::coupled::{Coupled, COUPLED_DOF};
 use crate::model::error::ModelError;
 use crate::model::integrate::Outputs;
-use crate::model::linear::{mat_vec, second_order_system, side_by_side, LinearCore, LinearSystem};
+use crate::model::linear::{
+    harmonic_column, harmonic_rotation, mat_vec, second_order_system, side_by_side, LinearCore,
+    LinearSystem, PeriodicCoefficients,
+};
 use crate::model::modes::modes;
 use crate::model::shell_integrate::ShellOutputs;
 use crate::model::steady::PeriodicSolution;
@@ -125,6 +128,8 @@ pub struct CoupledIntegrator {
     minv_stiffness: Matrix12,
     minv_damping: Matrix12,
     minv_force: SMatrix<f64, COUPLED_DOF, 2>,
+    /// `[K_g, C_g]` on the state: the cabinet load.
+    cabinet_rows: SMatrix<f64, 6, 24>,
     /// Those maps' rows per body (compressor, shell), for one body's acceleration alone.
     body_rows: [BodyRows; 2],
 }
@@ -156,12 +161,9 @@ impl CoupledIntegrator {
         output_state
             .fixed_rows_mut::<3>(0)
             .copy_from(&(coupled.sensor_map * system.fixed_rows::<12>(12)));
-        output_state
-            .fixed_rows_mut::<6>(3)
-            .copy_from(&side_by_side::<6, 12, 24>(
-                &coupled.cabinet_stiffness,
-                &coupled.cabinet_damping,
-            ));
+        let cabinet_rows =
+            side_by_side::<6, 12, 24>(&coupled.cabinet_stiffness, &coupled.cabinet_damping);
+        output_state.fixed_rows_mut::<6>(3).copy_from(&cabinet_rows);
         let mut output_force = SMatrix::<f64, SQUARED, 2>::zeros();
         output_force
             .fixed_rows_mut::<3>(0)
@@ -184,6 +186,7 @@ impl CoupledIntegrator {
         Ok(CoupledIntegrator {
             coupled: coupled.clone(),
             core,
+            cabinet_rows,
             body_rows,
             minv_stiffness,
             minv_damping,
@@ -235,6 +238,8 @@ impl CoupledIntegrator {
         integral: Option<&mut [f64; SQUARED]>,
     ) -> Result<(), ModelError> {
         let mut x = state.packed();
+        let (coupled, cabinet) = (&self.coupled, &self.cabinet_rows);
+        let solver = |omega: f64| periodic_coefficients(coupled, cabinet, omega);
         self.core.step(
             &mut x,
             &mut state.angle,
@@ -243,7 +248,7 @@ impl CoupledIntegrator {
             alpha,
             None,
             integral,
-            None,
+            Some(&solver),
         )?;
         state.unpack(&x);
         state.time += h;
@@ -360,6 +365,38 @@ impl CoupledIntegrator {
         let (x, v) = state.coordinates();
         0.5 * v.dot(&(&self.coupled.mass * v)) + 0.5 * x.dot(&(&self.coupled.stiffness * x))
     }
+}
+
+/// The coupled periodic state and square-integrated outputs at `omega` from
+/// the same harmonic balance as [`CoupledState::periodic`] ([`PeriodicSolution`]):
+/// a state started there stays exactly on the core's periodic solution, its
+/// transient exactly zero (so the square integrals skip the transient terms).
+fn periodic_coefficients(
+    coupled: &Coupled,
+    cabinet_rows: &SMatrix<f64, 6, 24>,
+    omega: f64,
+) -> Result<PeriodicCoefficients<24, SQUARED>, ModelError> {
+    let solution = PeriodicSolution::solve(coupled, omega)?;
+    let mut state = SMatrix::<f64, 24, 4>::zeros();
+    for (harmonic, (position, velocity)) in solution.harmonics.iter().zip(solution.coefficients()) {
+        let column = harmonic_column(harmonic.order)?;
+        state
+            .fixed_view_mut::<COUPLED_DOF, 2>(0, column)
+            .copy_from(&position);
+        state
+            .fixed_view_mut::<COUPLED_DOF, 2>(COUPLED_DOF, column)
+            .copy_from(&velocity);
+    }
+    let mut output = SMatrix::<f64, SQUARED, 4>::zeros();
+    output.fixed_rows_mut::<3>(0).copy_from(
+        &(coupled.sensor_map
+            * state.fixed_rows::<COUPLED_DOF>(COUPLED_DOF)
+            * harmonic_rotation(omega)),
+    );
+    output
+        .fixed_rows_mut::<6>(3)
+        .copy_from(&(cabinet_rows * state));
+    Ok(PeriodicCoefficients { state, output })
 }
 
 fn pack(x: &Vector12, v: &Vector12) -> Vector24 {

@@ -31,8 +31,8 @@ use nalgebra::{SMatrix, SVector, Vector3, Vector6};
 
 use crate::model::error::ModelError;
 use crate::model::linear::{
-    mat_vec, second_order_system, InputRamp, LinearCore, LinearSystem, PeriodicCoefficients,
-    MAX_ORDER,
+    harmonic_column, harmonic_rotation, mat_vec, second_order_system, InputRamp, LinearCore,
+    LinearSystem, PeriodicCoefficients,
 };
 use crate::model::modes::modes;
 use crate::model::steady::PeriodicSolution;
@@ -437,34 +437,10 @@ fn periodic_coefficients(
     let solution = PeriodicSolution::solve(model, omega)?;
     let mut coefficients = SMatrix::<f64, 12, 4>::zeros();
     for (harmonic, c) in solution.harmonics.iter().zip(solution.state_coefficients()) {
-        if harmonic.order == 0 || harmonic.order > MAX_ORDER {
-            return Err(ModelError::InvalidRequest(format!(
-                "force harmonic {} is beyond the integrator's {MAX_ORDER}",
-                harmonic.order
-            )));
-        }
-        let column = 2 * (harmonic.order as usize - 1);
+        let column = harmonic_column(harmonic.order)?;
         coefficients.fixed_columns_mut::<2>(column).copy_from(&c);
     }
-    // q_p'' = C_v d/dt [cos a, sin a, cos 2a, sin 2a] = C_v Omega [...].
-    let rotation = SMatrix::<f64, 4, 4>::new(
-        0.0,
-        -omega,
-        0.0,
-        0.0, //
-        omega,
-        0.0,
-        0.0,
-        0.0, //
-        0.0,
-        0.0,
-        0.0,
-        -2.0 * omega, //
-        0.0,
-        0.0,
-        2.0 * omega,
-        0.0,
-    );
+    let rotation = harmonic_rotation(omega);
     let output = model.sensor_map * coefficients.fixed_rows::<6>(6) * rotation;
     Ok(PeriodicCoefficients {
         state: coefficients,

@@ -733,12 +733,7 @@ where
         let complex = |m: &SMatrix<f64, N, N>| m.map(|x| Complex64::new(x, 0.0));
         let system = complex(&self.sys.system);
         for harmonic in excitation.harmonics(omega) {
-            if harmonic.order == 0 || harmonic.order > MAX_ORDER {
-                return Err(ModelError::InvalidRequest(format!(
-                    "force harmonic {} is beyond the integrator's {MAX_ORDER}",
-                    harmonic.order
-                )));
-            }
+            let column = harmonic_column(harmonic.order)?;
             let w = f64::from(harmonic.order) * omega;
             let dynamic = SMatrix::<Complex64, N, N>::identity() * Complex64::new(0.0, w) - system;
             let load = complex_times(&self.sys.force_input, &harmonic.amplitude);
@@ -760,7 +755,6 @@ where
                     omega / TAU
                 )));
             }
-            let column = 2 * (harmonic.order as usize - 1);
             for i in 0..N {
                 state[(i, column)] = x[i].re;
                 state[(i, column + 1)] = -x[i].im;
@@ -772,6 +766,41 @@ where
         }
         Ok(PeriodicCoefficients { state, output })
     }
+}
+
+/// The first of the two columns of force harmonic `order` in
+/// [`PeriodicCoefficients`] (`[cos a, sin a, cos 2a, sin 2a]`).
+pub(crate) fn harmonic_column(order: u32) -> Result<usize, ModelError> {
+    if order == 0 || order > MAX_ORDER {
+        return Err(ModelError::InvalidRequest(format!(
+            "force harmonic {order} is beyond the integrator's {MAX_ORDER}"
+        )));
+    }
+    Ok(2 * (order as usize - 1))
+}
+
+/// `d/dt [cos a, sin a, cos 2a, sin 2a] = [...] R` at the crank speed `omega`
+/// (a row vector times `R`): a periodic velocity's coefficients times `R` are
+/// its acceleration's.
+pub(crate) fn harmonic_rotation(omega: f64) -> SMatrix<f64, 4, 4> {
+    SMatrix::<f64, 4, 4>::new(
+        0.0,
+        -omega,
+        0.0,
+        0.0, //
+        omega,
+        0.0,
+        0.0,
+        0.0, //
+        0.0,
+        0.0,
+        0.0,
+        -2.0 * omega, //
+        0.0,
+        0.0,
+        2.0 * omega,
+        0.0,
+    )
 }
 
 /// `m x`, with the bits of nalgebra's product (`y = m_0 x_0`, then
