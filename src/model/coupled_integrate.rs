@@ -405,3 +405,31 @@ fn pack(x: &Vector12, v: &Vector12) -> Vector24 {
     out.fixed_rows_mut::<12>(12).copy_from(v);
     out
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::presets;
+
+    #[test]
+    fn outputs_alone_have_the_bits_of_outputs() {
+        // One body's rows of the accelerations alone sum in the same order as
+        // the whole product: the per-output methods equal `outputs` bit for bit.
+        let coupled = Coupled::new(&presets::load("paper").unwrap()).unwrap();
+        let mut integrator = CoupledIntegrator::new(&coupled).unwrap();
+        let mut state = CoupledState::rest(0.0);
+        state.angle = 0.7;
+        let omega = coupled.omega();
+        for n in 0..50 {
+            let alpha = 30.0 * f64::from(n % 2);
+            integrator.step(&mut state, 1e-3, omega, alpha).unwrap();
+            let out = integrator.outputs(&state, omega, alpha);
+            let sensor = integrator.sensor_acceleration(&state, omega, alpha);
+            assert_eq!(out.compressor.sensor_acc, sensor);
+            let shell_sensor = integrator.shell_sensor_acceleration(&state, omega, alpha);
+            assert_eq!(out.shell.sensor_acc, shell_sensor);
+            assert_eq!(out.compressor.base, integrator.base_load(&state));
+            assert_eq!(out.shell.cabinet, integrator.cabinet_load(&state));
+        }
+    }
+}

@@ -479,6 +479,37 @@ mod tests {
     }
 
     #[test]
+    fn outputs_alone_have_the_bits_of_outputs() {
+        // The FMU computes only what is read: each per-output method must
+        // return exactly what `outputs` does (bit for bit, no tolerance).
+        let model = Model::new(&presets::paper()).unwrap();
+        let mut integrator = Integrator::new(&model).unwrap();
+        let mut state = State::rest(0.0);
+        state.angle = 0.7;
+        let shell = ShellMotion {
+            q: Vector6::repeat(2e-6),
+            v: Vector6::repeat(-1e-4),
+            ..ShellMotion::at_rest()
+        };
+        for n in 0..50 {
+            let (omega, alpha) = (model.omega + f64::from(n), 30.0 * f64::from(n % 2));
+            integrator.step(&mut state, 1e-3, omega, alpha).unwrap();
+            let out = integrator.outputs(&state, omega, alpha);
+            assert_eq!(out.cg_acc, integrator.cg_acceleration(&state, omega, alpha));
+            assert_eq!(
+                out.sensor_acc,
+                integrator.sensor_acceleration(&state, omega, alpha)
+            );
+            assert_eq!(out.base, integrator.base_load(&state));
+            let moving = integrator.outputs_with_shell(&state, omega, alpha, &shell);
+            assert_ne!(moving.base, out.base);
+            let sensor = integrator.sensor_acceleration_with_shell(&state, omega, alpha, &shell);
+            assert_eq!(moving.sensor_acc, sensor);
+            assert_eq!(moving.base, integrator.base_load_with_shell(&state, &shell));
+        }
+    }
+
+    #[test]
     fn square_integral_matches_fine_quadrature_with_a_transient() {
         let model = Model::new(&presets::paper()).unwrap();
         let omega = model.omega;
