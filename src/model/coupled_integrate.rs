@@ -21,7 +21,7 @@ use crate::model::coupled::{Coupled, COUPLED_DOF};
 use crate::model::error::ModelError;
 use crate::model::integrate::Outputs;
 use crate::model::linear::{
-    harmonic_column, harmonic_rotation, mat_vec, second_order_system, side_by_side, LinearCore,
+    harmonic_column, harmonic_rotation, second_order_system, side_by_side, LinearCore,
     LinearSystem, PeriodicCoefficients,
 };
 use crate::model::modes::modes;
@@ -265,7 +265,7 @@ impl CoupledIntegrator {
         let (cg_acc, shell_acc) = self.accelerations(state, omega, alpha);
         CoupledOutputs {
             compressor: Outputs {
-                sensor_acc: mat_vec(&c.compressor.sensor_map, &cg_acc),
+                sensor_acc: &c.compressor.sensor_map * cg_acc,
                 cg_acc,
                 q: state.q,
                 v: state.v,
@@ -274,7 +274,7 @@ impl CoupledIntegrator {
             shell: ShellOutputs {
                 q: state.shell_q,
                 v: state.shell_v,
-                sensor_acc: mat_vec(&c.shell.sensor_map, &shell_acc),
+                sensor_acc: &c.shell.sensor_map * shell_acc,
                 cabinet: self.cabinet_load(state),
             },
         }
@@ -292,9 +292,7 @@ impl CoupledIntegrator {
         let (sin, cos) = self.core.sin_cos(state.angle);
         let force = c.compressor.excitation.force_trig(sin, cos, omega, alpha);
         let (x, v) = state.coordinates();
-        let acc = mat_vec(&self.minv_force, &force)
-            - mat_vec(&self.minv_stiffness, &x)
-            - mat_vec(&self.minv_damping, &v);
+        let acc = &self.minv_force * force - &self.minv_stiffness * x - &self.minv_damping * v;
         (
             acc.fixed_rows::<6>(0).into_owned(),
             acc.fixed_rows::<6>(6).into_owned(),
@@ -316,7 +314,7 @@ impl CoupledIntegrator {
         let force = c.compressor.excitation.force_trig(sin, cos, omega, alpha);
         let (x, v) = state.coordinates();
         let body = &self.body_rows[first / 6];
-        mat_vec(&body.force, &force) - mat_vec(&body.stiffness, &x) - mat_vec(&body.damping, &v)
+        &body.force * force - &body.stiffness * x - &body.damping * v
     }
 
     /// The compressor's sensor acceleration [m/s^2]
@@ -327,10 +325,7 @@ impl CoupledIntegrator {
         omega: f64,
         alpha: f64,
     ) -> Vector3<f64> {
-        mat_vec(
-            &self.coupled.compressor.sensor_map,
-            &self.body_acceleration(state, omega, alpha, 0),
-        )
+        &self.coupled.compressor.sensor_map * (self.body_acceleration(state, omega, alpha, 0))
     }
 
     /// The shell's sensor acceleration [m/s^2] ([`ShellOutputs::sensor_acc`]).
@@ -340,10 +335,7 @@ impl CoupledIntegrator {
         omega: f64,
         alpha: f64,
     ) -> Vector3<f64> {
-        mat_vec(
-            &self.coupled.shell.sensor_map,
-            &self.body_acceleration(state, omega, alpha, 6),
-        )
+        &self.coupled.shell.sensor_map * (self.body_acceleration(state, omega, alpha, 6))
     }
 
     /// The springs' load on the moving shell at B, `f_B` [N, N m] ([`Outputs::base`]).

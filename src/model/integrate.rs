@@ -31,8 +31,8 @@ use nalgebra::{SMatrix, SVector, Vector3, Vector6};
 
 use crate::model::error::ModelError;
 use crate::model::linear::{
-    harmonic_column, harmonic_rotation, mat_vec, second_order_system, InputRamp, LinearCore,
-    LinearSystem, PeriodicCoefficients,
+    harmonic_column, harmonic_rotation, second_order_system, InputRamp, LinearCore, LinearSystem,
+    PeriodicCoefficients,
 };
 use crate::model::modes::modes;
 use crate::model::steady::PeriodicSolution;
@@ -331,9 +331,7 @@ impl Integrator {
     pub fn cg_acceleration(&self, state: &State, omega: f64, alpha: f64) -> Vector6<f64> {
         let (sin, cos) = self.core.sin_cos(state.angle);
         let force = self.model.excitation.force_trig(sin, cos, omega, alpha);
-        mat_vec(&self.minv_force, &force)
-            - mat_vec(&self.minv_stiffness, &state.q)
-            - mat_vec(&self.minv_damping, &state.v)
+        &self.minv_force * force - &self.minv_stiffness * state.q - &self.minv_damping * state.v
     }
 
     /// Sensor-point acceleration [m/s^2] of `state`, the shell at rest
@@ -345,10 +343,7 @@ impl Integrator {
     /// Force [N] and moment about the base centre [N m] on the rigid shell,
     /// `f_B` ([`Outputs::base`]).
     pub fn base_load(&self, state: &State) -> Vector6<f64> {
-        mat_vec(
-            &self.model.base_stiffness,
-            &(state.q + state.v * self.model.beta),
-        )
+        &self.model.base_stiffness * (state.q + state.v * self.model.beta)
     }
 
     /// Outputs of `state` with the shell at B moving as `shell` at the same
@@ -412,7 +407,7 @@ impl Integrator {
 
     /// Sensor-point acceleration from the CG acceleration.
     fn sensor_of(&self, cg_acc: &Vector6<f64>) -> Vector3<f64> {
-        mat_vec(&self.model.sensor_map, cg_acc)
+        &self.model.sensor_map * cg_acc
     }
 
     /// Total mechanical energy `q'^T M q' / 2 + q^T K q / 2` [J].

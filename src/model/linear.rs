@@ -217,7 +217,7 @@ struct Periodic<const N: usize, const Y: usize> {
 impl<const N: usize, const Y: usize> Periodic<N, Y> {
     fn state(&self, sin: f64, cos: f64) -> SVector<f64, N> {
         let harmonics = Vector4::new(cos, sin, cos * cos - sin * sin, 2.0 * sin * cos);
-        mat_vec(&self.coefficients, &harmonics)
+        &self.coefficients * harmonics
     }
 
     fn state_at(&self, angle: f64) -> SVector<f64, N> {
@@ -374,14 +374,14 @@ where
             let start = periodic.state_at(*angle);
             let end = periodic.state(sin, cos);
             transient = *x - start;
-            x1 = end + mat_vec(&self.propagators[propagator].transition, &transient);
+            x1 = end + &self.propagators[propagator].transition * transient;
             periodic.last = Some((next_angle, end));
         } else {
             transient = *x;
-            x1 = mat_vec(&self.propagators[propagator].transition, &transient);
+            x1 = &self.propagators[propagator].transition * transient;
         }
         if let (Some(ramp), Some(maps)) = (input, &self.propagators[propagator].ramp) {
-            x1 += mat_vec(&maps.value, &ramp.value) + mat_vec(&maps.rate, &ramp.rate);
+            x1 += &maps.value * ramp.value + &maps.rate * ramp.rate;
         }
         if let Some(out) = integral {
             *out = self.constant_square_integral(propagator, *angle, &transient, input)?;
@@ -416,12 +416,10 @@ where
         // The input's particular solution alpha + beta s and its output a + b s.
         let polynomial = match (input, &self.particular) {
             (Some(ramp), Some(part)) => {
-                let alpha = mat_vec(&part[0], &ramp.value) + mat_vec(&part[1], &ramp.rate);
-                let beta = mat_vec(&part[2], &ramp.rate);
-                let a = mat_vec(&self.sys.output_state, &alpha)
-                    + mat_vec(&self.sys.output_input, &ramp.value);
-                let b = mat_vec(&self.sys.output_state, &beta)
-                    + mat_vec(&self.sys.output_input, &ramp.rate);
+                let alpha = &part[0] * ramp.value + &part[1] * ramp.rate;
+                let beta = &part[2] * ramp.rate;
+                let a = &self.sys.output_state * alpha + &self.sys.output_input * ramp.value;
+                let b = &self.sys.output_state * beta + &self.sys.output_input * ramp.rate;
                 Some((alpha, a, b))
             }
             _ => None,
@@ -448,7 +446,7 @@ where
             if let (true, Some(g)) = (size > 0.0, &propagator.gramians) {
                 let bound = g.norms[axis] * size * size + 2.0 * square.cross_norms[axis] * size;
                 if bound > NEGLIGIBLE_SHARE * value.abs() {
-                    value += d.dot(&mat_vec(&g.w[axis], &d));
+                    value += d.dot(&(&g.w[axis] * d));
                     let [(c1, s1), (c2, s2)] = &square.cross[axis];
                     // 2 Re(z (c1 + i s1) d + z^2 (c2 + i s2) d).
                     value += 2.0
@@ -801,33 +799,6 @@ pub(crate) fn harmonic_rotation(omega: f64) -> SMatrix<f64, 4, 4> {
         2.0 * omega,
         0.0,
     )
-}
-
-/// `m x`, with the bits of nalgebra's product (`y = m_0 x_0`, then
-/// `y += m_j x_j` column by column: each row sums in the same order) but as a
-/// fixed loop the compiler unrolls and vectorises across rows; nalgebra's
-/// strided kernel runs out of line, about twice as slow on the hot path.
-#[inline(always)]
-pub(crate) fn mat_vec<const R: usize, const C: usize>(
-    m: &SMatrix<f64, R, C>,
-    x: &SVector<f64, C>,
-) -> SVector<f64, R> {
-    let mut y = [0.0; R];
-    if C == 0 {
-        return SVector::from(y);
-    }
-    let columns = m.as_slice();
-    let x = x.as_slice();
-    for (yi, mi) in y.iter_mut().zip(&columns[..R]) {
-        *yi = mi * x[0];
-    }
-    for j in 1..C {
-        let column = &columns[j * R..(j + 1) * R];
-        for (yi, mi) in y.iter_mut().zip(column) {
-            *yi += mi * x[j];
-        }
-    }
-    SVector::from(y)
 }
 
 /// `[[0, I], [-M^-1 K, -M^-1 C]]` of a second-order system of `D` coordinates

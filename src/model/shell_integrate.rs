@@ -12,7 +12,7 @@ use nalgebra::{Matrix6, SMatrix, SVector, Vector3, Vector6};
 
 use crate::model::error::ModelError;
 use crate::model::linear::{
-    mat_vec, second_order_system, side_by_side, InputRamp, LinearCore, LinearSystem,
+    second_order_system, side_by_side, InputRamp, LinearCore, LinearSystem,
 };
 use crate::model::shell::Shell;
 
@@ -175,10 +175,8 @@ impl ShellIntegrator {
     /// Shell sensor-point acceleration [m/s^2] under the load `load` [N, N m].
     pub fn sensor_acceleration(&self, state: &ShellState, load: &Vector6<f64>) -> Vector3<f64> {
         let [minv, minv_stiffness, minv_damping] = &self.minv;
-        let acc = mat_vec(minv, load)
-            - mat_vec(minv_stiffness, &state.q)
-            - mat_vec(minv_damping, &state.v);
-        mat_vec(&self.shell.sensor_map, &acc)
+        let acc = minv * load - minv_stiffness * state.q - minv_damping * state.v;
+        &self.shell.sensor_map * acc
     }
 
     /// Force [N] and moment about B's rest position [N m] into the cabinet.
