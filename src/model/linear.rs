@@ -698,6 +698,18 @@ where
         if self.periodic.as_ref().is_some_and(|p| p.omega == omega) {
             return Ok(());
         }
+        self.solve_periodic(omega, solver)
+    }
+
+    /// Solves and stores the periodic solution at `omega`: once per speed, kept
+    /// out of the step's inlined code (its size crowds out the step's products).
+    #[cold]
+    #[inline(never)]
+    fn solve_periodic(
+        &mut self,
+        omega: f64,
+        solver: Option<PeriodicSolver<N, Y>>,
+    ) -> Result<(), ModelError> {
         let coefficients = match solver {
             Some(solve) => solve(omega)?,
             None => self.generic_periodic(omega)?,
