@@ -8,6 +8,10 @@
 //! the squared cabinet force and moment `K_g q_s + C_g q_s'` over each step in
 //! closed form.
 
+// Matrix products take their matrices by reference on purpose: a product by
+// value copies the whole matrix into nalgebra's out-of-line multiplication.
+#![allow(clippy::op_ref)]
+
 use nalgebra::{Matrix6, SMatrix, SVector, Vector3, Vector6};
 
 use crate::model::error::ModelError;
