@@ -8,6 +8,10 @@
 //! the squared cabinet force and moment `K_g q_s + C_g q_s'` over each step in
 //! closed form.
 
+// Matrix products take their matrices by reference on purpose: a product by
+// value copies the whole matrix into nalgebra's out-of-line multiplication.
+#![allow(clippy::op_ref)]
+
 use nalgebra::{Matrix6, SMatrix, SVector, Vector3, Vector6};
 
 use crate::model::error::ModelError;
@@ -160,16 +164,28 @@ impl ShellIntegrator {
         Ok(())
     }
 
-    /// Outputs of `state` under the load `load` [N, N m] at the same instant.
+    /// Outputs of `state` under the load `load` [N, N m] at the same instant;
+    /// the fields alone: [`ShellIntegrator::sensor_acceleration`],
+    /// [`ShellIntegrator::cabinet_load`].
     pub fn outputs(&self, state: &ShellState, load: &Vector6<f64>) -> ShellOutputs {
-        let [minv, minv_stiffness, minv_damping] = &self.minv;
-        let acc = minv * load - minv_stiffness * state.q - minv_damping * state.v;
         ShellOutputs {
             q: state.q,
             v: state.v,
-            sensor_acc: self.shell.sensor_map * acc,
-            cabinet: self.shell.cabinet_load(&state.q, &state.v),
+            sensor_acc: self.sensor_acceleration(state, load),
+            cabinet: self.cabinet_load(state),
         }
+    }
+
+    /// Shell sensor-point acceleration [m/s^2] under the load `load` [N, N m].
+    pub fn sensor_acceleration(&self, state: &ShellState, load: &Vector6<f64>) -> Vector3<f64> {
+        let [minv, minv_stiffness, minv_damping] = &self.minv;
+        let acc = minv * load - minv_stiffness * state.q - minv_damping * state.v;
+        &self.shell.sensor_map * acc
+    }
+
+    /// Force [N] and moment about B's rest position [N m] into the cabinet.
+    pub fn cabinet_load(&self, state: &ShellState) -> Vector6<f64> {
+        self.shell.cabinet_load(&state.q, &state.v)
     }
 
     /// Mechanical energy `q_s'^T M_s q_s' / 2 + q_s^T K_g q_s / 2` [J].
