@@ -1,14 +1,20 @@
-//! The built FMU, loaded through the `fmi` crate like any importer would.
+//! The built FMUs, loaded through the `fmi` crate like any importer would.
+//!
+//! The generic tests run the same code for every model of the registry
+//! (`common::models()`); the model-specific ones compare CompressorSuspension
+//! with the physics library.
 
 mod common;
 
 use std::f64::consts::TAU;
 
-use common::{get, import, messages_of, started, vr};
+use common::{get, import, messages_of, models, started, vr, Model};
+use compressor_suspension::fmi2::table::{Causality, ValueType, Variability};
 use compressor_suspension::model::{
-    presets, steady_rms, Integrator, Model, Param, PeriodicSolution, State,
+    presets, steady_rms, Integrator, Model as Physics, Param, PeriodicSolution, State,
 };
-use fmi::fmi2::instance::{CoSimulation, Common};
+use fmi::fmi2::import::Fmi2Import;
+use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
 use fmi::traits::{FmiImport, FmiStatus};
 use num_complex::Complex64;
 
@@ -19,8 +25,406 @@ fn relative(a: f64, b: f64) -> f64 {
     (a - b).abs() / b.abs().max(1e-300)
 }
 
+/// `steps` steps of H from t = n0 H, driving the model's inputs before each.
+fn run(model: &Model, inst: &mut InstanceCS, n0: usize, steps: usize) {
+    for n in n0..n0 + steps {
+        let t = n as f64 * H;
+        model.drive(inst, t);
+        inst.do_step(t, H, true)
+            .unwrap_or_else(|e| panic!("{}: step {n}: {e:?}", model.id()));
+    }
+}
+
+/// Steps n0..n0 + steps like [`run`], every real output as bits after each.
+fn run_bits(model: &Model, inst: &mut InstanceCS, n0: usize, steps: usize) -> Vec<Vec<u64>> {
+    let outputs = model.real_outputs();
+    (n0..n0 + steps)
+        .map(|n| {
+            run(model, inst, n, 1);
+            model.bits(inst, &outputs)
+        })
+        .collect()
+}
+
+#[test]
+fn whole_lifecycle_with_model_description_and_status_queries() {
+    for model in models() {
+        let import = model.import();
+        let md = import.model_description();
+        assert_eq!(md.guid, model.entry.guid);
+        let cs = md.co_simulation.as_ref().unwrap();
+        assert_eq!(cs.model_identifier, model.id());
+        assert_eq!(cs.can_get_and_set_fmu_state, Some(true));
+        assert_eq!(cs.can_serialize_fmu_state, Some(true));
+        assert_eq!(cs.can_handle_variable_communication_step_size, Some(true));
+        assert_eq!(cs.can_be_instantiated_only_once_per_process, Some(false));
+
+        let name = model.name("lifecycle");
+        let mut inst = import.instantiate_cs(&name, false, true).unwrap();
+        assert_eq!(Common::get_version(&inst), "2.0");
+        assert_eq!(Common::get_types_platform(&inst), "default");
+        inst.setup_experiment(Some(1e-6), 0.0, Some(1.0)).unwrap();
+        Common::enter_initialization_mode(&mut inst).unwrap();
+        Common::exit_initialization_mode(&mut inst).unwrap();
+        run(model, &mut inst, 0, 1000);
+        assert!((inst.last_successful_time().unwrap() - 1.0).abs() < 1e-12);
+        assert!(!inst.terminated().unwrap());
+        // Every output is finite, and the run moved the model.
+        let outputs = model.real_outputs();
+        let values = model.get(&mut inst, &outputs);
+        assert!(values.iter().all(|v| v.is_finite()), "{}", model.id());
+        assert!(
+            values.iter().any(|v| *v != 0.0),
+            "{}: nothing moved",
+            model.id()
+        );
+        // Past the stop time: refused.
+        assert!(inst.do_step(1.0, H, true).is_err());
+        Common::terminate(&mut inst).unwrap();
+        drop(inst);
+        assert!(messages_of(&name).iter().any(|m| m.contains("fmi2DoStep")));
+    }
+}
+
+#[test]
+fn state_round_trip_gives_bit_identical_continuation() {
+    for model in models() {
+        let import = model.import();
+        let mut inst = model.started(&import, &model.name("state"), &[]);
+        run(model, &mut inst, 0, 250);
+        let saved = inst.get_fmu_state().unwrap();
+        let bytes = inst.serialize_fmu_state(&saved).unwrap();
+        let reference = run_bits(model, &mut inst, 250, 250);
+        // Restore in the same instance.
+        FmiStatus::ok(inst.set_fmu_state(&saved)).unwrap();
+        assert_eq!(
+            run_bits(model, &mut inst, 250, 250),
+            reference,
+            "{}",
+            model.id()
+        );
+        // Deserialise into a fresh instance that has never stepped.
+        let mut other = import
+            .instantiate_cs(&model.name("state-other"), false, false)
+            .unwrap();
+        let restored = other.deserialize_fmu_state(&bytes).unwrap();
+        FmiStatus::ok(other.set_fmu_state(&restored)).unwrap();
+        assert_eq!(
+            run_bits(model, &mut other, 250, 250),
+            reference,
+            "{}",
+            model.id()
+        );
+        // Corrupted bytes are refused.
+        let mut broken = bytes.clone();
+        broken.truncate(bytes.len() - 3);
+        assert!(other.deserialize_fmu_state(&broken).is_err());
+    }
+}
+
+#[test]
+fn a_state_of_one_model_is_refused_by_another() {
+    let all = models();
+    let states: Vec<Vec<u8>> = all
+        .iter()
+        .map(|model| {
+            let import = model.import();
+            let mut inst = model.started(&import, &model.name("foreign-save"), &[]);
+            run(model, &mut inst, 0, 10);
+            let state = inst.get_fmu_state().unwrap();
+            inst.serialize_fmu_state(&state).unwrap()
+        })
+        .collect();
+    for (a, model) in all.iter().enumerate() {
+        let import = model.import();
+        let name = model.name("foreign-load");
+        let mut inst = import.instantiate_cs(&name, false, false).unwrap();
+        for (b, bytes) in states.iter().enumerate() {
+            assert_eq!(
+                inst.deserialize_fmu_state(bytes).is_ok(),
+                a == b,
+                "{} given the state of {}",
+                model.id(),
+                all[b].entry.identifier
+            );
+        }
+    }
+}
+
+/// A real parameter that is not the model's default: its start value
+/// scaled by 1.1 (inside its range), to see reset forget it.
+fn changed_start(model: &Model, variability: Variability) -> Option<(&'static str, f64)> {
+    model.variables.iter().find_map(|v| {
+        let (lo, hi) = v.range?;
+        let start = v.start?;
+        let value = start * 1.1;
+        (v.causality == Causality::Parameter
+            && v.variability == variability
+            && v.value_type == ValueType::Real
+            && start > 0.0
+            && value <= hi
+            && value >= lo)
+            .then_some((v.name, value))
+    })
+}
+
+#[test]
+fn reset_returns_a_freshly_instantiated_instance() {
+    for model in models() {
+        let import = model.import();
+        let changes: Vec<(&str, f64)> = [Variability::Fixed, Variability::Tunable]
+            .into_iter()
+            .filter_map(|v| changed_start(model, v))
+            .collect();
+        assert!(!changes.is_empty(), "{}: nothing to change", model.id());
+        let mut inst = model.started(&import, &model.name("reset"), &changes);
+        run(model, &mut inst, 0, 100);
+        Common::reset(&mut inst).unwrap();
+        let mut fresh = import
+            .instantiate_cs(&model.name("fresh"), false, false)
+            .unwrap();
+        for i in [&mut inst, &mut fresh] {
+            i.setup_experiment(None, 0.0, None).unwrap();
+            Common::enter_initialization_mode(i).unwrap();
+            Common::exit_initialization_mode(i).unwrap();
+        }
+        for (name, _) in &changes {
+            let start = model.variable(name).start.unwrap();
+            assert_eq!(model.get(&mut inst, &[name])[0], start, "{}", model.id());
+        }
+        assert_eq!(model.get(&mut inst, &["time"]), vec![0.0]);
+        assert_eq!(
+            run_bits(model, &mut inst, 0, 100),
+            run_bits(model, &mut fresh, 0, 100)
+        );
+    }
+}
+
+#[test]
+fn two_instances_on_two_threads_give_identical_results() {
+    for model in models() {
+        let import = model.import();
+        let go = |name: &str| {
+            let mut inst = model.started(&import, &model.name(name), &[]);
+            run_bits(model, &mut inst, 0, 2000)
+        };
+        let (a, b) = std::thread::scope(|s| {
+            let a = s.spawn(|| go("thread-a"));
+            let b = s.spawn(|| go("thread-b"));
+            (a.join().unwrap(), b.join().unwrap())
+        });
+        assert_eq!(a, b, "{}", model.id());
+    }
+}
+
+#[test]
+fn time_does_not_drift_over_ten_million_steps() {
+    // Once, for the first model: the time is the generic layer's
+    // (src/fmi2/clock.rs, the compensated sum every model's instance keeps;
+    // `time` reads the clock, not the binding), so a second model would run
+    // the same code on the same numbers; every model runs the 10^6-step
+    // naive-master test below, which goes through the same clock.
+    let model = &models()[0];
+    let import = model.import();
+    let mut inst = model.started(&import, &model.name("drift"), &[]);
+    let h = 1e-3;
+    for n in 0..10_000_000u64 {
+        inst.do_step(n as f64 * h, h, true).unwrap();
+    }
+    let time = model.get(&mut inst, &["time"])[0];
+    assert!((time - 1e4).abs() < 1e-9, "{time}");
+}
+
+/// The first variable of `causality` (real, with a range when `ranged`).
+fn first(model: &Model, causality: Causality, ranged: bool) -> Option<&'static str> {
+    model
+        .names_where(|v| {
+            v.causality == causality
+                && v.value_type == ValueType::Real
+                && (!ranged || v.range.is_some())
+        })
+        .first()
+        .copied()
+}
+
+#[test]
+fn bad_calls_return_errors_with_messages_and_never_crash() {
+    for model in models() {
+        let import = model.import();
+        let name = model.name("errors");
+        let mut inst = import.instantiate_cs(&name, false, false).unwrap();
+        // Illegal sequence.
+        assert!(inst.do_step(0.0, H, true).is_err());
+        inst.setup_experiment(None, 0.0, None).unwrap();
+        Common::enter_initialization_mode(&mut inst).unwrap();
+        let ranged = first(model, Causality::Parameter, true).expect("a ranged real parameter");
+        let (_, max) = model.variable(ranged).range.unwrap();
+        let output = first(model, Causality::Output, false).expect("a real output");
+        let unknown = model.variables.len() as u32;
+        let mut needles = vec![
+            "illegal call sequence".to_string(),
+            format!("{ranged} = NaN is out of range: valid is ["),
+            format!("{ranged} = inf is out of range: valid is ["),
+            format!("{ranged} = {} is out of range: valid is [", max.next_up()),
+            format!("({ranged}) is of type Real, not Integer"),
+            format!("value reference {unknown} is not a variable"),
+            format!("{output} is an output"),
+        ];
+        // NaN, infinity, out of range, type mismatch, unknown reference, an output.
+        assert!(inst.set_real(&[model.vr(ranged)], &[f64::NAN]).is_err());
+        assert!(inst
+            .set_real(&[model.vr(ranged)], &[f64::INFINITY])
+            .is_err());
+        assert!(inst
+            .set_real(&[model.vr(ranged)], &[max.next_up()])
+            .is_err());
+        assert!(inst.set_integer(&[model.vr(ranged)], &[1]).is_err());
+        assert!(inst.set_real(&[unknown], &[1.0]).is_err());
+        assert!(inst.set_real(&[model.vr(output)], &[1.0]).is_err());
+        if let Some(calculated) = first(model, Causality::CalculatedParameter, false) {
+            assert!(inst.set_real(&[model.vr(calculated)], &[1.0]).is_err());
+            needles.push("calculated parameter".to_string());
+        }
+        // A refused call changed nothing.
+        let start = model.variable(ranged).start.unwrap();
+        assert_eq!(model.get(&mut inst, &[ranged]), vec![start]);
+        Common::exit_initialization_mode(&mut inst).unwrap();
+        // Fixed parameters after initialisation, bad steps, unsupported functions.
+        let fixed = model
+            .names_where(|v| {
+                v.causality == Causality::Parameter && v.variability == Variability::Fixed
+            })
+            .first()
+            .copied();
+        if let Some(fixed) = fixed {
+            let start = model.variable(fixed).start.unwrap();
+            let set = match model.variable(fixed).value_type {
+                ValueType::Real => inst.set_real(&[model.vr(fixed)], &[start]),
+                ValueType::Boolean => inst.set_boolean(&[model.vr(fixed)], &[start as i32]),
+                _ => inst.set_integer(&[model.vr(fixed)], &[start as i32]),
+            };
+            assert!(set.is_err(), "{fixed}");
+            needles.push(
+                "fixed parameter and cannot be set after fmi2ExitInitializationMode".to_string(),
+            );
+        }
+        assert!(inst.do_step(0.0, 0.0, true).is_err());
+        assert!(inst.do_step(0.0, -1e-3, true).is_err());
+        assert!(inst.do_step(0.0, f64::NAN, true).is_err());
+        assert!(inst.do_step(0.5, H, true).is_err());
+        let mut out = [0.0];
+        assert!(inst
+            .get_directional_derivative(&[model.vr(output)], &[0], &[1.0], &mut out)
+            .is_err());
+        assert!(Common::set_debug_logging(&mut inst, true, &["noSuchCategory"]).is_err());
+        needles.extend(
+            [
+                "communicationStepSize = 0 must be positive",
+                "communicationStepSize = -0.001 must be positive",
+                "does not match the FMU's time",
+                "fmi2GetDirectionalDerivative: not supported",
+                "unknown log category 'noSuchCategory'",
+            ]
+            .map(str::to_string),
+        );
+        // Still usable after all of that.
+        run(model, &mut inst, 0, 2);
+        let messages = messages_of(&name);
+        for needle in needles {
+            assert!(
+                messages.iter().any(|m| m.contains(&needle)),
+                "{}: no message with '{needle}' in {messages:#?}",
+                model.id()
+            );
+        }
+    }
+}
+
+#[test]
+fn a_different_guid_is_refused_at_instantiation() {
+    for model in models() {
+        let file = format!("wrong-guid-{}.fmu", model.id());
+        let path = model.with_guid(&file, "{11111111-2222-3333-4444-555555555555}");
+        common::capture_logs();
+        let import: Fmi2Import = fmi::import::from_path(&path).unwrap();
+        let name = model.name("wrong-guid");
+        assert!(import.instantiate_cs(&name, false, false).is_err());
+        // The message lists every GUID the library serves, with its model.
+        let messages = messages_of(&name);
+        for served in models() {
+            let listed = format!("{} ({})", served.entry.guid, served.id());
+            assert!(
+                messages
+                    .iter()
+                    .any(|m| m.contains("does not match this FMU's") && m.contains(&listed)),
+                "{messages:?}"
+            );
+        }
+    }
+}
+
+#[test]
+fn masters_that_sum_their_time_naively_are_accepted() {
+    // t += h drifts from the FMU's compensated time by rounding.
+    for model in models() {
+        let import = model.import();
+        let mut inst = model.started(&import, &model.name("naive-time"), &[]);
+        let mut t = 0.0;
+        for _ in 0..1_000_000 {
+            inst.do_step(t, H, true).unwrap();
+            t += H;
+        }
+        assert!((model.get(&mut inst, &["time"])[0] - 1000.0).abs() < 1e-9);
+    }
+}
+
+#[test]
+fn a_last_step_a_rounding_error_past_stop_time_is_accepted() {
+    // fmi-sim style: t += 0.1 thirty times ends at 3.0000000000000004.
+    for model in models() {
+        let import = model.import();
+        let mut inst = import
+            .instantiate_cs(&model.name("stop-time"), false, false)
+            .unwrap();
+        inst.setup_experiment(None, 0.0, Some(3.0)).unwrap();
+        Common::enter_initialization_mode(&mut inst).unwrap();
+        Common::exit_initialization_mode(&mut inst).unwrap();
+        let mut t = 0.0;
+        for _ in 0..30 {
+            model.drive(&mut inst, t);
+            inst.do_step(t, 0.1, true).unwrap();
+            t += 0.1;
+        }
+        assert!(t > 3.0);
+        assert!(
+            inst.do_step(t, 0.1, true).is_err(),
+            "a whole step past the stop time"
+        );
+    }
+}
+
+#[test]
+fn call_logging_follows_the_categories() {
+    for model in models() {
+        let import = model.import();
+        let name = model.name("quiet");
+        let mut quiet = model.started(&import, &name, &[]);
+        quiet.do_step(0.0, H, true).unwrap();
+        assert!(messages_of(&name).is_empty(), "{:?}", messages_of(&name));
+        Common::set_debug_logging(&mut quiet, true, &["logCalls"]).unwrap();
+        quiet.do_step(H, H, true).unwrap();
+        assert_eq!(messages_of(&name), ["fmi2DoStep"]);
+        Common::set_debug_logging(&mut quiet, false, &[]).unwrap();
+        assert!(quiet.do_step(0.0, H, true).is_err());
+        // The switch-off call is still logged (on entry); the refused step is not.
+        assert_eq!(messages_of(&name), ["fmi2DoStep", "fmi2SetDebugLogging"]);
+    }
+}
+
+// CompressorSuspension against the physics library.
+
 /// Exact periodic sensor acceleration at time t of the paper preset.
-fn exact_sensor(model: &Model, solution: &PeriodicSolution, t: f64) -> [f64; 3] {
+fn exact_sensor(model: &Physics, solution: &PeriodicSolution, t: f64) -> [f64; 3] {
     let mut acc = nalgebra::Vector3::zeros();
     for h in &solution.harmonics {
         let w = h.frequency;
@@ -31,42 +435,10 @@ fn exact_sensor(model: &Model, solution: &PeriodicSolution, t: f64) -> [f64; 3] 
 }
 
 #[test]
-fn whole_lifecycle_with_model_description_and_status_queries() {
-    let import = import();
-    let md = import.model_description();
-    assert_eq!(md.guid, compressor_suspension::fmi2::GUID);
-    let cs = md.co_simulation.as_ref().unwrap();
-    assert_eq!(cs.model_identifier, "CompressorSuspension");
-    assert_eq!(cs.can_get_and_set_fmu_state, Some(true));
-    assert_eq!(cs.can_serialize_fmu_state, Some(true));
-    assert_eq!(cs.can_handle_variable_communication_step_size, Some(true));
-    assert_eq!(cs.can_be_instantiated_only_once_per_process, Some(false));
-
-    let mut inst = import.instantiate_cs("lifecycle", false, true).unwrap();
-    assert_eq!(Common::get_version(&inst), "2.0");
-    assert_eq!(Common::get_types_platform(&inst), "default");
-    inst.setup_experiment(Some(1e-6), 0.0, Some(1.0)).unwrap();
-    Common::enter_initialization_mode(&mut inst).unwrap();
-    Common::exit_initialization_mode(&mut inst).unwrap();
-    for n in 0..1000 {
-        inst.do_step(n as f64 * H, H, true).unwrap();
-    }
-    assert!((inst.last_successful_time().unwrap() - 1.0).abs() < 1e-12);
-    assert!(!inst.terminated().unwrap());
-    // Past the stop time: refused.
-    assert!(inst.do_step(1.0, H, true).is_err());
-    Common::terminate(&mut inst).unwrap();
-    drop(inst);
-    assert!(messages_of("lifecycle")
-        .iter()
-        .any(|m| m.contains("fmi2DoStep")));
-}
-
-#[test]
 fn outputs_match_the_exact_steady_state() {
     let import = import();
     let mut inst = started(&import, "steady", &[]);
-    let model = Model::new(&presets::paper()).unwrap();
+    let model = Physics::new(&presets::paper()).unwrap();
     let solution = PeriodicSolution::solve(&model, model.omega).unwrap();
     let peak = 10.0;
     for n in 0..1000 {
@@ -107,8 +479,8 @@ fn library_run(changes: &[(Param, f64)], switch: usize, steps: usize) -> Vec<[f6
     for (p, v) in changes {
         after.set(*p, *v).unwrap();
     }
-    let model_a = Model::new(&before).unwrap();
-    let model_b = Model::new(&after).unwrap();
+    let model_a = Physics::new(&before).unwrap();
+    let model_b = Physics::new(&after).unwrap();
     let mut a = Integrator::new(&model_a).unwrap();
     let mut b = Integrator::new(&model_b).unwrap();
     let mut state = State::periodic(&model_a, model_a.omega, 0.0).unwrap();
@@ -175,139 +547,24 @@ fn speed_input_drives_the_crank() {
 }
 
 #[test]
-fn state_round_trip_gives_bit_identical_continuation() {
+fn compressor_values_are_checked_by_their_own_rules() {
     let import = import();
-    let mut inst = started(&import, "state", &[]);
-    for n in 0..250 {
-        inst.do_step(n as f64 * H, H, true).unwrap();
-    }
-    let saved = inst.get_fmu_state().unwrap();
-    let bytes = inst.serialize_fmu_state(&saved).unwrap();
-    let watched = ["sensor.ax", "base.Fy", "rms.objective"];
-    // Steps 250..500 as raw bits, so that equality means bit-identical.
-    let continue_run = |i: &mut fmi::fmi2::instance::InstanceCS| -> Vec<Vec<u64>> {
-        (250..500)
-            .map(|n| {
-                i.do_step(n as f64 * H, H, true).unwrap();
-                get(i, &watched).iter().map(|x| x.to_bits()).collect()
-            })
-            .collect()
-    };
-    let reference = continue_run(&mut inst);
-    // Restore in the same instance.
-    FmiStatus::ok(inst.set_fmu_state(&saved)).unwrap();
-    assert_eq!(continue_run(&mut inst), reference);
-    // Deserialise into a fresh instance that has never stepped.
-    let mut other = import.instantiate_cs("state-other", false, false).unwrap();
-    let restored = other.deserialize_fmu_state(&bytes).unwrap();
-    FmiStatus::ok(other.set_fmu_state(&restored)).unwrap();
-    assert_eq!(continue_run(&mut other), reference);
-    // Corrupted bytes are refused.
-    let mut broken = bytes.clone();
-    broken.truncate(bytes.len() - 3);
-    assert!(other.deserialize_fmu_state(&broken).is_err());
-}
-
-#[test]
-fn reset_returns_a_freshly_instantiated_instance() {
-    let import = import();
-    let mut inst = started(
-        &import,
-        "reset",
-        &[("spring.K", 5000.0), ("body.mass", 6.0)],
-    );
-    for n in 0..100 {
-        inst.do_step(n as f64 * H, H, true).unwrap();
-    }
-    Common::reset(&mut inst).unwrap();
-    let mut fresh = import.instantiate_cs("fresh", false, false).unwrap();
-    for i in [&mut inst, &mut fresh] {
-        i.setup_experiment(None, 0.0, None).unwrap();
-        Common::enter_initialization_mode(i).unwrap();
-        Common::exit_initialization_mode(i).unwrap();
-    }
-    assert_eq!(
-        get(&mut inst, &["body.mass", "spring.K", "time"]),
-        vec![5.49, 4838.0, 0.0]
-    );
-    for n in 0..100 {
-        inst.do_step(n as f64 * H, H, true).unwrap();
-        fresh.do_step(n as f64 * H, H, true).unwrap();
-        assert_eq!(get(&mut inst, &SENSOR), get(&mut fresh, &SENSOR));
-    }
-    assert_eq!(get(&mut inst, &["rms.x"]), get(&mut fresh, &["rms.x"]));
-}
-
-#[test]
-fn two_instances_on_two_threads_give_identical_results() {
-    let import = import();
-    let run = |name: &str| {
-        let mut inst = started(&import, name, &[]);
-        let mut out = Vec::new();
-        for n in 0..2000 {
-            inst.do_step(n as f64 * H, H, true).unwrap();
-            out.push(get(&mut inst, &SENSOR));
-        }
-        out
-    };
-    let (a, b) = std::thread::scope(|s| {
-        let a = s.spawn(|| run("thread-a"));
-        let b = s.spawn(|| run("thread-b"));
-        (a.join().unwrap(), b.join().unwrap())
-    });
-    assert_eq!(a, b);
-}
-
-#[test]
-fn time_does_not_drift_over_ten_million_steps() {
-    let import = import();
-    let mut inst = started(&import, "drift", &[]);
-    let h = 1e-3;
-    for n in 0..10_000_000u64 {
-        inst.do_step(n as f64 * h, h, true).unwrap();
-    }
-    let time = get(&mut inst, &["time"])[0];
-    assert!((time - 1e4).abs() < 1e-9, "{time}");
-}
-
-#[test]
-fn bad_calls_return_errors_with_messages_and_never_crash() {
-    let import = import();
-    let name = "errors";
+    let name = "compressor-errors";
     let mut inst = import.instantiate_cs(name, false, false).unwrap();
-    // Illegal sequence.
-    assert!(inst.do_step(0.0, H, true).is_err());
     inst.setup_experiment(None, 0.0, None).unwrap();
     Common::enter_initialization_mode(&mut inst).unwrap();
-    // NaN, infinity, out of range, type mismatch, unknown reference.
-    assert!(inst.set_real(&[vr("body.mass")], &[f64::NAN]).is_err());
-    assert!(inst.set_real(&[vr("spring.d")], &[f64::INFINITY]).is_err());
     assert!(inst.set_real(&[vr("spring.d")], &[5e-3]).is_err());
     assert!(inst.set_integer(&[vr("spring.Na")], &[99]).is_err());
     assert!(inst.set_integer(&[vr("spring.material")], &[7]).is_err());
     assert!(inst.set_integer(&[vr("start.mode")], &[0]).is_err());
     assert!(inst.set_real(&[vr("spring.Na")], &[8.0]).is_err());
-    assert!(inst.set_real(&[9999], &[1.0]).is_err());
-    assert!(inst.set_real(&[vr("sensor.ax")], &[1.0]).is_err());
-    assert!(inst.set_real(&[vr("derived.spring.K")], &[1.0]).is_err());
     // A physically impossible combination is refused at initialisation, then fixed.
     inst.set_real(&[vr("crank.radius")], &[0.05]).unwrap();
     assert!(Common::exit_initialization_mode(&mut inst).is_err());
     inst.set_real(&[vr("crank.radius")], &[0.01]).unwrap();
     Common::exit_initialization_mode(&mut inst).unwrap();
-    // Fixed parameters after initialisation, bad steps, unsupported functions.
     assert!(inst.set_real(&[vr("body.mass")], &[6.0]).is_err());
-    assert!(inst.do_step(0.0, 0.0, true).is_err());
-    assert!(inst.do_step(0.0, -1e-3, true).is_err());
-    assert!(inst.do_step(0.0, f64::NAN, true).is_err());
-    assert!(inst.do_step(0.5, H, true).is_err());
-    let mut out = [0.0];
-    assert!(inst
-        .get_directional_derivative(&[vr("sensor.ax")], &[vr("crank.speed")], &[1.0], &mut out)
-        .is_err());
     assert!(inst.set_real(&[vr("crank.speed")], &[-5.0]).is_err());
-    assert!(Common::set_debug_logging(&mut inst, true, &["noSuchCategory"]).is_err());
-    // Still usable after all of that.
     inst.do_step(0.0, H, true).unwrap();
     // A tunable change that makes an impossible combination is refused when set.
     assert!(
@@ -318,62 +575,20 @@ fn bad_calls_return_errors_with_messages_and_never_crash() {
     assert_eq!(get(&mut inst, &["body.mass"]), vec![5.49]);
     let messages = messages_of(name);
     for needle in [
-        "illegal call sequence",
-        "body.mass = NaN is out of range",
         "spring.d = 0.005 is out of range: valid is [0.0008, 0.002] m",
         "spring.Na = 99 is out of range",
         "spring.material = 7 is not one of",
         "start.mode = 0 is not one of 1 (rest), 2 (periodic)",
-        "is of type Integer, not Real",
-        "value reference 9999 is not a variable",
-        "sensor.ax is an output",
-        "calculated parameter",
+        "(spring.Na) is of type Integer, not Real",
         "crank.rodLength = 0.04 m must exceed crank.radius = 0.05 m",
-        "fixed parameter and cannot be set after fmi2ExitInitializationMode",
-        "communicationStepSize = 0 must be positive",
-        "does not match the FMU's time",
-        "fmi2GetDirectionalDerivative: not supported",
+        "body.mass is a fixed parameter and cannot be set after fmi2ExitInitializationMode",
         "crank.speed = -5 is out of range",
-        "unknown log category 'noSuchCategory'",
     ] {
         assert!(
             messages.iter().any(|m| m.contains(needle)),
             "no message with '{needle}' in {messages:#?}"
         );
     }
-}
-
-#[test]
-fn a_different_guid_is_refused_at_instantiation() {
-    let path = common::fmu_with_guid("wrong-guid.fmu", "{11111111-2222-3333-4444-555555555555}");
-    common::capture_logs();
-    let import: fmi::fmi2::import::Fmi2Import = fmi::import::from_path(&path).unwrap();
-    assert!(import.instantiate_cs("wrong-guid", false, false).is_err());
-    // The message lists every GUID the library serves, with its model.
-    let served = format!(
-        "{} (CompressorSuspension)",
-        compressor_suspension::fmi2::GUID
-    );
-    assert!(
-        messages_of("wrong-guid")
-            .iter()
-            .any(|m| m.contains("does not match this FMU's") && m.contains(&served)),
-        "{:?}",
-        messages_of("wrong-guid")
-    );
-}
-
-#[test]
-fn masters_that_sum_their_time_naively_are_accepted() {
-    // t += h drifts from the FMU's compensated time by rounding.
-    let import = import();
-    let mut inst = started(&import, "naive-time", &[]);
-    let mut t = 0.0;
-    for _ in 0..1_000_000 {
-        inst.do_step(t, H, true).unwrap();
-        t += H;
-    }
-    assert!((get(&mut inst, &["time"])[0] - 1000.0).abs() < 1e-9);
 }
 
 #[test]
@@ -396,43 +611,4 @@ fn an_unstable_tunable_combination_is_refused_when_set() {
     );
     assert_eq!(get(&mut inst, &["spring.K"]), vec![4838.0]);
     inst.do_step(H, H, true).unwrap();
-}
-
-#[test]
-fn a_last_step_a_rounding_error_past_stop_time_is_accepted() {
-    // fmi-sim style: t += 0.1 thirty times ends at 3.0000000000000004.
-    let import = import();
-    let mut inst = import.instantiate_cs("stop-time", false, false).unwrap();
-    inst.setup_experiment(None, 0.0, Some(3.0)).unwrap();
-    Common::enter_initialization_mode(&mut inst).unwrap();
-    Common::exit_initialization_mode(&mut inst).unwrap();
-    let mut t = 0.0;
-    for _ in 0..30 {
-        inst.do_step(t, 0.1, true).unwrap();
-        t += 0.1;
-    }
-    assert!(t > 3.0);
-    assert!(
-        inst.do_step(t, 0.1, true).is_err(),
-        "a whole step past the stop time"
-    );
-}
-
-#[test]
-fn call_logging_follows_the_categories() {
-    let import = import();
-    let mut quiet = started(&import, "quiet", &[]);
-    quiet.do_step(0.0, H, true).unwrap();
-    assert!(
-        messages_of("quiet").is_empty(),
-        "{:?}",
-        messages_of("quiet")
-    );
-    Common::set_debug_logging(&mut quiet, true, &["logCalls"]).unwrap();
-    quiet.do_step(H, H, true).unwrap();
-    assert_eq!(messages_of("quiet"), ["fmi2DoStep"]);
-    Common::set_debug_logging(&mut quiet, false, &[]).unwrap();
-    assert!(quiet.do_step(0.0, H, true).is_err());
-    // The switch-off call is still logged (on entry); the refused step is not.
-    assert_eq!(messages_of("quiet"), ["fmi2DoStep", "fmi2SetDebugLogging"]);
 }

@@ -1,12 +1,14 @@
-//! The FMU under hostile or unusual use, loaded through the `fmi` crate:
+//! The FMUs under hostile or unusual use, loaded through the `fmi` crate:
 //! extreme in-range values, corrupted states, communication points off by
-//! more than rounding, and masters with different step patterns.
+//! more than rounding, and masters with different step patterns. Every test
+//! but the CompressorSuspension-specific ones at the end runs the same code
+//! for every model of the registry.
 
 mod common;
 
-use common::{get, import, messages_of, vr};
-use compressor_suspension::fmi2::variables::{table, Causality, ValueType, Variability};
-use compressor_suspension::model::{presets, steady_rms, Model};
+use common::{messages_of, model, models, Model};
+use compressor_suspension::fmi2::table::{Causality, ValueType};
+use compressor_suspension::model::{presets, steady_rms, Model as Physics};
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
 use fmi::traits::FmiStatus;
@@ -15,40 +17,28 @@ use rand_chacha::ChaCha8Rng;
 
 const H: f64 = 1e-3;
 
-/// Every real output and calculated parameter.
-fn observed_names() -> Vec<&'static str> {
-    table()
-        .iter()
-        .filter(|v| {
-            v.value_type == ValueType::Real
-                && matches!(
-                    v.causality,
-                    Causality::Output | Causality::CalculatedParameter
-                )
-        })
-        .map(|v| v.name)
-        .collect()
-}
-
-fn set_value(inst: &mut InstanceCS, name: &str, value: f64) -> bool {
-    let v = &table()[vr(name) as usize];
-    match v.value_type {
-        ValueType::Real => inst.set_real(&[vr(name)], &[value]).is_ok(),
-        ValueType::Boolean => inst
-            .set_boolean(&[vr(name)], &[i32::from(value != 0.0)])
-            .is_ok(),
-        _ => inst.set_integer(&[vr(name)], &[value as i32]).is_ok(),
+fn set_value(model: &Model, inst: &mut InstanceCS, name: &str, value: f64) -> bool {
+    let vr = model.vr(name);
+    match model.variable(name).value_type {
+        ValueType::Real => inst.set_real(&[vr], &[value]).is_ok(),
+        ValueType::Boolean => inst.set_boolean(&[vr], &[i32::from(value != 0.0)]).is_ok(),
+        _ => inst.set_integer(&[vr], &[value as i32]).is_ok(),
     }
 }
 
 /// Sets `values` in initialisation mode; `Some(instance)` when the FMU
 /// accepted them all and initialised, `None` when it refused (with a message).
-fn configured(import: &Fmi2Import, name: &str, values: &[(&str, f64)]) -> Option<InstanceCS> {
+fn configured(
+    model: &Model,
+    import: &Fmi2Import,
+    name: &str,
+    values: &[(&str, f64)],
+) -> Option<InstanceCS> {
     let mut inst = import.instantiate_cs(name, false, false).unwrap();
     inst.setup_experiment(None, 0.0, None).unwrap();
     Common::enter_initialization_mode(&mut inst).unwrap();
     for (n, v) in values {
-        if !set_value(&mut inst, n, *v) {
+        if !set_value(model, &mut inst, n, *v) {
             assert!(!messages_of(name).is_empty(), "{name}: refused silently");
             return None;
         }
@@ -61,37 +51,426 @@ fn configured(import: &Fmi2Import, name: &str, values: &[(&str, f64)]) -> Option
 }
 
 /// Reads every output and calculated parameter and checks them finite.
-fn assert_all_finite(inst: &mut InstanceCS, context: &str) {
-    let names = observed_names();
-    let values = get(inst, &names);
+fn assert_all_finite(model: &Model, inst: &mut InstanceCS, context: &str) {
+    let names = model.observed();
+    let values = model.get(inst, &names);
     for (n, v) in names.iter().zip(&values) {
         assert!(v.is_finite(), "{context}: {n} = {v}");
     }
 }
 
-/// Steps an accepted configuration with short, long, tiny and ramping steps.
-fn assert_steppable(inst: &mut InstanceCS, context: &str) {
-    assert_all_finite(inst, context);
+/// Two values for each real input with a declared range: one inside, then
+/// its maximum (the top crank speed, the largest shell motion or load).
+fn input_extremes(model: &Model) -> Vec<(&'static str, f64)> {
+    model
+        .variables
+        .iter()
+        .filter(|v| v.causality == Causality::Input && v.value_type == ValueType::Real)
+        .filter_map(|v| v.range.map(|(lo, hi)| (v.name, lo, hi)))
+        .flat_map(|(name, lo, hi)| [(name, lo + 0.034 * (hi - lo)), (name, hi)])
+        .collect()
+}
+
+/// Steps an accepted configuration with short, long, tiny and ramping steps,
+/// then with each input moved inside its range and to its maximum.
+fn assert_steppable(model: &Model, inst: &mut InstanceCS, context: &str) {
+    assert_all_finite(model, inst, context);
     let mut t = 0.0;
     for h in [H, H, 1e-16, 0.25, H] {
+        model.drive(inst, t);
         inst.do_step(t, h, true)
             .unwrap_or_else(|e| panic!("{context}: step {h} refused: {e:?}"));
         t += h;
-        assert_all_finite(inst, context);
+        assert_all_finite(model, inst, context);
     }
-    // Another speed, then the top speed (speed ramps: the instance's unit tests).
-    for speed in [17.0, 500.0] {
-        inst.set_real(&[vr("crank.speed")], &[speed]).unwrap();
+    for (name, value) in input_extremes(model) {
+        inst.set_real(&[model.vr(name)], &[value])
+            .unwrap_or_else(|e| panic!("{context}: {name} = {value} refused: {e:?}"));
         inst.do_step(t, H, true)
-            .unwrap_or_else(|e| panic!("{context}: step at {speed} Hz refused: {e:?}"));
+            .unwrap_or_else(|e| panic!("{context}: step at {name} = {value} refused: {e:?}"));
         t += H;
-        assert_all_finite(inst, context);
+        assert_all_finite(model, inst, context);
     }
 }
 
 #[test]
+fn random_in_range_configurations_are_refused_or_finite_and_steppable() {
+    for model in models() {
+        let import = model.import();
+        let mut rng = ChaCha8Rng::seed_from_u64(7);
+        let settable: Vec<_> = model
+            .variables
+            .iter()
+            .filter(|v| v.causality == Causality::Parameter && v.name != "rms.startTime")
+            .collect();
+        let (mut accepted, mut refused) = (0, 0);
+        for k in 0..150 {
+            let mut values = Vec::new();
+            for v in &settable {
+                if !rng.random_bool(0.3) {
+                    continue;
+                }
+                let (lo, hi) = v.range.unwrap_or((0.0, 1.0));
+                let value = match v.value_type {
+                    ValueType::Real if lo > 0.0 => {
+                        (lo.ln() + rng.random::<f64>() * (hi / lo).ln()).exp()
+                    }
+                    ValueType::Real => lo + rng.random::<f64>() * (hi - lo),
+                    _ => rng.random_range(lo as i32..=hi as i32) as f64,
+                };
+                // The extremes themselves, often.
+                let value = match rng.random_range(0..4) {
+                    0 => lo,
+                    1 => hi,
+                    _ => value,
+                };
+                values.push((v.name, value));
+            }
+            let name = model.name(&format!("random-{k}"));
+            match configured(model, &import, &name, &values) {
+                Some(mut inst) => {
+                    assert_steppable(model, &mut inst, &format!("{name} {values:?}"));
+                    accepted += 1;
+                }
+                None => refused += 1,
+            }
+        }
+        // Random extremes of every parameter at once are often unphysical
+        // (refused, each with a message: `configured`), but many are not.
+        assert!(
+            accepted > 20,
+            "{}: {accepted} accepted, {refused} refused",
+            model.id()
+        );
+    }
+}
+
+#[test]
+fn declared_min_and_max_are_exactly_the_accepted_range() {
+    for model in models() {
+        let import = model.import();
+        let mut inst = import
+            .instantiate_cs(&model.name("ranges"), false, false)
+            .unwrap();
+        inst.setup_experiment(None, 0.0, None).unwrap();
+        Common::enter_initialization_mode(&mut inst).unwrap();
+        let mut checked = 0;
+        for v in &model.variables {
+            let Some((min, max)) = v.range else { continue };
+            if v.causality != Causality::Parameter && v.causality != Causality::Input {
+                continue;
+            }
+            let vr = model.vr(v.name);
+            let start = v.start.unwrap();
+            for (inside, outside) in [(min, min.next_down()), (max, max.next_up())] {
+                let (ok, bad) = match v.value_type {
+                    ValueType::Real => (
+                        inst.set_real(&[vr], &[inside]).is_ok(),
+                        inst.set_real(&[vr], &[outside]).is_ok(),
+                    ),
+                    _ => (
+                        inst.set_integer(&[vr], &[inside as i32]).is_ok(),
+                        inst.set_integer(
+                            &[vr],
+                            &[(if inside == min { min - 1.0 } else { max + 1.0 }) as i32],
+                        )
+                        .is_ok(),
+                    ),
+                };
+                assert!(
+                    ok,
+                    "{}: {} = {inside} is declared but refused",
+                    model.id(),
+                    v.name
+                );
+                assert!(
+                    !bad,
+                    "{}: {} = {outside} is outside the declared range but accepted",
+                    model.id(),
+                    v.name
+                );
+            }
+            // Back to the start value, so that the next variable is tried alone.
+            assert!(set_value(model, &mut inst, v.name, start));
+            checked += 1;
+            // The bodies' masses divide: 0 must not be declared.
+            if ["body.mass", "shell.mass"].contains(&v.name) {
+                assert!(min > 0.0, "{}: {} must not declare 0", model.id(), v.name);
+            }
+        }
+        // Every settable real has a range (booleans have none).
+        let unranged = model.names_where(|v| {
+            matches!(v.causality, Causality::Parameter | Causality::Input)
+                && v.value_type != ValueType::Boolean
+                && v.range.is_none()
+        });
+        assert!(
+            unranged.is_empty(),
+            "{}: no range for {unranged:?}",
+            model.id()
+        );
+        assert!(checked > 10, "{}", model.id());
+    }
+}
+
+/// An instance 250 driven steps into a run, and its serialized state.
+fn mid_run(model: &Model, import: &Fmi2Import, name: &str) -> (InstanceCS, Vec<u8>) {
+    let mut inst = model.started(import, name, &[]);
+    for n in 0..250 {
+        model.drive(&mut inst, n as f64 * H);
+        inst.do_step(n as f64 * H, H, true).unwrap();
+    }
+    let state = inst.get_fmu_state().unwrap();
+    let bytes = inst.serialize_fmu_state(&state).unwrap();
+    (inst, bytes)
+}
+
+#[test]
+fn every_single_bit_flip_of_a_state_is_refused_and_changes_nothing() {
+    for model in models() {
+        let import = model.import();
+        let name = model.name("flips");
+        let (mut inst, bytes) = mid_run(model, &import, &name);
+        let (mut reference, _) = mid_run(model, &import, &model.name("flips-reference"));
+        for bit in 0..bytes.len() * 8 {
+            let mut corrupted = bytes.clone();
+            corrupted[bit / 8] ^= 1 << (bit % 8);
+            assert!(
+                inst.deserialize_fmu_state(&corrupted).is_err(),
+                "{}: flipping bit {bit} of {} bytes was accepted",
+                model.id(),
+                bytes.len()
+            );
+        }
+        assert!(messages_of(&name)
+            .iter()
+            .all(|m| m.contains("fmi2DeSerializeFMUstate")));
+        // The instance is as it was: it continues bit for bit like its twin.
+        let mut watched = model.real_outputs();
+        watched.push("time");
+        for n in 250..300 {
+            for i in [&mut inst, &mut reference] {
+                model.drive(i, n as f64 * H);
+                i.do_step(n as f64 * H, H, true).unwrap();
+            }
+            assert_eq!(
+                model.bits(&mut inst, &watched),
+                model.bits(&mut reference, &watched),
+                "{}",
+                model.id()
+            );
+        }
+        // The intact bytes still restore.
+        let state = inst.deserialize_fmu_state(&bytes).unwrap();
+        FmiStatus::ok(inst.set_fmu_state(&state)).unwrap();
+        assert_eq!(model.get(&mut inst, &["time"])[0], 0.25);
+    }
+}
+
+#[test]
+fn communication_points_off_by_more_than_rounding_are_refused() {
+    for model in models() {
+        let import = model.import();
+        let name = model.name("slack");
+        let mut inst = model.started(&import, &name, &[]);
+        // A jump of 9 s with a 1000 s step, from t = 0.
+        assert!(inst.do_step(9.0, 1e3, true).is_err());
+        for n in 0..10 {
+            inst.do_step(n as f64 * H, H, true).unwrap();
+        }
+        let now = model.get(&mut inst, &["time"])[0];
+        for off in [0.005, -0.005, 0.009, 1e-6] {
+            assert!(
+                inst.do_step(now + off * H, H, true).is_err(),
+                "off by {off} h"
+            );
+        }
+        // Rounding is accepted: t0 + n h and t += h both land here within an ulp.
+        inst.do_step(0.01 + 1e-18, H, true).unwrap();
+        let messages = messages_of(&name);
+        assert!(
+            messages
+                .iter()
+                .any(|m| m
+                    .contains("currentCommunicationPoint = 9 s does not match the FMU's time 0 s")),
+            "{messages:?}"
+        );
+    }
+}
+
+#[test]
+fn a_master_summing_ten_million_steps_naively_is_accepted() {
+    // Once, for the first model: the tolerance is the generic layer's
+    // (src/fmi2/clock.rs, the same code and numbers for every model; the
+    // 10^6-step naive test in fmu_cosimulation runs for every model).
+    let model = &models()[0];
+    let import = model.import();
+    let mut inst = model.started(&import, &model.name("naive-1e7"), &[]);
+    let mut t = 0.0;
+    for _ in 0..10_000_000 {
+        inst.do_step(t, H, true).unwrap();
+        t += H;
+    }
+    let time = model.get(&mut inst, &["time"])[0];
+    assert!((time - 1e4).abs() < 1e-9, "{time}");
+    // The master's own sum drifted far more than 16 ulps: the step-count
+    // term of the tolerance is what accepts it.
+    assert!((t - time).abs() > 16.0 * f64::EPSILON * 1e4, "{}", t - time);
+}
+
+/// Every running RMS of the model.
+fn rms_names(model: &Model) -> Vec<&'static str> {
+    model.names_where(|v| v.causality == Causality::Output && v.name.starts_with("rms."))
+}
+
+/// Every RMS after running `steps` (step sizes) from the start, with the
+/// driven inputs held constant when `held` (constant: the inputs do not
+/// depend on the steps), else at their start values.
+fn rms_after(
+    model: &Model,
+    import: &Fmi2Import,
+    (name, held): (&str, bool),
+    values: &[(&str, f64)],
+    steps: &[f64],
+) -> Vec<f64> {
+    let name = model.name(name);
+    let mut inst = configured(model, import, &name, values).expect("a valid configuration");
+    if held {
+        model.hold(&mut inst);
+    }
+    let mut t = 0.0;
+    for h in steps {
+        inst.do_step(t, *h, true).unwrap();
+        t += h;
+    }
+    model.get(&mut inst, &rms_names(model))
+}
+
+/// Seeded uneven steps between 0.1 and 3 ms that end at `end`.
+fn uneven_steps(end: f64, seed: u64) -> Vec<f64> {
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    let mut steps = Vec::new();
+    let mut t = 0.0;
+    loop {
+        let h: f64 = rng.random_range(1e-4..3e-3);
+        if t + h >= end - 1e-4 {
+            steps.push(end - t);
+            return steps;
+        }
+        steps.push(h);
+        t += h;
+    }
+}
+
+fn assert_close(a: &[f64], b: &[f64], tolerance: f64, what: &str) {
+    assert_eq!(a.len(), b.len());
+    for (x, y) in a.iter().zip(b) {
+        assert!(
+            (x - y).abs() <= tolerance * y.abs(),
+            "{what}: {a:?} vs {b:?}"
+        );
+    }
+}
+
+/// The start modes a model offers (1 rest, 2 periodic), or none.
+fn start_modes(model: &Model) -> Vec<Vec<(&'static str, f64)>> {
+    match model.has("start.mode") {
+        true => vec![vec![("start.mode", 1.0)], vec![("start.mode", 2.0)]],
+        false => vec![vec![]],
+    }
+}
+
+#[test]
+fn running_rms_does_not_depend_on_the_step_pattern() {
+    // The RMS integral is exact over each step (docs/fmu.md: two masters
+    // agree to 2e-13 relative); 1e-9 leaves room for the substepped ramps.
+    let fixed = vec![H; 1000];
+    let uneven = uneven_steps(1.0, 3);
+    let mut with_tiny = fixed.clone();
+    with_tiny.push(1e-16);
+    for model in models() {
+        let import = model.import();
+        assert!(
+            !rms_names(model).is_empty(),
+            "{}: no running RMS",
+            model.id()
+        );
+        for start in start_modes(model) {
+            let what = format!("{} {start:?}", model.id());
+            let a = rms_after(model, &import, ("rms-fixed", true), &start, &fixed);
+            assert!(a.iter().all(|x| *x > 0.0), "{what}: {a:?}");
+            let b = rms_after(model, &import, ("rms-uneven", true), &start, &uneven);
+            let c = rms_after(model, &import, ("rms-tiny", true), &start, &with_tiny);
+            let d = rms_after(model, &import, ("rms-long", true), &start, &[1.0]);
+            assert_close(&b, &a, 1e-9, &format!("{what}: uneven steps"));
+            assert_close(&c, &a, 1e-9, &format!("{what}: a final 1e-16 s step"));
+            assert_close(&d, &a, 1e-9, &format!("{what}: one step"));
+        }
+    }
+}
+
+#[test]
+fn rms_counts_from_its_start_time_inside_a_step() {
+    // rms.startTime at 0.5 s falls inside the 0.4-0.6 s step: the FMU splits it.
+    let start = [("rms.startTime", 0.5)];
+    for model in models() {
+        let import = model.import();
+        let long = rms_after(
+            model,
+            &import,
+            ("rms-split", true),
+            &start,
+            &[0.4, 0.2, 0.5],
+        );
+        let fine = rms_after(
+            model,
+            &import,
+            ("rms-split-fine", true),
+            &start,
+            &vec![H; 1100],
+        );
+        assert_close(
+            &long,
+            &fine,
+            1e-9,
+            &format!("{}: rms.startTime inside a step", model.id()),
+        );
+    }
+}
+
+// CompressorSuspension-specific.
+
+#[test]
+fn compressor_rms_on_the_periodic_steady_state_is_the_exact_steady_rms() {
+    // 1 s is 50 whole crank periods, so the time average is the exact
+    // steady-state RMS; from 0.5 s, 30 whole periods of 1.1 s.
+    let model = model("CompressorSuspension");
+    let import = model.import();
+    let exact = steady_rms(&Physics::new(&presets::paper()).unwrap()).unwrap();
+    let mut want = exact.sensor.to_vec();
+    want.push(exact.objective);
+    let a = rms_after(model, &import, ("rms-exact", false), &[], &[H; 1000]);
+    assert_close(&a, &want, 1e-9, "exact steady state");
+    let start = [("rms.startTime", 0.5)];
+    let fine = rms_after(
+        model,
+        &import,
+        ("rms-exact-from", false),
+        &start,
+        &[H; 1100],
+    );
+    assert_close(
+        &fine[..3],
+        &exact.sensor,
+        1e-9,
+        "30 whole periods after 0.5 s",
+    );
+}
+
+#[test]
 fn extreme_values_of_the_issue_are_refused_or_give_finite_steppable_models() {
-    let import = import();
+    let model = model("CompressorSuspension");
+    let import = model.import();
     let cases: &[&[(&str, f64)]] = &[
         &[("body.mass", 1e-300)],
         &[("body.Ixx", 1e-300)],
@@ -122,8 +501,8 @@ fn extreme_values_of_the_issue_are_refused_or_give_finite_steppable_models() {
     let mut refused = 0;
     for (k, values) in cases.iter().enumerate() {
         let name = format!("extreme-{k}");
-        match configured(&import, &name, values) {
-            Some(mut inst) => assert_steppable(&mut inst, &name),
+        match configured(model, &import, &name, values) {
+            Some(mut inst) => assert_steppable(model, &mut inst, &name),
             None => refused += 1,
         }
     }
@@ -136,269 +515,5 @@ fn extreme_values_of_the_issue_are_refused_or_give_finite_steppable_models() {
     assert!(
         stiff.contains("highest natural frequency") && stiff.contains("body.mass = 0.001"),
         "{stiff}"
-    );
-}
-
-#[test]
-fn random_in_range_configurations_are_refused_or_finite_and_steppable() {
-    let import = import();
-    let mut rng = ChaCha8Rng::seed_from_u64(7);
-    let settable: Vec<_> = table()
-        .iter()
-        .filter(|v| v.causality == Causality::Parameter && v.name != "rms.startTime")
-        .collect();
-    let (mut accepted, mut refused) = (0, 0);
-    for k in 0..150 {
-        let mut values = Vec::new();
-        for v in &settable {
-            if !rng.random_bool(0.3) {
-                continue;
-            }
-            let (lo, hi) = v.range.unwrap_or((0.0, 1.0));
-            let value = match v.value_type {
-                ValueType::Real if lo > 0.0 => {
-                    (lo.ln() + rng.random::<f64>() * (hi / lo).ln()).exp()
-                }
-                ValueType::Real => lo + rng.random::<f64>() * (hi - lo),
-                _ => rng.random_range(lo as i32..=hi as i32) as f64,
-            };
-            // The extremes themselves, often.
-            let value = match rng.random_range(0..4) {
-                0 => lo,
-                1 => hi,
-                _ => value,
-            };
-            values.push((v.name, value));
-        }
-        let name = format!("random-{k}");
-        match configured(&import, &name, &values) {
-            Some(mut inst) => {
-                assert_steppable(&mut inst, &format!("{name} {values:?}"));
-                accepted += 1;
-            }
-            None => refused += 1,
-        }
-    }
-    assert!(
-        accepted > 20 && refused > 5,
-        "{accepted} accepted, {refused} refused"
-    );
-}
-
-#[test]
-fn declared_min_and_max_are_exactly_the_accepted_range() {
-    let import = import();
-    let mut inst = import.instantiate_cs("ranges", false, false).unwrap();
-    inst.setup_experiment(None, 0.0, None).unwrap();
-    Common::enter_initialization_mode(&mut inst).unwrap();
-    let mut checked = 0;
-    for v in table() {
-        let Some((min, max)) = v.range else { continue };
-        if v.causality != Causality::Parameter && v.causality != Causality::Input {
-            continue;
-        }
-        let start = v.start.unwrap();
-        for (inside, outside) in [(min, min.next_down()), (max, max.next_up())] {
-            let (ok, bad) = match v.value_type {
-                ValueType::Real => (
-                    inst.set_real(&[vr(v.name)], &[inside]).is_ok(),
-                    inst.set_real(&[vr(v.name)], &[outside]).is_ok(),
-                ),
-                _ => (
-                    inst.set_integer(&[vr(v.name)], &[inside as i32]).is_ok(),
-                    inst.set_integer(
-                        &[vr(v.name)],
-                        &[(if inside == min { min - 1.0 } else { max + 1.0 }) as i32],
-                    )
-                    .is_ok(),
-                ),
-            };
-            assert!(ok, "{} = {inside} is declared but refused", v.name);
-            assert!(
-                !bad,
-                "{} = {outside} is outside the declared range but accepted",
-                v.name
-            );
-        }
-        // Back to the start value, so that the next variable is tried alone.
-        assert!(set_value(&mut inst, v.name, start));
-        checked += 1;
-        if v.variability == Variability::Fixed && min == 0.0 {
-            assert!(v.name != "body.mass", "body.mass must not declare 0");
-        }
-    }
-    assert!(checked > 30);
-}
-
-/// An instance 250 steps into a run, and its serialized state.
-fn mid_run(import: &Fmi2Import, name: &str) -> (InstanceCS, Vec<u8>) {
-    let mut inst = common::started(import, name, &[]);
-    for n in 0..250 {
-        inst.do_step(n as f64 * H, H, true).unwrap();
-    }
-    let state = inst.get_fmu_state().unwrap();
-    let bytes = inst.serialize_fmu_state(&state).unwrap();
-    (inst, bytes)
-}
-
-#[test]
-fn every_single_bit_flip_of_a_state_is_refused_and_changes_nothing() {
-    let import = import();
-    let (mut inst, bytes) = mid_run(&import, "flips");
-    let (mut reference, _) = mid_run(&import, "flips-reference");
-    for bit in 0..bytes.len() * 8 {
-        let mut corrupted = bytes.clone();
-        corrupted[bit / 8] ^= 1 << (bit % 8);
-        assert!(
-            inst.deserialize_fmu_state(&corrupted).is_err(),
-            "flipping bit {bit} of {} bytes was accepted",
-            bytes.len()
-        );
-    }
-    assert!(messages_of("flips")
-        .iter()
-        .all(|m| m.contains("fmi2DeSerializeFMUstate")));
-    // The instance is as it was: it continues bit for bit like its twin.
-    let watched = ["sensor.ax", "cg.theta", "rms.x", "time"];
-    for n in 250..300 {
-        inst.do_step(n as f64 * H, H, true).unwrap();
-        reference.do_step(n as f64 * H, H, true).unwrap();
-        let a: Vec<u64> = get(&mut inst, &watched)
-            .iter()
-            .map(|x| x.to_bits())
-            .collect();
-        let b: Vec<u64> = get(&mut reference, &watched)
-            .iter()
-            .map(|x| x.to_bits())
-            .collect();
-        assert_eq!(a, b);
-    }
-    // The intact bytes still restore.
-    let state = inst.deserialize_fmu_state(&bytes).unwrap();
-    FmiStatus::ok(inst.set_fmu_state(&state)).unwrap();
-    assert_eq!(get(&mut inst, &["time"])[0], 0.25);
-}
-
-#[test]
-fn communication_points_off_by_more_than_rounding_are_refused() {
-    let import = import();
-    let name = "slack";
-    let mut inst = common::started(&import, name, &[]);
-    // A jump of 9 s with a 1000 s step, from t = 0.
-    assert!(inst.do_step(9.0, 1e3, true).is_err());
-    for n in 0..10 {
-        inst.do_step(n as f64 * H, H, true).unwrap();
-    }
-    let now = get(&mut inst, &["time"])[0];
-    for off in [0.005, -0.005, 0.009, 1e-6] {
-        assert!(
-            inst.do_step(now + off * H, H, true).is_err(),
-            "off by {off} h"
-        );
-    }
-    // Rounding is accepted: t0 + n h and t += h both land here within an ulp.
-    inst.do_step(0.01 + 1e-18, H, true).unwrap();
-    let messages = messages_of(name);
-    assert!(
-        messages.iter().any(
-            |m| m.contains("currentCommunicationPoint = 9 s does not match the FMU's time 0 s")
-        ),
-        "{messages:?}"
-    );
-}
-
-#[test]
-fn a_master_summing_ten_million_steps_naively_is_accepted() {
-    let import = import();
-    let mut inst = common::started(&import, "naive-1e7", &[]);
-    let mut t = 0.0;
-    for _ in 0..10_000_000 {
-        inst.do_step(t, H, true).unwrap();
-        t += H;
-    }
-    let time = get(&mut inst, &["time"])[0];
-    assert!((time - 1e4).abs() < 1e-9, "{time}");
-    // The master's own sum drifted far more than 16 ulps: the step-count
-    // term of the tolerance is what accepts it.
-    assert!((t - time).abs() > 16.0 * f64::EPSILON * 1e4, "{}", t - time);
-}
-
-/// RMS after running `steps` (step sizes) from the start.
-fn rms_after(import: &Fmi2Import, name: &str, reals: &[(&str, f64)], steps: &[f64]) -> Vec<f64> {
-    let mut inst = configured(import, name, reals).expect("a valid configuration");
-    let mut t = 0.0;
-    for h in steps {
-        inst.do_step(t, *h, true).unwrap();
-        t += h;
-    }
-    get(&mut inst, &["rms.x", "rms.y", "rms.z", "rms.objective"])
-}
-
-/// Seeded uneven steps between 0.1 and 3 ms that end at `end`.
-fn uneven_steps(end: f64, seed: u64) -> Vec<f64> {
-    let mut rng = ChaCha8Rng::seed_from_u64(seed);
-    let mut steps = Vec::new();
-    let mut t = 0.0;
-    loop {
-        let h: f64 = rng.random_range(1e-4..3e-3);
-        if t + h >= end - 1e-4 {
-            steps.push(end - t);
-            return steps;
-        }
-        steps.push(h);
-        t += h;
-    }
-}
-
-fn assert_close(a: &[f64], b: &[f64], tolerance: f64, what: &str) {
-    for (x, y) in a.iter().zip(b) {
-        assert!(
-            (x - y).abs() <= tolerance * y.abs(),
-            "{what}: {a:?} vs {b:?}"
-        );
-    }
-}
-
-#[test]
-fn running_rms_does_not_depend_on_the_step_pattern() {
-    let import = import();
-    let fixed = vec![H; 1000];
-    let uneven = uneven_steps(1.0, 3);
-    let mut with_tiny = fixed.clone();
-    with_tiny.push(1e-16);
-    // On the periodic steady state: 1 s is 50 whole periods, so the time
-    // average is the exact steady-state RMS.
-    let a = rms_after(&import, "rms-fixed", &[], &fixed);
-    let b = rms_after(&import, "rms-uneven", &[], &uneven);
-    let c = rms_after(&import, "rms-tiny", &[], &with_tiny);
-    assert_close(&b, &a, 1e-9, "uneven steps");
-    assert_close(&c, &a, 1e-9, "a final 1e-16 s step");
-    let exact = steady_rms(&Model::new(&presets::paper()).unwrap()).unwrap();
-    let mut want = exact.sensor.to_vec();
-    want.push(exact.objective);
-    assert_close(&a, &want, 1e-9, "exact steady state");
-    // From rest the transient counts too; one long step sees the same.
-    let rest = [("start.mode", 1.0)];
-    let a = rms_after(&import, "rms-rest-fixed", &rest, &fixed);
-    let b = rms_after(&import, "rms-rest-uneven", &rest, &uneven);
-    let c = rms_after(&import, "rms-rest-long", &rest, &[1.0]);
-    assert_close(&b, &a, 1e-9, "uneven steps from rest");
-    assert_close(&c, &a, 1e-9, "one step from rest");
-}
-
-#[test]
-fn rms_counts_from_its_start_time_inside_a_step() {
-    let import = import();
-    // rms.startTime at 0.5 s falls inside the 0.4-0.6 s step: the FMU splits it.
-    let start = [("rms.startTime", 0.5)];
-    let long = rms_after(&import, "rms-split", &start, &[0.4, 0.2, 0.5]);
-    let fine = rms_after(&import, "rms-split-fine", &start, &vec![H; 1100]);
-    assert_close(&long, &fine, 1e-9, "rms.startTime inside a step");
-    let exact = steady_rms(&Model::new(&presets::paper()).unwrap()).unwrap();
-    assert_close(
-        &fine[..3],
-        &exact.sensor,
-        1e-9,
-        "30 whole periods after 0.5 s",
     );
 }

@@ -1,4 +1,5 @@
-//! The FMU archive and its model description.
+//! The FMU archives and their model descriptions, for every model of the
+//! registry.
 
 mod common;
 
@@ -7,11 +8,10 @@ use std::process::Command;
 
 use compressor_suspension::fmi2::fingerprint::{guid_of, GUID_PLACEHOLDER};
 use compressor_suspension::fmi2::models::REGISTRY;
-use compressor_suspension::fmi2::variables::table;
 use compressor_suspension::fmi2::{GUID, MODEL_DESCRIPTION};
 
-fn entries() -> Vec<(String, Vec<u8>)> {
-    let bytes = std::fs::read(common::fmu()).unwrap();
+fn entries(model: &common::Model) -> Vec<(String, Vec<u8>)> {
+    let bytes = std::fs::read(model.path()).unwrap();
     let mut archive = zip::ZipArchive::new(std::io::Cursor::new(bytes)).unwrap();
     (0..archive.len())
         .map(|i| {
@@ -43,6 +43,23 @@ fn committed_model_descriptions_are_not_stale() {
 }
 
 #[test]
+fn model_description_folder_holds_exactly_the_registry_models() {
+    // tests/fmpy/conftest.py takes its list of models from these files.
+    let dir = format!("{}/modelDescription", env!("CARGO_MANIFEST_DIR"));
+    let mut found: Vec<String> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    found.sort();
+    let mut expected: Vec<String> = REGISTRY
+        .iter()
+        .map(|m| format!("{}.xml", m.identifier))
+        .collect();
+    expected.sort();
+    assert_eq!(found, expected);
+}
+
+#[test]
 fn every_model_has_its_own_guid_and_identifier() {
     for (k, a) in REGISTRY.iter().enumerate() {
         assert_eq!(a.description.matches(a.guid).count(), 1, "{}", a.identifier);
@@ -69,32 +86,42 @@ fn guid_is_the_fingerprint_of_the_description() {
 
 #[test]
 fn archive_holds_description_binary_and_documentation() {
-    let entries = entries();
-    let names: Vec<&str> = entries.iter().map(|(n, _)| n.as_str()).collect();
-    assert_eq!(
-        names,
-        [
-            "modelDescription.xml",
-            "binaries/linux64/CompressorSuspension.so",
-            "documentation/index.html"
-        ]
-    );
-    assert!(names.iter().all(|n| !n.contains('\\')));
-    assert_eq!(entries[0].1, MODEL_DESCRIPTION.as_bytes());
-    let html = String::from_utf8(entries[2].1.clone()).unwrap();
-    for v in table() {
-        assert!(
-            html.contains(&format!("<code>{}</code>", v.name)),
-            "{} undocumented",
-            v.name
+    for model in common::models() {
+        let entries = entries(model);
+        let names: Vec<&str> = entries.iter().map(|(n, _)| n.as_str()).collect();
+        let binary = format!("binaries/linux64/{}.so", model.id());
+        assert_eq!(
+            names,
+            ["modelDescription.xml", &binary, "documentation/index.html"]
         );
+        assert!(names.iter().all(|n| !n.contains('\\')));
+        assert_eq!(entries[0].1, model.entry.description.as_bytes());
+        let html = String::from_utf8(entries[2].1.clone()).unwrap();
+        for v in &model.variables {
+            assert!(
+                html.contains(&format!("<code>{}</code>", v.name)),
+                "{}: {} undocumented",
+                model.id(),
+                v.name
+            );
+        }
+        assert!(html.contains("simulate_fmu"));
+        assert!(html.contains(model.id()));
     }
-    assert!(html.contains("simulate_fmu"));
 }
 
 #[test]
 fn library_exports_only_fmi2_functions_and_needs_only_system_libraries() {
-    let entries = entries();
+    // Every archive carries the same library under its model's name.
+    let entries = entries(&common::models()[0]);
+    for model in common::models() {
+        assert_eq!(
+            self::entries(model)[1].1,
+            entries[1].1,
+            "{}: another library",
+            model.id()
+        );
+    }
     let path =
         std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("CompressorSuspension.so");
     std::fs::write(&path, &entries[1].1).unwrap();
@@ -181,13 +208,18 @@ fn library_exports_only_fmi2_functions_and_needs_only_system_libraries() {
 
 #[test]
 fn packaging_is_deterministic() {
-    let out = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("again.fmu");
     let library = suspension_master::package::default_library().unwrap();
-    suspension_master::package::build_fmu(&library, &out).unwrap();
-    assert_eq!(
-        std::fs::read(&out).unwrap(),
-        std::fs::read(common::fmu()).unwrap()
-    );
+    for model in common::models() {
+        let out = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
+            .join(format!("again-{}.fmu", model.id()));
+        suspension_master::package::build_model_fmu(model.id(), &library, &out).unwrap();
+        assert_eq!(
+            std::fs::read(&out).unwrap(),
+            std::fs::read(model.path()).unwrap(),
+            "{}",
+            model.id()
+        );
+    }
 }
 
 #[test]

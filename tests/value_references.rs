@@ -1,12 +1,16 @@
 //! Value references are what importers store in their models and scripts:
-//! once published they never move. This list is the one the FMU first shipped
-//! (its modelDescription.xml); new variables are appended after it.
+//! once published they never move. Each model's list is the one its FMU
+//! shipped (its modelDescription.xml); new variables are appended after it.
+//! Every model of the registry must have its list here.
 
-use compressor_suspension::fmi2::variables::{table, value_reference};
-use compressor_suspension::fmi2::MODEL_DESCRIPTION;
+use compressor_suspension::fmi2::models::REGISTRY;
+use compressor_suspension::fmi2::table::value_reference_in;
 
-/// Every variable of the first release: name and value reference.
-const FROZEN: &[(&str, u32)] = &[
+/// The published variables of each model: name and value reference.
+const FROZEN: &[(&str, &[(&str, u32)])] = &[("CompressorSuspension", COMPRESSOR_SUSPENSION)];
+
+/// CompressorSuspension's first release (value references 0..87).
+const COMPRESSOR_SUSPENSION: &[(&str, u32)] = &[
     ("time", 0),
     ("body.mass", 1),
     ("body.Ixx", 2),
@@ -98,18 +102,41 @@ const FROZEN: &[(&str, u32)] = &[
 ];
 
 #[test]
+fn every_model_has_frozen_value_references() {
+    let frozen: Vec<&str> = FROZEN.iter().map(|(id, _)| *id).collect();
+    let served: Vec<&str> = REGISTRY.iter().map(|e| e.identifier).collect();
+    assert_eq!(frozen, served);
+}
+
+#[test]
 fn every_published_variable_keeps_its_value_reference() {
-    for (name, reference) in FROZEN {
-        assert_eq!(value_reference(name), Some(*reference), "{name}");
-        let declared = format!("name=\"{name}\" valueReference=\"{reference}\"");
-        assert!(MODEL_DESCRIPTION.contains(&declared), "{declared}");
+    for (entry, (id, list)) in REGISTRY.iter().zip(FROZEN) {
+        assert_eq!(entry.identifier, *id);
+        let table = (entry.variables)();
+        for (name, reference) in *list {
+            assert_eq!(
+                value_reference_in(&table, name),
+                Some(*reference),
+                "{id}: {name}"
+            );
+            let declared = format!("name=\"{name}\" valueReference=\"{reference}\"");
+            assert!(entry.description.contains(&declared), "{id}: {declared}");
+        }
     }
 }
 
 #[test]
 fn new_variables_come_after_the_published_ones() {
-    let names: Vec<&str> = table().iter().map(|v| v.name).collect();
-    let frozen: Vec<&str> = FROZEN.iter().map(|(name, _)| *name).collect();
-    assert!(names.len() >= frozen.len());
-    assert_eq!(names[..frozen.len()], frozen[..]);
+    for (entry, (id, list)) in REGISTRY.iter().zip(FROZEN) {
+        let table = (entry.variables)();
+        let names: Vec<&str> = table.iter().map(|v| v.name).collect();
+        let frozen: Vec<&str> = list.iter().map(|(name, _)| *name).collect();
+        assert!(names.len() >= frozen.len(), "{id}");
+        assert_eq!(names[..frozen.len()], frozen[..], "{id}");
+        // A list is the table's first variables in order: 0, 1, 2, ...
+        assert!(
+            list.iter().enumerate().all(|(k, (_, r))| *r == k as u32),
+            "{id}"
+        );
+    }
 }

@@ -1,25 +1,241 @@
-//! Shared helpers for the tests that load the built FMU like an importer.
+//! Shared helpers for the tests that load the built FMUs like an importer.
+//!
+//! [`models`] is one [`Model`] per entry of the library's registry
+//! (`fmi2::models::REGISTRY`), each packaged once per test binary: the
+//! generic tests loop over it, so a model added to the registry is covered
+//! without a line here. The free functions ([`fmu`], [`vr`], [`started`],
+//! [`get`]) are CompressorSuspension's, for its model-specific tests.
 
 #![allow(dead_code)]
 
+use std::f64::consts::TAU;
 use std::path::{Path, PathBuf};
 use std::sync::{Mutex, OnceLock};
 
+use compressor_suspension::fmi2::models::{Entry, REGISTRY};
+use compressor_suspension::fmi2::table::{Causality, ValueType, Variable};
 use compressor_suspension::fmi2::variables::value_reference;
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{Common, InstanceCS};
 
-/// The FMU, packaged once per test binary from the cdylib cargo built.
-pub fn fmu() -> &'static Path {
-    static PATH: OnceLock<PathBuf> = OnceLock::new();
-    PATH.get_or_init(|| {
-        let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR"));
-        let path = dir.join("CompressorSuspension.fmu");
+/// One model of the registry with its packaged FMU.
+pub struct Model {
+    /// Its registry entry (identifier, GUID, description).
+    pub entry: &'static Entry,
+    /// Its variable table; a value reference is an index.
+    pub variables: Vec<Variable<()>>,
+    path: PathBuf,
+}
+
+/// Every model the library serves, in registry order, each packaged once.
+pub fn models() -> &'static [Model] {
+    static MODELS: OnceLock<Vec<Model>> = OnceLock::new();
+    MODELS.get_or_init(|| {
         let library =
             suspension_master::package::default_library().expect("cargo built the FMU library");
-        suspension_master::package::build_fmu(&library, &path).expect("the FMU packages");
-        path
+        REGISTRY
+            .iter()
+            .map(|entry| {
+                let path = PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
+                    .join(format!("{}.fmu", entry.identifier));
+                suspension_master::package::build_model_fmu(entry.identifier, &library, &path)
+                    .expect("the FMU packages");
+                Model {
+                    entry,
+                    variables: (entry.variables)(),
+                    path,
+                }
+            })
+            .collect()
     })
+}
+
+/// The model named `identifier` (panics when the registry has none).
+pub fn model(identifier: &str) -> &'static Model {
+    models()
+        .iter()
+        .find(|m| m.entry.identifier == identifier)
+        .unwrap_or_else(|| panic!("the registry has no model {identifier}"))
+}
+
+/// Amplitude of the harmonic test signal for an input of `unit`: small
+/// against the models' static deflections (~mm, mrad) and loads (~50 N),
+/// so every model stays in its linear, well-conditioned range.
+fn test_amplitude(unit: &str) -> f64 {
+    match unit {
+        "m" => 2e-5,
+        "rad" => 2e-4,
+        "m/s" => 2e-3,
+        "rad/s" => 2e-2,
+        "N" => 2.0,
+        _ => 0.1,
+    }
+}
+
+impl Model {
+    /// Model identifier.
+    pub fn id(&self) -> &'static str {
+        self.entry.identifier
+    }
+
+    /// The packaged FMU.
+    pub fn path(&self) -> &Path {
+        &self.path
+    }
+
+    /// An instance name unique to this model: messages are filtered by it.
+    pub fn name(&self, what: &str) -> String {
+        format!("{}-{what}", self.id())
+    }
+
+    /// The FMU opened by the `fmi` crate.
+    pub fn import(&self) -> Fmi2Import {
+        capture_logs();
+        fmi::import::from_path(&self.path).expect("the FMU opens")
+    }
+
+    /// The variable named `name`.
+    pub fn variable(&self, name: &str) -> &Variable<()> {
+        &self.variables[self.vr(name) as usize]
+    }
+
+    /// Whether the model has a variable named `name`.
+    pub fn has(&self, name: &str) -> bool {
+        self.variables.iter().any(|v| v.name == name)
+    }
+
+    /// Value reference of a variable by name.
+    pub fn vr(&self, name: &str) -> u32 {
+        self.variables
+            .iter()
+            .position(|v| v.name == name)
+            .unwrap_or_else(|| panic!("{} has no variable {name}", self.id())) as u32
+    }
+
+    /// Names of the variables that pass `keep`.
+    pub fn names_where(&self, keep: impl Fn(&Variable<()>) -> bool) -> Vec<&'static str> {
+        self.variables
+            .iter()
+            .filter(|v| keep(v))
+            .map(|v| v.name)
+            .collect()
+    }
+
+    /// Every real output.
+    pub fn real_outputs(&self) -> Vec<&'static str> {
+        self.names_where(|v| v.value_type == ValueType::Real && v.causality == Causality::Output)
+    }
+
+    /// Every real output and calculated parameter: what must stay finite.
+    pub fn observed(&self) -> Vec<&'static str> {
+        self.names_where(|v| {
+            v.value_type == ValueType::Real
+                && matches!(
+                    v.causality,
+                    Causality::Output | Causality::CalculatedParameter
+                )
+        })
+    }
+
+    /// The real inputs that start at 0 (shell motion, loads): the generic
+    /// tests drive them so that a model without its own excitation moves.
+    pub fn driven_inputs(&self) -> Vec<&'static str> {
+        self.names_where(|v| {
+            v.causality == Causality::Input
+                && v.value_type == ValueType::Real
+                && v.start == Some(0.0)
+        })
+    }
+
+    /// Sets every driven input to its test signal at time `t`: a harmonic
+    /// of 37 Hz with a phase per input (a function of `t` only, so two runs
+    /// stepping alike see the same inputs).
+    pub fn drive(&self, inst: &mut InstanceCS, t: f64) {
+        let names = self.driven_inputs();
+        if names.is_empty() {
+            return;
+        }
+        let values: Vec<f64> = names
+            .iter()
+            .enumerate()
+            .map(|(k, n)| {
+                test_amplitude(self.variable(n).unit) * (TAU * 37.0 * t + 0.7 * k as f64).sin()
+            })
+            .collect();
+        let vrs: Vec<u32> = names.iter().map(|n| self.vr(n)).collect();
+        inst.set_real(&vrs, &values)
+            .expect("the test signal is accepted");
+    }
+
+    /// Sets every driven input to a constant (its test amplitude, with a
+    /// sign per input): inputs that do not depend on how a master steps.
+    pub fn hold(&self, inst: &mut InstanceCS) {
+        for (k, n) in self.driven_inputs().iter().enumerate() {
+            let sign = if k % 2 == 0 { 1.0 } else { -0.5 };
+            inst.set_real(
+                &[self.vr(n)],
+                &[sign * test_amplitude(self.variable(n).unit)],
+            )
+            .expect("a constant input is accepted");
+        }
+    }
+
+    /// An instance set up, initialised with `(name, value)` reals, ready to step from t = 0.
+    pub fn started(&self, import: &Fmi2Import, name: &str, reals: &[(&str, f64)]) -> InstanceCS {
+        let mut inst = import
+            .instantiate_cs(name, false, false)
+            .expect("instantiates");
+        inst.setup_experiment(None, 0.0, None).unwrap();
+        Common::enter_initialization_mode(&mut inst).unwrap();
+        for (n, v) in reals {
+            inst.set_real(&[self.vr(n)], &[*v]).unwrap();
+        }
+        Common::exit_initialization_mode(&mut inst).unwrap();
+        inst
+    }
+
+    /// Reads reals by name.
+    pub fn get(&self, inst: &mut InstanceCS, names: &[&str]) -> Vec<f64> {
+        let vrs: Vec<u32> = names.iter().map(|n| self.vr(n)).collect();
+        let mut values = vec![0.0; vrs.len()];
+        inst.get_real(&vrs, &mut values).unwrap();
+        values
+    }
+
+    /// Reads reals by name as raw bits, so that equality means bit-identical.
+    pub fn bits(&self, inst: &mut InstanceCS, names: &[&str]) -> Vec<u64> {
+        self.get(inst, names).iter().map(|x| x.to_bits()).collect()
+    }
+
+    /// A copy of the FMU whose model description carries another GUID.
+    pub fn with_guid(&self, file_name: &str, guid: &str) -> PathBuf {
+        use std::io::{Read, Write};
+        let bytes = std::fs::read(&self.path).unwrap();
+        let mut archive = zip::ZipArchive::new(std::io::Cursor::new(bytes)).unwrap();
+        let path = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(file_name);
+        let mut writer = zip::ZipWriter::new(std::fs::File::create(&path).unwrap());
+        for i in 0..archive.len() {
+            let mut file = archive.by_index(i).unwrap();
+            let name = file.name().to_string();
+            let mut content = Vec::new();
+            file.read_to_end(&mut content).unwrap();
+            if name == "modelDescription.xml" {
+                let text = String::from_utf8(content).unwrap();
+                content = text.replace(self.entry.guid, guid).into_bytes();
+            }
+            writer
+                .start_file(name, zip::write::SimpleFileOptions::default())
+                .unwrap();
+            writer.write_all(&content).unwrap();
+        }
+        writer.finish().unwrap();
+        path
+    }
+}
+
+/// The CompressorSuspension FMU.
+pub fn fmu() -> &'static Path {
+    model("CompressorSuspension").path()
 }
 
 /// FMU log messages captured from the `fmi` crate's logger: (level, instance, text).
@@ -65,62 +281,28 @@ pub fn messages_of(name: &str) -> Vec<String> {
         .collect()
 }
 
-/// The FMU opened by the `fmi` crate.
+/// The CompressorSuspension FMU opened by the `fmi` crate.
 pub fn import() -> Fmi2Import {
-    capture_logs();
-    fmi::import::from_path(fmu()).expect("the FMU opens")
+    model("CompressorSuspension").import()
 }
 
-/// Value reference of a variable by name.
+/// Value reference of a CompressorSuspension variable by name.
 pub fn vr(name: &str) -> u32 {
     value_reference(name).unwrap_or_else(|| panic!("no variable {name}"))
 }
 
-/// An instance set up, initialised with `(name, value)` reals, ready to step from t = 0.
+/// A CompressorSuspension instance set up, initialised with `(name, value)`
+/// reals, ready to step from t = 0.
 pub fn started(import: &Fmi2Import, name: &str, reals: &[(&str, f64)]) -> InstanceCS {
-    let mut inst = import
-        .instantiate_cs(name, false, false)
-        .expect("instantiates");
-    inst.setup_experiment(None, 0.0, None).unwrap();
-    Common::enter_initialization_mode(&mut inst).unwrap();
-    for (n, v) in reals {
-        inst.set_real(&[vr(n)], &[*v]).unwrap();
-    }
-    Common::exit_initialization_mode(&mut inst).unwrap();
-    inst
+    model("CompressorSuspension").started(import, name, reals)
 }
 
-/// Reads reals by name.
+/// Reads CompressorSuspension reals by name.
 pub fn get(inst: &mut InstanceCS, names: &[&str]) -> Vec<f64> {
-    let vrs: Vec<u32> = names.iter().map(|n| vr(n)).collect();
-    let mut values = vec![0.0; vrs.len()];
-    inst.get_real(&vrs, &mut values).unwrap();
-    values
+    model("CompressorSuspension").get(inst, names)
 }
 
-/// A copy of the FMU whose model description carries another GUID.
+/// A copy of the CompressorSuspension FMU whose model description carries another GUID.
 pub fn fmu_with_guid(file_name: &str, guid: &str) -> PathBuf {
-    use std::io::{Read, Write};
-    let bytes = std::fs::read(fmu()).unwrap();
-    let mut archive = zip::ZipArchive::new(std::io::Cursor::new(bytes)).unwrap();
-    let path = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(file_name);
-    let mut writer = zip::ZipWriter::new(std::fs::File::create(&path).unwrap());
-    for i in 0..archive.len() {
-        let mut file = archive.by_index(i).unwrap();
-        let name = file.name().to_string();
-        let mut content = Vec::new();
-        file.read_to_end(&mut content).unwrap();
-        if name == "modelDescription.xml" {
-            let text = String::from_utf8(content).unwrap();
-            content = text
-                .replace(compressor_suspension::fmi2::GUID, guid)
-                .into_bytes();
-        }
-        writer
-            .start_file(name, zip::write::SimpleFileOptions::default())
-            .unwrap();
-        writer.write_all(&content).unwrap();
-    }
-    writer.finish().unwrap();
-    path
+    model("CompressorSuspension").with_guid(file_name, guid)
 }
