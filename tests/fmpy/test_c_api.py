@@ -1,6 +1,7 @@
-"""The FMU's C functions called directly through ctypes, the way C importers
-call them: NULL arguments, the logger contract, resource URIs, input
-derivatives and variable step sizes."""
+"""The FMUs' C functions called directly through ctypes, the way C importers
+call them: NULL arguments, the logger contract and resource URIs for every
+model (`any_fmu`); CompressorSuspension's input derivatives and variable step
+sizes against the library (`fmu`)."""
 
 import ctypes
 import math
@@ -16,13 +17,10 @@ from fmpy.logging import addLoggerProxy
 
 
 @pytest.fixture(scope="module")
-def unpacked(fmu):
-    return extract(fmu)
-
-
-@pytest.fixture(scope="module")
-def library(unpacked):
-    lib = ctypes.CDLL(os.path.join(unpacked, "binaries", "linux64", "CompressorSuspension.so"))
+def library(any_fmu):
+    """The FMU's library, loaded under its model identifier."""
+    identifier = read_model_description(any_fmu).coSimulation.modelIdentifier
+    lib = ctypes.CDLL(os.path.join(extract(any_fmu), "binaries", "linux64", f"{identifier}.so"))
     lib.fmi2Instantiate.restype = c_void_p
     lib.fmi2Instantiate.argtypes = [c_char_p, c_int, c_char_p, c_char_p, c_void_p, c_int, c_int]
     lib.fmi2GetTypesPlatform.restype = c_char_p
@@ -55,8 +53,8 @@ def test_types_platform_and_version(library):
     assert library.fmi2GetVersion() == b"2.0"
 
 
-def test_instantiate_refuses_null_and_wrong_arguments(library, fmu):
-    guid = read_model_description(fmu).guid.encode()
+def test_instantiate_refuses_null_and_wrong_arguments(library, any_fmu):
+    guid = read_model_description(any_fmu).guid.encode()
     logger = Logger()
     cb = ctypes.cast(byref(logger.callbacks), c_void_p)
     assert library.fmi2Instantiate(None, 1, guid, None, cb, 0, 0) is None
@@ -80,8 +78,8 @@ def test_instantiate_refuses_null_and_wrong_arguments(library, fmu):
     "file://localhost/tmp/resources",
     "http://example.org/not-a-file",
 ])
-def test_resource_location_forms_are_accepted(library, fmu, uri):
-    guid = read_model_description(fmu).guid.encode()
+def test_resource_location_forms_are_accepted(library, any_fmu, uri):
+    guid = read_model_description(any_fmu).guid.encode()
     logger = Logger()
     cb = ctypes.cast(byref(logger.callbacks), c_void_p)
     c = library.fmi2Instantiate(b"uri", 1, guid, None if uri is None else uri.encode(), cb, 0, 1)
@@ -89,11 +87,11 @@ def test_resource_location_forms_are_accepted(library, fmu, uri):
     library.fmi2FreeInstance(c)
 
 
-def test_null_component_and_arrays_are_errors_not_crashes(library, fmu):
+def test_null_component_and_arrays_are_errors_not_crashes(library, any_fmu):
     assert library.fmi2EnterInitializationMode(None) == 3
     assert library.fmi2DoStep(None, 0.0, 1e-3, 1) == 3
     library.fmi2FreeInstance(None)
-    guid = read_model_description(fmu).guid.encode()
+    guid = read_model_description(any_fmu).guid.encode()
     logger = Logger()
     cb = ctypes.cast(byref(logger.callbacks), c_void_p)
     c = library.fmi2Instantiate(b"nulls", 1, guid, None, cb, 0, 0)
@@ -104,8 +102,8 @@ def test_null_component_and_arrays_are_errors_not_crashes(library, fmu):
     library.fmi2FreeInstance(c)
 
 
-def test_messages_with_percent_signs_are_not_formats(library, fmu):
-    guid = read_model_description(fmu).guid.encode()
+def test_messages_with_percent_signs_are_not_formats(library, any_fmu):
+    guid = read_model_description(any_fmu).guid.encode()
     logger = Logger()
     cb = ctypes.cast(byref(logger.callbacks), c_void_p)
     c = library.fmi2Instantiate(b"100%s%n%d", 1, guid, None, cb, 0, 0)

@@ -1,5 +1,6 @@
-"""The FMU as FMPy sees it: validation, dump, simulation against the Rust
-library's exact results, FMU states across processes, threads, unloading."""
+"""The FMUs as FMPy sees them: validation, dump, FMU states across processes,
+threads, unloading and errors for every model (`any_fmu`); CompressorSuspension's
+simulation against the Rust library's exact results (`fmu`)."""
 
 import io
 import math
@@ -17,25 +18,36 @@ from fmpy.fmi2 import FMU2Slave, fmi2CallbackFunctions, fmi2CallbackLoggerTYPE
 from fmpy.logging import addLoggerProxy
 from fmpy.validation import validate_fmu
 
+from fmu_models import Interface
+
 OUTPUTS = ["sensor.ax", "sensor.ay", "sensor.az", "rms.x", "rms.y", "rms.z", "rms.objective"]
 
 
-def test_validator_reports_nothing(fmu):
-    assert validate_fmu(fmu) == []
+def test_validator_reports_nothing(any_fmu):
+    assert validate_fmu(any_fmu) == []
 
 
-def test_dump_lists_every_variable(fmu):
+def test_dump_lists_every_variable(any_fmu):
     text = io.StringIO()
     with redirect_stdout(text):
-        dump(fmu)
+        dump(any_fmu)
     listing = text.getvalue()
-    md = read_model_description(fmu)
+    md = read_model_description(any_fmu)
     assert f"Variables          {len(md.modelVariables)}" in listing
     shown = [v for v in md.modelVariables if v.causality in ("input", "output")]
-    assert len(shown) == 34
+    assert shown
     for v in shown:
         assert v.name in listing and v.description in listing, v.name
-    assert "Co-Simulation" in listing and "CompressorSuspension" in listing
+    assert "Co-Simulation" in listing and md.coSimulation.modelIdentifier in listing
+
+
+def test_compressor_dump_shows_its_inputs_and_outputs(fmu):
+    md = read_model_description(fmu)
+    shown = [v for v in md.modelVariables if v.causality in ("input", "output")]
+    # crank.speed, the 12 shell-motion inputs when present, and 33 outputs.
+    inputs = [v.name for v in shown if v.causality == "input"]
+    assert inputs[0] == "crank.speed" and len(inputs) in (1, 13), inputs
+    assert len(shown) - len(inputs) == 33
 
 
 def exact_sensor(report, times):
@@ -81,45 +93,48 @@ def test_from_rest_the_response_converges(fmu, report):
 
 STATE_SCRIPT = r"""
 import sys, numpy as np
-from fmpy import extract, read_model_description
+from fmpy import extract
 from fmpy.fmi2 import FMU2Slave
-fmu, mode, path = sys.argv[1:4]
-md = read_model_description(fmu)
-vr = {v.name: v.valueReference for v in md.modelVariables}
-slave = FMU2Slave(guid=md.guid, unzipDirectory=extract(fmu),
-                  modelIdentifier=md.coSimulation.modelIdentifier, instanceName=mode)
+tests, fmu, mode, path = sys.argv[1:5]
+sys.path.insert(0, tests)
+from fmu_models import Interface
+model = Interface(fmu)
+slave = FMU2Slave(guid=model.md.guid, unzipDirectory=extract(fmu),
+                  modelIdentifier=model.identifier, instanceName=mode)
 slave.instantiate()
 h = 1e-3
 if mode == "save":
     slave.setupExperiment(startTime=0.0)
     slave.enterInitializationMode(); slave.exitInitializationMode()
     for n in range(300):
+        model.drive(slave, n * h)
         slave.doStep(n * h, h)
     state = slave.getFMUstate()
     open(path + ".state", "wb").write(bytes(slave.serializeFMUstate(state)))
-    start = 300
 else:
     state = slave.deSerializeFMUstate(open(path + ".state", "rb").read())
     slave.setFMUstate(state)
-    start = 300
 values = []
-for n in range(start, start + 300):
+for n in range(300, 600):
+    model.drive(slave, n * h)
     slave.doStep(n * h, h)
-    values.append(slave.getReal([vr["sensor.ax"], vr["base.Fx"], vr["rms.objective"]]))
+    values.append(slave.getReal(model.refs(model.real_outputs)))
 np.save(path + "." + mode + ".npy", np.array(values))
 slave.terminate(); slave.freeInstance()
 """
 
 
-def test_fmu_state_restores_bit_identically_in_another_process(fmu, tmp_path):
+def test_fmu_state_restores_bit_identically_in_another_process(any_fmu, tmp_path):
     script = tmp_path / "state.py"
     script.write_text(STATE_SCRIPT)
     base = str(tmp_path / "run")
+    tests = os.path.dirname(os.path.abspath(__file__))
     for mode in ["save", "load"]:
-        subprocess.run([sys.executable, str(script), fmu, mode, base], check=True)
+        subprocess.run([sys.executable, str(script), tests, any_fmu, mode, base], check=True)
     saved = np.load(base + ".save.npy")
     loaded = np.load(base + ".load.npy")
-    assert saved.shape == (300, 3)
+    assert saved.shape == (300, len(Interface(any_fmu).real_outputs))
+    assert np.any(saved != 0.0)
     assert np.array_equal(saved.view(np.uint64), loaded.view(np.uint64))
 
 
@@ -130,9 +145,10 @@ def slave_of(fmu, name):
     return md, slave
 
 
-def test_instances_created_stepped_and_freed_on_different_threads(fmu):
-    md, slave = slave_of(fmu, "threads")
-    vr = {v.name: v.valueReference for v in md.modelVariables}
+def test_instances_created_stepped_and_freed_on_different_threads(any_fmu):
+    md, slave = slave_of(any_fmu, "threads")
+    model = Interface(any_fmu)
+    watched = model.refs(model.real_outputs)
     results = []
 
     def create():
@@ -145,8 +161,9 @@ def test_instances_created_stepped_and_freed_on_different_threads(fmu):
         # Communication points as FMPy computes them: start + n * interval.
         for n in range(500):
             t, t_next = n * 1e-3, (n + 1) * 1e-3
+            model.drive(slave, t)
             slave.doStep(t, t_next - t)
-            results.append(slave.getReal([vr["sensor.ay"]])[0])
+            results.append(slave.getReal(watched))
 
     def free():
         slave.terminate()
@@ -156,18 +173,35 @@ def test_instances_created_stepped_and_freed_on_different_threads(fmu):
         t = threading.Thread(target=job)
         t.start()
         t.join()
-    reference = simulate_fmu(fmu, stop_time=0.5, output_interval=1e-3, output=["sensor.ay"])
-    assert np.array_equal(np.array(results), reference["sensor.ay"][1:])
+    # The same run on this thread, in another instance.
+    _, other = slave_of(any_fmu, "reference")
+    other.instantiate()
+    other.setupExperiment(startTime=0.0)
+    other.enterInitializationMode()
+    other.exitInitializationMode()
+    reference = []
+    for n in range(500):
+        t, t_next = n * 1e-3, (n + 1) * 1e-3
+        model.drive(other, t)
+        other.doStep(t, t_next - t)
+        reference.append(other.getReal(watched))
+    other.terminate()
+    other.freeInstance()
+    assert np.any(np.array(reference) != 0.0)
+    assert np.array_equal(np.array(results), np.array(reference))
 
 
-def test_repeated_load_and_unload_is_safe(fmu):
+def test_repeated_load_and_unload_is_safe(any_fmu):
+    outputs = Interface(any_fmu).real_outputs
     for k in range(20):
-        result = simulate_fmu(fmu, stop_time=0.01, output_interval=1e-3, output=["sensor.ax"])
-        assert np.all(np.isfinite(result["sensor.ax"]))
+        result = simulate_fmu(any_fmu, stop_time=0.01, output_interval=1e-3, output=outputs)
+        assert all(np.all(np.isfinite(result[n])) for n in outputs)
 
 
-def test_bad_values_raise_and_the_logger_names_them(fmu):
-    md, slave = slave_of(fmu, "errors")
+def test_bad_values_raise_and_the_logger_names_them(any_fmu):
+    model = Interface(any_fmu)
+    ranged = model.first_ranged_parameter()
+    md, slave = slave_of(any_fmu, "errors")
     vr = {v.name: v.valueReference for v in md.modelVariables}
     messages = []
 
@@ -183,21 +217,35 @@ def test_bad_values_raise_and_the_logger_names_them(fmu):
     slave.enterInitializationMode()
     raised = False
     try:
-        slave.setReal([vr["body.mass"]], [float("nan")])
+        slave.setReal([vr[ranged.name]], [float("nan")])
     except Exception:
         raised = True
     assert raised
-    assert ("errors", 3, "logStatusError", "fmi2SetReal: body.mass = NaN is out of range: valid is [0.001, 1000] kg") in messages
-    # A message with a percent sign is passed through "%s", never as a format.
+    prefix = f"fmi2SetReal: {ranged.name} = NaN is out of range: valid is ["
+    assert any(m[:3] == ("errors", 3, "logStatusError") and m[3].startswith(prefix) for m in messages), messages
+    inside = float(ranged.start) * 1.01 if float(ranged.start) * 1.01 <= float(ranged.max) else float(ranged.start)
+    slave.setReal([vr[ranged.name]], [inside])
+    slave.exitInitializationMode()
+    slave.doStep(0.0, 1e-3)
+    assert slave.getReal([vr[ranged.name]]) == [inside]
+    slave.terminate()
+    slave.freeInstance()
+
+
+def test_compressor_refuses_a_closing_index_out_of_range(fmu):
+    md, slave = slave_of(fmu, "percent")
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    messages = []
+    callbacks = fmi2CallbackFunctions()
+    callbacks.logger = fmi2CallbackLoggerTYPE(lambda env, inst, status, cat, msg: messages.append(msg.decode()))
+    addLoggerProxy(byref(callbacks))
+    slave.instantiate(callbacks=callbacks)
+    slave.setupExperiment(startTime=0.0)
+    slave.enterInitializationMode()
     raised = False
     try:
         slave.setReal([vr["spring.xi"]], [150.0])
     except Exception:
         raised = True
-    assert raised and any("spring.xi = 150" in m[3] for m in messages)
-    slave.setReal([vr["body.mass"]], [6.0])
-    slave.exitInitializationMode()
-    slave.doStep(0.0, 1e-3)
-    assert slave.getReal([vr["body.mass"]]) == [6.0]
-    slave.terminate()
+    assert raised and any("spring.xi = 150 is out of range: valid is [0.15, 20]" in m for m in messages), messages
     slave.freeInstance()

@@ -1,6 +1,6 @@
-"""The FMU under hostile or unusual use through FMPy and ctypes: huge
+"""The FMUs under hostile or unusual use through FMPy and ctypes: huge
 counts, corrupted states, communication points that jump, and masters with
-different step patterns."""
+different step patterns; every test runs for every model (`any_fmu`)."""
 
 import ctypes
 import os
@@ -12,6 +12,8 @@ from fmpy import extract, read_model_description
 from fmpy.fmi1 import FMICallException
 from fmpy.fmi2 import FMU2Slave, fmi2CallbackFunctions, fmi2CallbackLoggerTYPE
 from fmpy.logging import addLoggerProxy
+
+from fmu_models import Interface
 
 
 def logging_callbacks(messages):
@@ -25,7 +27,7 @@ def logging_callbacks(messages):
     return callbacks
 
 
-def started(fmu, name, **integers):
+def started(fmu, name, integers=()):
     md = read_model_description(fmu)
     vr = {v.name: v.valueReference for v in md.modelVariables}
     s = FMU2Slave(guid=md.guid, unzipDirectory=extract(fmu),
@@ -34,19 +36,22 @@ def started(fmu, name, **integers):
     s.instantiate(callbacks=logging_callbacks(s.messages))
     s.setupExperiment(startTime=0.0)
     s.enterInitializationMode()
-    for key, value in integers.items():
-        s.setInteger([vr[key.replace("_", ".")]], [value])
+    for key, value in integers:
+        s.setInteger([vr[key]], [value])
     s.exitInitializationMode()
     return vr, s
 
 
-def run_steps(fmu, name, steps, **integers):
-    vr, s = started(fmu, name, **integers)
+def run_steps(fmu, name, steps, integers):
+    """Every running RMS after `steps`, the driven inputs held constant."""
+    model = Interface(fmu)
+    vr, s = started(fmu, name, integers)
+    model.hold(s)
     t = 0.0
     for h in steps:
         s.doStep(t, h)
         t += h
-    rms = s.getReal([vr["rms.x"], vr["rms.y"], vr["rms.z"]])
+    rms = s.getReal(model.refs(model.rms))
     s.terminate()
     s.freeInstance()
     return rms
@@ -65,20 +70,32 @@ def uneven(end, seed):
 
 
 @pytest.mark.parametrize("start_mode", [1, 2])
-def test_rms_is_the_same_for_any_step_pattern(fmu, start_mode):
-    fixed = run_steps(fmu, "fixed", [1e-3] * 1000, start_mode=start_mode)
+def test_rms_is_the_same_for_any_step_pattern(any_fmu, start_mode):
+    model = Interface(any_fmu)
+    if "start.mode" not in model.vr:
+        if start_mode == 2:
+            pytest.skip(f"{model.identifier} starts at rest only")
+        integers = ()
+    else:
+        integers = (("start.mode", start_mode),)
+    assert model.rms
+    fixed = run_steps(any_fmu, "fixed", [1e-3] * 1000, integers)
+    assert all(x > 0.0 for x in fixed), fixed
     for name, steps in [("uneven", uneven(1.0, 5)), ("tiny-last", [1e-3] * 1000 + [1e-16]), ("one", [1.0])]:
-        other = run_steps(fmu, name, steps, start_mode=start_mode)
+        other = run_steps(any_fmu, name, steps, integers)
         for a, b in zip(other, fixed):
             assert abs(a - b) <= 1e-9 * b, (name, other, fixed)
 
 
-def test_every_sampled_bit_flip_of_a_state_is_refused(fmu):
-    vr, s = started(fmu, "flips")
+def test_every_sampled_bit_flip_of_a_state_is_refused(any_fmu):
+    model = Interface(any_fmu)
+    vr, s = started(any_fmu, "flips")
     for n in range(100):
+        model.drive(s, n * 1e-3)
         s.doStep(n * 1e-3, 1e-3)
     good = s.serializeFMUstate(s.getFMUstate())
-    before = s.getReal([vr["sensor.ax"], vr["time"]])
+    watched = model.refs(model.real_outputs + ["time"])
+    before = s.getReal(watched)
     rng = random.Random(11)
     bits = rng.sample(range(len(good) * 8), 400)
     for bit in bits:
@@ -88,15 +105,15 @@ def test_every_sampled_bit_flip_of_a_state_is_refused(fmu):
             s.deSerializeFMUstate(bytes(bad))
     assert len(s.messages) == len(bits)
     assert all("fmi2DeSerializeFMUstate" in m for m in s.messages)
-    assert s.getReal([vr["sensor.ax"], vr["time"]]) == before
+    assert s.getReal(watched) == before
     s.setFMUstate(s.deSerializeFMUstate(good))
     s.doStep(0.1, 1e-3)
     s.terminate()
     s.freeInstance()
 
 
-def test_a_jump_of_the_communication_point_is_refused(fmu):
-    vr, s = started(fmu, "jump")
+def test_a_jump_of_the_communication_point_is_refused(any_fmu):
+    vr, s = started(any_fmu, "jump")
     with pytest.raises(FMICallException):
         s.doStep(9.0, 1e3)
     s.doStep(0.0, 1e-3)
@@ -108,9 +125,9 @@ def test_a_jump_of_the_communication_point_is_refused(fmu):
     s.freeInstance()
 
 
-def test_huge_counts_are_refused_before_any_array_is_read(fmu):
-    unpacked = extract(fmu)
-    lib = ctypes.CDLL(os.path.join(unpacked, "binaries", "linux64", "CompressorSuspension.so"))
+def test_huge_counts_are_refused_before_any_array_is_read(any_fmu):
+    md = read_model_description(any_fmu)
+    lib = ctypes.CDLL(os.path.join(extract(any_fmu), "binaries", "linux64", f"{md.coSimulation.modelIdentifier}.so"))
     lib.fmi2Instantiate.restype = c_void_p
     lib.fmi2Instantiate.argtypes = [ctypes.c_char_p, ctypes.c_int, ctypes.c_char_p, ctypes.c_char_p,
                                     c_void_p, ctypes.c_int, ctypes.c_int]
@@ -120,7 +137,7 @@ def test_huge_counts_are_refused_before_any_array_is_read(fmu):
     lib.fmi2FreeInstance.argtypes = [c_void_p]
     messages = []
     callbacks = logging_callbacks(messages)
-    guid = read_model_description(fmu).guid.encode()
+    guid = md.guid.encode()
     c = lib.fmi2Instantiate(b"counts", 1, guid, None, ctypes.cast(byref(callbacks), c_void_p), 0, 0)
     lib.fmi2EnterInitializationMode(c)
     vr = (c_uint * 1)(1)
