@@ -1,0 +1,398 @@
+//! The three interfaces and how they connect: every output's declared
+//! dependencies (`<ModelStructure>`) against what the FMU really does, the
+//! names and units that let a master wire the compressor to the shell, and
+//! the variables docs/fmu.md lists.
+
+mod common;
+
+use std::collections::BTreeSet;
+
+use common::{model, models, Model};
+use compressor_suspension::fmi2::table::{Causality, ValueType};
+use fmi::fmi2::instance::{CoSimulation, Common};
+
+/// `<Outputs>` of a description: each unknown's 1-based index and its
+/// `dependencies` (None when the attribute is absent: "depends on all").
+fn declared_outputs(xml: &str) -> Vec<(usize, Option<Vec<usize>>)> {
+    let start = xml.find("<Outputs>").expect("an <Outputs> element");
+    let end = start + xml[start..].find("</Outputs>").expect("</Outputs>");
+    xml[start..end]
+        .split("<Unknown ")
+        .skip(1)
+        .map(|element| {
+            let attribute = |name: &str| {
+                let key = format!("{name}=\"");
+                element.find(&key).map(|at| {
+                    let rest = &element[at + key.len()..];
+                    rest[..rest.find('"').unwrap()].to_string()
+                })
+            };
+            let index = attribute("index").unwrap().parse().unwrap();
+            let dependencies = attribute("dependencies").map(|list| {
+                list.split_whitespace()
+                    .map(|i| i.parse().unwrap())
+                    .collect()
+            });
+            (index, dependencies)
+        })
+        .collect()
+}
+
+/// Each output's declared dependencies as names.
+fn dependencies(model: &Model) -> Vec<(&'static str, BTreeSet<&'static str>)> {
+    declared_outputs(model.entry.description)
+        .into_iter()
+        .map(|(index, deps)| {
+            let name = model.variables[index - 1].name;
+            let deps = deps.unwrap_or_else(|| panic!("{}: {name} has no dependencies", model.id()));
+            (
+                name,
+                deps.iter().map(|i| model.variables[i - 1].name).collect(),
+            )
+        })
+        .collect()
+}
+
+fn dependencies_of(model: &Model, output: &str) -> BTreeSet<&'static str> {
+    dependencies(model)
+        .into_iter()
+        .find(|(name, _)| *name == output)
+        .unwrap_or_else(|| panic!("{}: {output} is not in <Outputs>", model.id()))
+        .1
+}
+
+fn set_of<'a>(names: impl IntoIterator<Item = &'a str>) -> BTreeSet<&'a str> {
+    names.into_iter().collect()
+}
+
+#[test]
+fn outputs_lists_every_output_with_an_explicit_list_of_inputs() {
+    for model in models() {
+        let listed: Vec<&str> = dependencies(model).iter().map(|(n, _)| *n).collect();
+        let outputs = model.names_where(|v| v.causality == Causality::Output);
+        assert_eq!(listed, outputs, "{}", model.id());
+        let inputs = set_of(model.names_where(|v| v.causality == Causality::Input));
+        for (name, deps) in dependencies(model) {
+            assert!(
+                deps.is_subset(&inputs),
+                "{}: {name} depends on {deps:?}",
+                model.id()
+            );
+        }
+        // Indices ascending, as FMI 2.0 requires.
+        for (_, deps) in declared_outputs(model.entry.description) {
+            let deps = deps.unwrap();
+            assert!(deps.windows(2).all(|w| w[0] < w[1]), "{}", model.id());
+        }
+    }
+}
+
+/// A perturbation of input `name` that stays in its range.
+fn perturbation(model: &Model, name: &str) -> f64 {
+    let v = model.variable(name);
+    let start = v.start.unwrap();
+    let step = match v.unit {
+        "Hz" => 1.0,
+        "m" => 1e-4,
+        "rad" => 1e-3,
+        "m/s" | "rad/s" => 1e-2,
+        _ => 1.0,
+    };
+    match v.range {
+        Some((_, hi)) if start + step > hi => start - step,
+        _ => start + step,
+    }
+}
+
+#[test]
+fn declared_dependencies_are_the_observed_direct_feedthrough() {
+    // Between steps, changing an input must change exactly the outputs that
+    // declare it: a missing dependency hides an algebraic loop from the
+    // master, a superfluous one invents a loop (OMSimulator refuses those).
+    for model in models() {
+        let import = model.import();
+        let mut inst = model.started(&import, &model.name("feedthrough"), &[]);
+        for n in 0..100 {
+            model.drive(&mut inst, n as f64 * 1e-3);
+            inst.do_step(n as f64 * 1e-3, 1e-3, true).unwrap();
+        }
+        let outputs = model.names_where(|v| v.causality == Causality::Output);
+        let inputs = model.names_where(|v| v.causality == Causality::Input);
+        let before = model.bits(&mut inst, &outputs);
+        let mut observed: Vec<BTreeSet<&str>> = vec![BTreeSet::new(); outputs.len()];
+        for input in &inputs {
+            let vr = model.vr(input);
+            let mut now = [0.0];
+            inst.get_real(&[vr], &mut now).unwrap();
+            inst.set_real(&[vr], &[perturbation(model, input)]).unwrap();
+            let after = model.bits(&mut inst, &outputs);
+            for (k, (a, b)) in before.iter().zip(&after).enumerate() {
+                if a != b {
+                    observed[k].insert(*input);
+                }
+            }
+            inst.set_real(&[vr], &now).unwrap();
+            assert_eq!(
+                model.bits(&mut inst, &outputs),
+                before,
+                "{}: {input} back",
+                model.id()
+            );
+        }
+        for ((name, declared), seen) in dependencies(model).into_iter().zip(observed) {
+            assert_eq!(
+                declared,
+                seen,
+                "{}: {name}: declared vs observed",
+                model.id()
+            );
+        }
+    }
+}
+
+const SHELL_MOTION: [&str; 12] = [
+    "shell.x",
+    "shell.y",
+    "shell.z",
+    "shell.phi",
+    "shell.theta",
+    "shell.psi",
+    "shell.vx",
+    "shell.vy",
+    "shell.vz",
+    "shell.omegaX",
+    "shell.omegaY",
+    "shell.omegaZ",
+];
+const BASE: [&str; 6] = [
+    "base.Fx", "base.Fy", "base.Fz", "base.Mx", "base.My", "base.Mz",
+];
+
+#[test]
+fn the_compressor_base_load_depends_on_the_shell_motion_and_the_shell_motion_on_nothing() {
+    let compressor = model("CompressorSuspension");
+    for base in BASE {
+        assert!(
+            set_of(SHELL_MOTION).is_subset(&dependencies_of(compressor, base)),
+            "{base}"
+        );
+    }
+    let shell = model("CompressorShell");
+    for motion in SHELL_MOTION {
+        assert!(dependencies_of(shell, motion).is_empty(), "{motion}");
+    }
+    let loads = set_of(BASE.map(|b| b.strip_prefix("base.").unwrap()))
+        .into_iter()
+        .map(|c| format!("load.{c}"))
+        .collect::<Vec<_>>();
+    for axis in ["ax", "ay", "az"] {
+        let deps = dependencies_of(shell, &format!("shellSensor.{axis}"));
+        assert_eq!(
+            deps.iter().map(|d| d.to_string()).collect::<Vec<_>>(),
+            loads,
+            "shellSensor.{axis}: M_s q_s'' = f_B - ..."
+        );
+    }
+    // So a Gauss-Seidel master has no loop: shell (outputs from its state)
+    // first, then the compressor with the shell's motion as its input.
+}
+
+/// The variable of `model` named `name` that has `causality`.
+fn with_causality<'m>(
+    model: &'m Model,
+    name: &str,
+    causality: Causality,
+) -> &'m compressor_suspension::fmi2::table::Variable<()> {
+    assert!(model.has(name), "{} has no {name}", model.id());
+    let v = model.variable(name);
+    assert_eq!(v.causality, causality, "{}: {name}", model.id());
+    v
+}
+
+#[test]
+fn the_shell_outputs_are_named_as_the_compressor_inputs_and_its_loads_as_the_base_outputs() {
+    let compressor = model("CompressorSuspension");
+    let shell = model("CompressorShell");
+    let shell_inputs =
+        compressor.names_where(|v| v.causality == Causality::Input && v.name.starts_with("shell."));
+    assert_eq!(shell_inputs, SHELL_MOTION);
+    for name in shell_inputs {
+        let input = compressor.variable(name);
+        let output = with_causality(shell, name, Causality::Output);
+        assert_eq!(
+            (input.unit, input.display_unit, input.value_type),
+            (output.unit, output.display_unit, output.value_type),
+            "{name}"
+        );
+        assert!(
+            input.description.starts_with(output.description),
+            "{name}: '{}' vs '{}'",
+            input.description,
+            output.description
+        );
+    }
+    let base_outputs =
+        compressor.names_where(|v| v.causality == Causality::Output && v.name.starts_with("base."));
+    assert_eq!(base_outputs, BASE);
+    for name in base_outputs {
+        let load = name.replace("base.", "load.");
+        let output = compressor.variable(name);
+        let input = with_causality(shell, &load, Causality::Input);
+        assert_eq!(
+            (output.unit, output.display_unit, output.value_type),
+            (input.unit, input.display_unit, input.value_type),
+            "{name}"
+        );
+        assert!(
+            input.description.contains(&format!("connect {name}")),
+            "{load}"
+        );
+    }
+    // The shell's inputs are exactly the loads.
+    let loads = shell.names_where(|v| v.causality == Causality::Input);
+    assert_eq!(loads.len(), 6);
+}
+
+#[test]
+fn the_coupled_fmu_outputs_what_the_two_others_output() {
+    let coupled = model("CompressorInShell");
+    for other in [model("CompressorSuspension"), model("CompressorShell")] {
+        for v in other
+            .variables
+            .iter()
+            .filter(|v| v.causality == Causality::Output)
+        {
+            let mine = with_causality(coupled, v.name, Causality::Output);
+            assert_eq!(
+                (mine.unit, mine.value_type),
+                (v.unit, v.value_type),
+                "{}",
+                v.name
+            );
+        }
+    }
+    let inputs = coupled.names_where(|v| v.causality == Causality::Input);
+    assert_eq!(inputs, ["crank.speed"]);
+    // Every parameter of either body is a parameter of the coupled system.
+    for other in [model("CompressorSuspension"), model("CompressorShell")] {
+        for name in other.names_where(|v| {
+            v.causality == Causality::Parameter && v.value_type != ValueType::Boolean
+        }) {
+            with_causality(coupled, name, Causality::Parameter);
+        }
+    }
+}
+
+/// Names in one cell: a whole group of inputs as `prefix.*`.
+fn compact(model: &Model, names: &BTreeSet<&str>) -> String {
+    if names.is_empty() {
+        return "none (state)".to_string();
+    }
+    let mut cells = Vec::new();
+    let mut left: BTreeSet<&str> = names.clone();
+    for prefix in ["shell.", "load."] {
+        let group =
+            model.names_where(|v| v.causality == Causality::Input && v.name.starts_with(prefix));
+        if !group.is_empty() && group.iter().all(|g| left.contains(g)) {
+            cells.push(format!("`{prefix}*` ({})", group.len()));
+            for g in group {
+                left.remove(g);
+            }
+        }
+    }
+    let mut rest: Vec<String> = model
+        .variables
+        .iter()
+        .filter(|v| left.contains(v.name))
+        .map(|v| format!("`{}`", v.name))
+        .collect();
+    rest.append(&mut cells);
+    rest.join(", ")
+}
+
+/// The interface of `model` as docs/fmu.md shows it: inputs and outputs
+/// with unit, direct dependencies and meaning, then the parameter groups.
+fn interface_table(model: &Model) -> String {
+    let deps = dependencies(model);
+    let mut text = String::from(
+        "| variable | unit | causality | depends directly on | meaning |\n|---|---|---|---|---|\n",
+    );
+    for v in model
+        .variables
+        .iter()
+        .filter(|v| matches!(v.causality, Causality::Input | Causality::Output))
+    {
+        let (causality, on) = match v.causality {
+            Causality::Input => ("input", String::new()),
+            _ => {
+                let d = &deps.iter().find(|(n, _)| *n == v.name).unwrap().1;
+                ("output", compact(model, d))
+            }
+        };
+        let unit = if v.unit.is_empty() { "1" } else { v.unit };
+        text += &format!(
+            "| `{}` | {unit} | {causality} | {on} | {} |\n",
+            v.name,
+            v.description.replace('|', "\\|")
+        );
+    }
+    let mut groups: Vec<(&str, usize)> = Vec::new();
+    for v in model.variables.iter().filter(|v| {
+        matches!(
+            v.causality,
+            Causality::Parameter | Causality::CalculatedParameter
+        )
+    }) {
+        let group = v.name.rsplit_once('.').map_or(v.name, |(g, _)| g);
+        match groups.iter_mut().find(|(g, _)| *g == group) {
+            Some((_, n)) => *n += 1,
+            None => groups.push((group, 1)),
+        }
+    }
+    let groups: Vec<String> = groups
+        .iter()
+        .map(|(g, n)| format!("`{g}.*` ({n})"))
+        .collect();
+    text += &format!(
+        "\nParameters and calculated parameters: {}.\n",
+        groups.join(", ")
+    );
+    text
+}
+
+fn markers(identifier: &str) -> (String, String) {
+    (
+        format!("<!-- {identifier} interface: generated from the variable table by tests/fmu_interfaces.rs -->\n"),
+        format!("<!-- end of {identifier} interface -->"),
+    )
+}
+
+#[test]
+fn docs_show_each_interface_as_its_table_declares_it() {
+    // docs/fmu.md carries each model's inputs and outputs between markers;
+    // `UPDATE_DOCS=1 cargo test --test fmu_interfaces` rewrites them.
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/docs/fmu.md");
+    let mut text = std::fs::read_to_string(path).expect("docs/fmu.md");
+    let original = text.clone();
+    for model in models() {
+        let (begin, end) = markers(model.id());
+        let start = text
+            .find(&begin)
+            .unwrap_or_else(|| panic!("docs/fmu.md has no '{begin}'"))
+            + begin.len();
+        let stop = start + text[start..].find(&end).expect("the end marker");
+        let table = interface_table(model);
+        if std::env::var_os("UPDATE_DOCS").is_some() {
+            text.replace_range(start..stop, &table);
+        } else {
+            assert!(
+                text[start..stop] == table,
+                "docs/fmu.md: the {} interface is stale (UPDATE_DOCS=1 rewrites it)",
+                model.id()
+            );
+        }
+    }
+    if text != original {
+        std::fs::write(path, text).unwrap();
+    }
+}
