@@ -106,9 +106,9 @@ fn perturbation(model: &Model, name: &str) -> f64 {
 
 #[test]
 fn declared_dependencies_are_the_observed_direct_feedthrough() {
-    // Between steps, changing an input must change exactly the outputs that
+    // Between steps, changing an input may change only the outputs that
     // declare it: a missing dependency hides an algebraic loop from the
-    // master, a superfluous one invents a loop (OMSimulator refuses those).
+    // master; a superfluous one invents a loop (OMSimulator refuses those).
     for model in models() {
         let import = model.import();
         let mut inst = model.started(&import, &model.name("feedthrough"), &[]);
@@ -139,14 +139,29 @@ fn declared_dependencies_are_the_observed_direct_feedthrough() {
                 model.id()
             );
         }
+        // Nothing hidden: every observed feedthrough is declared. A declared
+        // one may be structurally zero here (the crank force has no Y part,
+        // so sensor.ay does not move with crank.speed at once in the paper
+        // preset), but every declared input moves some output that declares it.
+        let mut used = BTreeSet::new();
         for ((name, declared), seen) in dependencies(model).into_iter().zip(observed) {
-            assert_eq!(
-                declared,
-                seen,
-                "{}: {name}: declared vs observed",
+            assert!(
+                seen.is_subset(&declared),
+                "{}: {name} changes with {seen:?} but declares {declared:?}",
                 model.id()
             );
+            used.extend(seen);
         }
+        let declared: BTreeSet<&str> = dependencies(model)
+            .into_iter()
+            .flat_map(|(_, d)| d)
+            .collect();
+        assert_eq!(
+            used,
+            declared,
+            "{}: declared but never observed",
+            model.id()
+        );
     }
 }
 
@@ -323,7 +338,7 @@ fn interface_table(model: &Model) -> String {
         .filter(|v| matches!(v.causality, Causality::Input | Causality::Output))
     {
         let (causality, on) = match v.causality {
-            Causality::Input => ("input", String::new()),
+            Causality::Input => ("input", "—".to_string()),
             _ => {
                 let d = &deps.iter().find(|(n, _)| *n == v.name).unwrap().1;
                 ("output", compact(model, d))
