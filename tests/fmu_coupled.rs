@@ -213,12 +213,15 @@ fn a_tunable_change_mid_run_matches_the_coupled_integrator() {
         integrator.step(&mut state, H, omega, 0.0).unwrap();
         want.push(observed(&integrator.outputs(&state, omega, 0.0)));
     }
-    // The same exact steps: 1e-12 of each signal's peak.
+    // The same exact steps: 1e-12 of each signal's peak (floored as in `peaks`).
+    let peak: Vec<f64> = (0..names.len())
+        .map(|k| want.iter().map(|w| w[k].abs()).fold(0.0, f64::max))
+        .collect();
+    let peak = floored(&peak, &[3, 3, 3, 6]);
     for (k, name) in names.iter().enumerate() {
-        let peak = want.iter().map(|w| w[k].abs()).fold(0.0, f64::max);
         for (n, (g, w)) in got.iter().zip(&want).enumerate() {
             assert!(
-                (g[k] - w[k]).abs() <= 1e-12 * peak,
+                (g[k] - w[k]).abs() <= 1e-12 * peak[k],
                 "{name} step {n}: {} vs {}",
                 g[k],
                 w[k]
