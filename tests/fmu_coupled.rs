@@ -76,8 +76,10 @@ fn watched() -> Vec<&'static str> {
     [&SENSOR[..], &SHELL_MOTION, &SHELL_SENSOR, &CABINET].concat()
 }
 
-/// The largest |value| of each component over one crank period: the
-/// scale the tolerances refer to.
+/// The scale the tolerances refer to: the largest |value| of each component
+/// over one crank period, at least 1e-3 of the largest in its group (sensor,
+/// displacement, velocity, shell sensor, cabinet load), so that a component
+/// the excitation hardly drives is judged against its group's size.
 fn peaks(steady: &CoupledSteady) -> Vec<f64> {
     let period = std::f64::consts::TAU / steady.solution.omega;
     let mut peak = vec![0.0_f64; watched().len()];
@@ -89,7 +91,21 @@ fn peaks(steady: &CoupledSteady) -> Vec<f64> {
             *p = p.max(x.abs());
         }
     }
-    peak
+    floored(&peak, &[3, 6, 6, 3, 6])
+}
+
+/// Each of `peak` at least 1e-3 of the largest of its group (group sizes in order).
+fn floored(peak: &[f64], groups: &[usize]) -> Vec<f64> {
+    let mut out = Vec::new();
+    let mut start = 0;
+    for size in groups {
+        let group = &peak[start..start + size];
+        let largest = group.iter().copied().fold(0.0, f64::max);
+        assert!(largest > 0.0, "a group of outputs that never moves");
+        out.extend(group.iter().map(|p| p.max(1e-3 * largest)));
+        start += size;
+    }
+    out
 }
 
 fn paper_steady() -> (Coupled, CoupledSteady) {
