@@ -7,7 +7,11 @@ use compressor_suspension::fmi2::models::REGISTRY;
 use compressor_suspension::fmi2::table::value_reference_in;
 
 /// The published variables of each model: name and value reference.
-const FROZEN: &[(&str, &[(&str, u32)])] = &[("CompressorSuspension", COMPRESSOR_SUSPENSION)];
+const FROZEN: &[(&str, &[(&str, u32)])] = &[
+    ("CompressorSuspension", COMPRESSOR_SUSPENSION),
+    ("CompressorShell", COMPRESSOR_SHELL),
+    ("CompressorInShell", COMPRESSOR_IN_SHELL),
+];
 
 /// CompressorSuspension's first release (value references 0..87).
 const COMPRESSOR_SUSPENSION: &[(&str, u32)] = &[
@@ -101,19 +105,242 @@ const COMPRESSOR_SUSPENSION: &[(&str, u32)] = &[
     ("mount.excursion", 87),
 ];
 
+/// CompressorShell's first release.
+const COMPRESSOR_SHELL: &[(&str, u32)] = &[
+    ("time", 0),
+    ("shell.mass", 1),
+    ("shell.cgX", 2),
+    ("shell.cgY", 3),
+    ("shell.cgZ", 4),
+    ("shell.Ixx", 5),
+    ("shell.Iyy", 6),
+    ("shell.Izz", 7),
+    ("shell.Ixy", 8),
+    ("shell.Ixz", 9),
+    ("shell.Iyz", 10),
+    ("grommet.x", 11),
+    ("grommet.y", 12),
+    ("grommet.z", 13),
+    ("grommet.kx", 14),
+    ("grommet.ky", 15),
+    ("grommet.kz", 16),
+    ("grommet.beta", 17),
+    ("shellSensor.x", 18),
+    ("shellSensor.y", 19),
+    ("shellSensor.z", 20),
+    ("rms.startTime", 21),
+    ("derived.mode.f1", 22),
+    ("derived.mode.f2", 23),
+    ("derived.mode.f3", 24),
+    ("derived.mode.f4", 25),
+    ("derived.mode.f5", 26),
+    ("derived.mode.f6", 27),
+    ("load.Fx", 28),
+    ("load.Fy", 29),
+    ("load.Fz", 30),
+    ("load.Mx", 31),
+    ("load.My", 32),
+    ("load.Mz", 33),
+    ("shell.x", 34),
+    ("shell.y", 35),
+    ("shell.z", 36),
+    ("shell.phi", 37),
+    ("shell.theta", 38),
+    ("shell.psi", 39),
+    ("shell.vx", 40),
+    ("shell.vy", 41),
+    ("shell.vz", 42),
+    ("shell.omegaX", 43),
+    ("shell.omegaY", 44),
+    ("shell.omegaZ", 45),
+    ("shellSensor.ax", 46),
+    ("shellSensor.ay", 47),
+    ("shellSensor.az", 48),
+    ("cabinet.Fx", 49),
+    ("cabinet.Fy", 50),
+    ("cabinet.Fz", 51),
+    ("cabinet.Mx", 52),
+    ("cabinet.My", 53),
+    ("cabinet.Mz", 54),
+    ("rms.cabinet.Fx", 55),
+    ("rms.cabinet.Fy", 56),
+    ("rms.cabinet.Fz", 57),
+    ("rms.cabinet.Mx", 58),
+    ("rms.cabinet.My", 59),
+    ("rms.cabinet.Mz", 60),
+    ("rms.cabinet.F", 61),
+];
+
+/// CompressorInShell's first release.
+const COMPRESSOR_IN_SHELL: &[(&str, u32)] = &[
+    ("time", 0),
+    ("body.mass", 1),
+    ("body.Ixx", 2),
+    ("body.Iyy", 3),
+    ("body.Izz", 4),
+    ("body.Ixy", 5),
+    ("body.Ixz", 6),
+    ("body.Iyz", 7),
+    ("body.cgHeight", 8),
+    ("mount.arrangement", 9),
+    ("mount.a", 10),
+    ("mount.b", 11),
+    ("mount.L", 12),
+    ("mount.gravityStiffness", 13),
+    ("spring.mode", 14),
+    ("spring.d", 15),
+    ("spring.D", 16),
+    ("spring.Na", 17),
+    ("spring.xi", 18),
+    ("spring.material", 19),
+    ("spring.K", 20),
+    ("spring.kLateral", 21),
+    ("spring.C1", 22),
+    ("spring.loadedLength", 23),
+    ("damping.model", 24),
+    ("damping.beta", 25),
+    ("damping.alpha", 26),
+    ("excitation.type", 27),
+    ("excitation.amplitude", 28),
+    ("piston.mass", 29),
+    ("crank.radius", 30),
+    ("crank.rodLength", 31),
+    ("unbalance.me", 32),
+    ("force.height", 33),
+    ("sensor.x", 34),
+    ("sensor.y", 35),
+    ("sensor.z", 36),
+    ("crank.speed", 37),
+    ("env.gravity", 38),
+    ("shell.mass", 39),
+    ("shell.cgX", 40),
+    ("shell.cgY", 41),
+    ("shell.cgZ", 42),
+    ("shell.Ixx", 43),
+    ("shell.Iyy", 44),
+    ("shell.Izz", 45),
+    ("shell.Ixy", 46),
+    ("shell.Ixz", 47),
+    ("shell.Iyz", 48),
+    ("grommet.x", 49),
+    ("grommet.y", 50),
+    ("grommet.z", 51),
+    ("grommet.kx", 52),
+    ("grommet.ky", 53),
+    ("grommet.kz", 54),
+    ("grommet.beta", 55),
+    ("shellSensor.x", 56),
+    ("shellSensor.y", 57),
+    ("shellSensor.z", 58),
+    ("start.mode", 59),
+    ("rms.startTime", 60),
+    ("derived.spring.K", 61),
+    ("derived.spring.kLateral", 62),
+    ("derived.spring.hs", 63),
+    ("derived.spring.L0", 64),
+    ("derived.spring.C", 65),
+    ("derived.spring.safetyFactor", 66),
+    ("derived.spring.bucklingMargin", 67),
+    ("derived.spring.sag", 68),
+    ("derived.mode.f1", 69),
+    ("derived.mode.f2", 70),
+    ("derived.mode.f3", 71),
+    ("derived.mode.f4", 72),
+    ("derived.mode.f5", 73),
+    ("derived.mode.f6", 74),
+    ("derived.mode.f7", 75),
+    ("derived.mode.f8", 76),
+    ("derived.mode.f9", 77),
+    ("derived.mode.f10", 78),
+    ("derived.mode.f11", 79),
+    ("derived.mode.f12", 80),
+    ("sensor.ax", 81),
+    ("sensor.ay", 82),
+    ("sensor.az", 83),
+    ("cg.ax", 84),
+    ("cg.ay", 85),
+    ("cg.az", 86),
+    ("cg.alphaX", 87),
+    ("cg.alphaY", 88),
+    ("cg.alphaZ", 89),
+    ("cg.x", 90),
+    ("cg.y", 91),
+    ("cg.z", 92),
+    ("cg.phi", 93),
+    ("cg.theta", 94),
+    ("cg.psi", 95),
+    ("cg.vx", 96),
+    ("cg.vy", 97),
+    ("cg.vz", 98),
+    ("cg.omegaX", 99),
+    ("cg.omegaY", 100),
+    ("cg.omegaZ", 101),
+    ("base.Fx", 102),
+    ("base.Fy", 103),
+    ("base.Fz", 104),
+    ("base.Mx", 105),
+    ("base.My", 106),
+    ("base.Mz", 107),
+    ("rms.x", 108),
+    ("rms.y", 109),
+    ("rms.z", 110),
+    ("rms.objective", 111),
+    ("crank.angle", 112),
+    ("mount.excursion", 113),
+    ("shell.x", 114),
+    ("shell.y", 115),
+    ("shell.z", 116),
+    ("shell.phi", 117),
+    ("shell.theta", 118),
+    ("shell.psi", 119),
+    ("shell.vx", 120),
+    ("shell.vy", 121),
+    ("shell.vz", 122),
+    ("shell.omegaX", 123),
+    ("shell.omegaY", 124),
+    ("shell.omegaZ", 125),
+    ("shellSensor.ax", 126),
+    ("shellSensor.ay", 127),
+    ("shellSensor.az", 128),
+    ("cabinet.Fx", 129),
+    ("cabinet.Fy", 130),
+    ("cabinet.Fz", 131),
+    ("cabinet.Mx", 132),
+    ("cabinet.My", 133),
+    ("cabinet.Mz", 134),
+    ("rms.cabinet.Fx", 135),
+    ("rms.cabinet.Fy", 136),
+    ("rms.cabinet.Fz", 137),
+    ("rms.cabinet.Mx", 138),
+    ("rms.cabinet.My", 139),
+    ("rms.cabinet.Mz", 140),
+    ("rms.cabinet.F", 141),
+];
+
+/// The frozen list of the model `identifier`.
+fn frozen(identifier: &str) -> &'static [(&'static str, u32)] {
+    FROZEN
+        .iter()
+        .find(|(id, _)| *id == identifier)
+        .unwrap_or_else(|| panic!("{identifier} has no frozen value references"))
+        .1
+}
+
 #[test]
 fn every_model_has_frozen_value_references() {
-    let frozen: Vec<&str> = FROZEN.iter().map(|(id, _)| *id).collect();
-    let served: Vec<&str> = REGISTRY.iter().map(|e| e.identifier).collect();
-    assert_eq!(frozen, served);
+    let mut listed: Vec<&str> = FROZEN.iter().map(|(id, _)| *id).collect();
+    let mut served: Vec<&str> = REGISTRY.iter().map(|e| e.identifier).collect();
+    listed.sort_unstable();
+    served.sort_unstable();
+    assert_eq!(listed, served);
 }
 
 #[test]
 fn every_published_variable_keeps_its_value_reference() {
-    for (entry, (id, list)) in REGISTRY.iter().zip(FROZEN) {
-        assert_eq!(entry.identifier, *id);
+    for entry in REGISTRY {
+        let (id, list) = (entry.identifier, frozen(entry.identifier));
         let table = (entry.variables)();
-        for (name, reference) in *list {
+        for (name, reference) in list {
             assert_eq!(
                 value_reference_in(&table, name),
                 Some(*reference),
@@ -127,7 +354,8 @@ fn every_published_variable_keeps_its_value_reference() {
 
 #[test]
 fn new_variables_come_after_the_published_ones() {
-    for (entry, (id, list)) in REGISTRY.iter().zip(FROZEN) {
+    for entry in REGISTRY {
+        let (id, list) = (entry.identifier, frozen(entry.identifier));
         let table = (entry.variables)();
         let names: Vec<&str> = table.iter().map(|v| v.name).collect();
         let frozen: Vec<&str> = list.iter().map(|(name, _)| *name).collect();
