@@ -33,7 +33,8 @@ const LOAD: [&str; 6] = [
 ];
 /// Compared: the compressor's sensor and the cabinet force.
 const COMPRESSOR_OUT: [&str; 3] = ["sensor.ax", "sensor.ay", "sensor.az"];
-const SHELL_OUT: [&str; 3] = ["cabinet.Fx", "cabinet.Fy", "cabinet.Fz"];
+// (cabinet.Fz is exactly 0 here: the paper excitation is planar.)
+const SHELL_OUT: [&str; 3] = ["cabinet.Fx", "cabinet.Fy", "cabinet.My"];
 const END: f64 = 0.2;
 
 fn refs(fmu: &Fmu, names: &[&str]) -> Vec<u32> {
