@@ -103,11 +103,20 @@ fn random_in_range_configurations_are_refused_or_finite_and_steppable() {
             .iter()
             .filter(|v| v.causality == Causality::Parameter && v.name != "rms.startTime")
             .collect();
+        // About 12 values per configuration at most (30 % of the
+        // compressor's): the chance of an unphysical combination grows with
+        // the number of values drawn at their extremes.
+        let share = (12.0 / settable.len() as f64).min(0.3);
         let (mut accepted, mut refused) = (0, 0);
-        for k in 0..150 {
+        // 150 configurations, more until 25 were accepted (the coupled
+        // model's two bodies make unphysical draws likelier).
+        for k in 0..1500 {
+            if k >= 150 && accepted >= 25 {
+                break;
+            }
             let mut values = Vec::new();
             for v in &settable {
-                if !rng.random_bool(0.3) {
+                if !rng.random_bool(share) {
                     continue;
                 }
                 let (lo, hi) = v.range.unwrap_or((0.0, 1.0));
@@ -132,13 +141,19 @@ fn random_in_range_configurations_are_refused_or_finite_and_steppable() {
                     assert_steppable(model, &mut inst, &format!("{name} {values:?}"));
                     accepted += 1;
                 }
-                None => refused += 1,
+                None => {
+                    if std::env::var_os("SHOW_REFUSALS").is_some() {
+                        eprintln!("{name}: {:?}", messages_of(&name).last());
+                    }
+                    refused += 1
+                }
             }
         }
         // Random extremes of every parameter at once are often unphysical
         // (refused, each with a message: `configured`), but many are not.
+        eprintln!("{}: {accepted} accepted, {refused} refused", model.id());
         assert!(
-            accepted > 20,
+            accepted >= 25,
             "{}: {accepted} accepted, {refused} refused",
             model.id()
         );
@@ -398,7 +413,11 @@ fn running_rms_does_not_depend_on_the_step_pattern() {
         for start in start_modes(model) {
             let what = format!("{} {start:?}", model.id());
             let a = rms_after(model, &import, ("rms-fixed", true), &start, &fixed);
-            assert!(a.iter().all(|x| *x > 0.0), "{what}: {a:?}");
+            // Some RMS may be exactly 0 (the paper excitation is planar: no cabinet.Fz).
+            assert!(
+                a.iter().all(|x| *x >= 0.0) && a.iter().any(|x| *x > 0.0),
+                "{what}: {a:?}"
+            );
             let b = rms_after(model, &import, ("rms-uneven", true), &start, &uneven);
             let c = rms_after(model, &import, ("rms-tiny", true), &start, &with_tiny);
             let d = rms_after(model, &import, ("rms-long", true), &start, &[1.0]);

@@ -13,7 +13,8 @@ const FROZEN: &[(&str, &[(&str, u32)])] = &[
     ("CompressorInShell", COMPRESSOR_IN_SHELL),
 ];
 
-/// CompressorSuspension's first release (value references 0..87).
+/// CompressorSuspension's first release (value references 0..87), then the
+/// shell inputs of issue 9.
 const COMPRESSOR_SUSPENSION: &[(&str, u32)] = &[
     ("time", 0),
     ("body.mass", 1),
@@ -103,6 +104,19 @@ const COMPRESSOR_SUSPENSION: &[(&str, u32)] = &[
     ("rms.objective", 85),
     ("crank.angle", 86),
     ("mount.excursion", 87),
+    // Issue 9: the shell motion at B.
+    ("shell.x", 88),
+    ("shell.y", 89),
+    ("shell.z", 90),
+    ("shell.phi", 91),
+    ("shell.theta", 92),
+    ("shell.psi", 93),
+    ("shell.vx", 94),
+    ("shell.vy", 95),
+    ("shell.vz", 96),
+    ("shell.omegaX", 97),
+    ("shell.omegaY", 98),
+    ("shell.omegaZ", 99),
 ];
 
 /// CompressorShell's first release.
