@@ -119,7 +119,9 @@ fn the_periodic_start_and_its_time_run_are_the_coupled_harmonic_balance() {
     let m = model("CompressorInShell");
     let import = m.import();
     let mut inst = m.started(&import, "coupled-steady", &[]);
-    assert_eq!(m.get(&mut inst, &["start.mode"]), vec![2.0]);
+    let mut mode = [0];
+    inst.get_integer(&[m.vr("start.mode")], &mut mode).unwrap();
+    assert_eq!(mode, [2], "the periodic start is the default");
     let (_, steady) = paper_steady();
     let names = watched();
     let peak = peaks(&steady);
@@ -133,8 +135,8 @@ fn the_periodic_start_and_its_time_run_are_the_coupled_harmonic_balance() {
             names[k]
         );
     }
-    // 2 s of 1 ms steps stay on it: 1e-6 of each peak (the issue's bound;
-    // the exact steps only add rounding).
+    // 2 s of 1 ms steps stay on it. The issue asks 1e-6 of each peak; the
+    // exact steps only add rounding (measured 1.6e-13), so 1e-9 holds.
     let mut worst = 0.0_f64;
     for n in 0..2000 {
         inst.do_step(n as f64 * H, H, true).unwrap();
@@ -146,7 +148,7 @@ fn the_periodic_start_and_its_time_run_are_the_coupled_harmonic_balance() {
         {
             let error = (g - w).abs() / peak[k];
             worst = worst.max(error);
-            assert!(error <= 1e-6, "{} at step {n}: {g} vs {w}", names[k]);
+            assert!(error <= 1e-9, "{} at step {n}: {g} vs {w}", names[k]);
         }
     }
     eprintln!("CompressorInShell 2 s from the periodic start: worst error {worst:.1e} of the peak");
