@@ -80,7 +80,8 @@ def test_rms_is_the_same_for_any_step_pattern(any_fmu, start_mode):
         integers = (("start.mode", start_mode),)
     assert model.rms
     fixed = run_steps(any_fmu, "fixed", [1e-3] * 1000, integers)
-    assert all(x > 0.0 for x in fixed), fixed
+    # Some RMS may be exactly 0 (the paper excitation is planar: no cabinet.Fz).
+    assert all(x >= 0.0 for x in fixed) and any(x > 0.0 for x in fixed), fixed
     for name, steps in [("uneven", uneven(1.0, 5)), ("tiny-last", [1e-3] * 1000 + [1e-16]), ("one", [1.0])]:
         other = run_steps(any_fmu, name, steps, integers)
         for a, b in zip(other, fixed):
