@@ -105,8 +105,13 @@ fn archive_holds_description_binary_and_documentation() {
                 v.name
             );
         }
-        assert!(html.contains("simulate_fmu"));
-        assert!(html.contains(model.id()));
+        // How to run it: the FMPy example the first FMU's page has.
+        assert!(
+            html.contains("simulate_fmu") && html.contains(&format!("{}.fmu", model.id())),
+            "{}: documentation/index.html has no FMPy example (simulate_fmu('{}.fmu', ...))",
+            model.id(),
+            model.id()
+        );
     }
 }
 
