@@ -12,27 +12,15 @@ mod common;
 use std::f64::consts::TAU;
 use std::path::{Path, PathBuf};
 
+use common::importer::{initialized, read, refs};
+use common::names::SHELL_MOTION;
 use compressor_suspension::model::{
     presets, Integrator, Model as Physics, Outputs, ShellMotion, State,
 };
 use nalgebra::Vector6;
-use suspension_master::{Fmu, Session};
+use suspension_master::Fmu;
 
 const H: f64 = 1e-3;
-const SHELL: [&str; 12] = [
-    "shell.x",
-    "shell.y",
-    "shell.z",
-    "shell.phi",
-    "shell.theta",
-    "shell.psi",
-    "shell.vx",
-    "shell.vy",
-    "shell.vz",
-    "shell.omegaX",
-    "shell.omegaY",
-    "shell.omegaZ",
-];
 /// The outputs the library's `Outputs` holds, in its order.
 const WATCHED: [&str; 27] = [
     "sensor.ax",
@@ -81,26 +69,6 @@ fn bits(values: &[f64]) -> Vec<u64> {
     values.iter().map(|x| x.to_bits()).collect()
 }
 
-/// An initialised instance (start values) and the value references of `names`.
-fn session<'f>(fmu: &'f Fmu, name: &str) -> Session<'f> {
-    let mut s = Session::new(fmu, name).unwrap();
-    s.initialize(0.0, None, &[]).unwrap();
-    s
-}
-
-fn refs(fmu: &Fmu, names: &[&str]) -> Vec<u32> {
-    names
-        .iter()
-        .map(|n| fmu.value_reference(n).unwrap())
-        .collect()
-}
-
-fn read(s: &mut Session, vrs: &[u32]) -> Vec<f64> {
-    let mut out = vec![0.0; vrs.len()];
-    s.get_reals(vrs, &mut out).unwrap();
-    out
-}
-
 /// Crank speed [Hz] and its rate [Hz/s] over step n: 50 Hz, a ramp down
 /// to 46 Hz over steps 150..350, then held.
 fn speed_rate(n: usize) -> f64 {
@@ -117,9 +85,9 @@ const STEPS: usize = 500;
 /// the shell inputs never set (`zeros` false) or set to 0 with zero
 /// derivatives before every step (`zeros` true).
 fn fmu_run(fmu: &Fmu, name: &str, zeros: bool) -> (Vec<Vec<u64>>, Vec<f64>) {
-    let mut s = session(fmu, name);
+    let mut s = initialized(fmu, name, &[]);
     let watched = refs(fmu, &WATCHED);
-    let shell = refs(fmu, &SHELL);
+    let shell = refs(fmu, &SHELL_MOTION);
     let speed = refs(fmu, &["crank.speed"]);
     let mut out = Vec::new();
     for n in 0..STEPS {
@@ -183,7 +151,7 @@ fn zero_shell_motion_is_the_rigid_shell_bit_for_bit() {
     match baseline_fmu() {
         Some(path) => {
             let baseline = Fmu::open(&path).unwrap();
-            let mut s = session(&baseline, "baseline");
+            let mut s = initialized(&baseline, "baseline", &[]);
             let watched = refs(&baseline, &WATCHED);
             let speed = refs(&baseline, &["crank.speed"]);
             for (n, expected) in never.iter().enumerate() {
@@ -249,9 +217,9 @@ fn motion_derivatives(m: &ShellMotion) -> Vec<f64> {
 #[test]
 fn a_moving_shell_matches_the_library_shell_input_integrator() {
     let fmu = Fmu::open(common::fmu()).unwrap();
-    let mut s = session(&fmu, "harmonic-shell");
+    let mut s = initialized(&fmu, "harmonic-shell", &[]);
     let watched = refs(&fmu, &WATCHED);
-    let shell = refs(&fmu, &SHELL);
+    let shell = refs(&fmu, &SHELL_MOTION);
     let model = Physics::new(&presets::paper()).unwrap();
     let mut integrator = Integrator::new(&model).unwrap();
     let mut state = State::periodic(&model, model.omega, 0.0).unwrap();
@@ -286,24 +254,13 @@ fn a_moving_shell_matches_the_library_shell_input_integrator() {
             assert!(
                 (a - b).abs() <= 1e-15 * b.abs().max(1e-300),
                 "{} step {n}",
-                SHELL[k]
+                SHELL_MOTION[k]
             );
         }
     }
     // 1e-12 of each output's peak: the FMU and the library run the same
     // exact step; only the order of a few floating-point operations may differ.
-    for (k, name) in WATCHED.iter().enumerate() {
-        let peak = want.iter().map(|w| w[k].abs()).fold(0.0, f64::max);
-        assert!(peak > 0.0, "{name} never moved");
-        for (n, (g, w)) in got.iter().zip(&want).enumerate() {
-            assert!(
-                (g[k] - w[k]).abs() <= 1e-12 * peak,
-                "{name} step {n}: {} vs {}",
-                g[k],
-                w[k]
-            );
-        }
-    }
+    common::assert_runs_agree(&WATCHED, &got, &want, &common::peaks(&want), 1e-12);
     let rms = read(&mut s, &refs(&fmu, &RMS[..3]));
     for axis in 0..3 {
         let exact = (squares[axis] / 1.0).sqrt();
@@ -320,7 +277,7 @@ fn a_moving_shell_matches_the_library_shell_input_integrator() {
 #[test]
 fn the_base_load_feeds_through_from_the_shell_inputs_before_the_next_step() {
     let fmu = Fmu::open(common::fmu()).unwrap();
-    let mut s = session(&fmu, "feedthrough");
+    let mut s = initialized(&fmu, "feedthrough", &[]);
     let base = refs(&fmu, &WATCHED[21..]);
     let sensor = refs(&fmu, &WATCHED[..3]);
     let model = Physics::new(&presets::paper()).unwrap();
@@ -338,7 +295,7 @@ fn the_base_load_feeds_through_from_the_shell_inputs_before_the_next_step() {
         ] {
             let mut values = [0.0; 12];
             values[offset + k] = size;
-            s.set_reals(&refs(&fmu, &SHELL), &values).unwrap();
+            s.set_reals(&refs(&fmu, &SHELL_MOTION), &values).unwrap();
             let after = read(&mut s, &base);
             let mut q_s = Vector6::zeros();
             q_s[k] = size;
@@ -350,7 +307,7 @@ fn the_base_load_feeds_through_from_the_shell_inputs_before_the_next_step() {
                     (after[i] - before[i] - expected[i]).abs() <= 4.0 * f64::EPSILON * scale,
                     "{} after {} = {size}: {} vs {}",
                     WATCHED[21 + i],
-                    SHELL[offset + k],
+                    SHELL_MOTION[offset + k],
                     after[i] - before[i],
                     expected[i]
                 );
@@ -360,7 +317,7 @@ fn the_base_load_feeds_through_from_the_shell_inputs_before_the_next_step() {
     }
     // The accelerations see the moving spring bottoms too; back at zero, all is as before.
     assert_ne!(read(&mut s, &sensor), sensor_before);
-    s.set_reals(&refs(&fmu, &SHELL), &[0.0; 12]).unwrap();
+    s.set_reals(&refs(&fmu, &SHELL_MOTION), &[0.0; 12]).unwrap();
     assert_eq!(bits(&read(&mut s, &base)), bits(&before));
     assert_eq!(bits(&read(&mut s, &sensor)), bits(&sensor_before));
 }

@@ -8,68 +8,26 @@
 
 mod common;
 
+use common::importer::{initialized, read, refs};
 use common::model;
-use suspension_master::{Assignment, Fmu, Session, Value};
+use common::names::{BASE, LOAD, SENSOR, SHELL_MOTION};
+use suspension_master::Fmu;
 
-const SHELL_MOTION: [&str; 12] = [
-    "shell.x",
-    "shell.y",
-    "shell.z",
-    "shell.phi",
-    "shell.theta",
-    "shell.psi",
-    "shell.vx",
-    "shell.vy",
-    "shell.vz",
-    "shell.omegaX",
-    "shell.omegaY",
-    "shell.omegaZ",
-];
-const BASE: [&str; 6] = [
-    "base.Fx", "base.Fy", "base.Fz", "base.Mx", "base.My", "base.Mz",
-];
-const LOAD: [&str; 6] = [
-    "load.Fx", "load.Fy", "load.Fz", "load.Mx", "load.My", "load.Mz",
-];
+/// Both compressor models start at rest: the periodic starts of the
+/// compressor alone and of the coupled system are different states.
+const REST: [(&str, i32); 1] = [("start.mode", 1)];
+
 /// Compared: the compressor's sensor and the cabinet force.
-const COMPRESSOR_OUT: [&str; 3] = ["sensor.ax", "sensor.ay", "sensor.az"];
+const COMPRESSOR_OUT: [&str; 3] = SENSOR;
 // (cabinet.Fz is exactly 0 here: the paper excitation is planar.)
 const SHELL_OUT: [&str; 3] = ["cabinet.Fx", "cabinet.Fy", "cabinet.My"];
 const END: f64 = 0.2;
-
-fn refs(fmu: &Fmu, names: &[&str]) -> Vec<u32> {
-    names
-        .iter()
-        .map(|n| fmu.value_reference(n).unwrap())
-        .collect()
-}
-
-fn read(s: &mut Session, vrs: &[u32]) -> Vec<f64> {
-    let mut out = vec![0.0; vrs.len()];
-    s.get_reals(vrs, &mut out).unwrap();
-    out
-}
-
-/// An instance started at rest (where the model has a start mode).
-fn at_rest<'f>(fmu: &'f Fmu, name: &str) -> Session<'f> {
-    let mut s = Session::new(fmu, name).unwrap();
-    let rest: Vec<Assignment> = match fmu.value_reference("start.mode") {
-        Ok(vr) => vec![Assignment {
-            name: "start.mode".to_string(),
-            value_reference: vr,
-            value: Value::Integer(1),
-        }],
-        Err(_) => Vec::new(),
-    };
-    s.initialize(0.0, None, &rest).unwrap();
-    s
-}
 
 /// COMPRESSOR_OUT and SHELL_OUT after each step of `h` up to END.
 type Trace = Vec<Vec<f64>>;
 
 fn exact(coupled: &Fmu, h: f64) -> Trace {
-    let mut s = at_rest(coupled, "exact");
+    let mut s = initialized(coupled, "exact", &REST);
     let out = refs(coupled, &[&COMPRESSOR_OUT[..], &SHELL_OUT].concat());
     let steps = (END / h).round() as usize;
     (0..steps)
@@ -82,8 +40,8 @@ fn exact(coupled: &Fmu, h: f64) -> Trace {
 
 /// The two FMUs connected, stepped as docs/fmu.md describes.
 fn gauss_seidel(compressor: &Fmu, shell: &Fmu, h: f64) -> Trace {
-    let mut c = at_rest(compressor, "connected-compressor");
-    let mut s = at_rest(shell, "connected-shell");
+    let mut c = initialized(compressor, "connected-compressor", &REST);
+    let mut s = initialized(shell, "connected-shell", &[]);
     let motion_out = refs(shell, &SHELL_MOTION);
     let motion_in = refs(compressor, &SHELL_MOTION);
     let base = refs(compressor, &BASE);

@@ -5,6 +5,7 @@
 mod common;
 
 use common::model;
+use common::names::{CABINET, SENSOR, SHELL_MOTION, SHELL_SENSOR};
 use compressor_suspension::model::{
     presets, Coupled, CoupledIntegrator, CoupledOutputs, CoupledState, CoupledSteady, Param,
 };
@@ -13,30 +14,6 @@ use nalgebra::SVector;
 use num_complex::Complex64;
 
 const H: f64 = 1e-3;
-const SENSOR: [&str; 3] = ["sensor.ax", "sensor.ay", "sensor.az"];
-const SHELL_MOTION: [&str; 12] = [
-    "shell.x",
-    "shell.y",
-    "shell.z",
-    "shell.phi",
-    "shell.theta",
-    "shell.psi",
-    "shell.vx",
-    "shell.vy",
-    "shell.vz",
-    "shell.omegaX",
-    "shell.omegaY",
-    "shell.omegaZ",
-];
-const SHELL_SENSOR: [&str; 3] = ["shellSensor.ax", "shellSensor.ay", "shellSensor.az"];
-const CABINET: [&str; 6] = [
-    "cabinet.Fx",
-    "cabinet.Fy",
-    "cabinet.Fz",
-    "cabinet.Mx",
-    "cabinet.My",
-    "cabinet.Mz",
-];
 
 /// `Re(sum_h A_h e^{i h angle})` per component, and (with `derivative`) its
 /// time derivative `Re(sum_h i h w A_h e^{i h angle})`.
@@ -232,20 +209,8 @@ fn a_tunable_change_mid_run_matches_the_coupled_integrator() {
         want.push(observed(&integrator.outputs(&state, omega, 0.0)));
     }
     // The same exact steps: 1e-12 of each signal's peak (floored as in `peaks`).
-    let peak: Vec<f64> = (0..names.len())
-        .map(|k| want.iter().map(|w| w[k].abs()).fold(0.0, f64::max))
-        .collect();
-    let peak = floored(&peak, &[3, 3, 3, 6]);
-    for (k, name) in names.iter().enumerate() {
-        for (n, (g, w)) in got.iter().zip(&want).enumerate() {
-            assert!(
-                (g[k] - w[k]).abs() <= 1e-12 * peak[k],
-                "{name} step {n}: {} vs {}",
-                g[k],
-                w[k]
-            );
-        }
-    }
+    let peak = floored(&common::peaks(&want), &[3, 3, 3, 6]);
+    common::assert_runs_agree(&names, &got, &want, &peak, 1e-12);
     // The change took effect: the run differs from one without it.
     let unchanged = {
         let mut state = CoupledState::periodic(&coupled_a, omega, 0.0).unwrap();

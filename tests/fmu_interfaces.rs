@@ -7,6 +7,7 @@ mod common;
 
 use std::collections::BTreeSet;
 
+use common::names::{BASE, SHELL_MOTION};
 use common::{model, models, Model};
 use compressor_suspension::fmi2::table::{Causality, ValueType};
 use fmi::fmi2::instance::{CoSimulation, Common};
@@ -164,24 +165,6 @@ fn declared_dependencies_are_the_observed_direct_feedthrough() {
         );
     }
 }
-
-const SHELL_MOTION: [&str; 12] = [
-    "shell.x",
-    "shell.y",
-    "shell.z",
-    "shell.phi",
-    "shell.theta",
-    "shell.psi",
-    "shell.vx",
-    "shell.vy",
-    "shell.vz",
-    "shell.omegaX",
-    "shell.omegaY",
-    "shell.omegaZ",
-];
-const BASE: [&str; 6] = [
-    "base.Fx", "base.Fy", "base.Fz", "base.Mx", "base.My", "base.Mz",
-];
 
 #[test]
 fn the_compressor_base_load_depends_on_the_shell_motion_and_the_shell_motion_on_nothing() {

@@ -5,37 +5,12 @@
 mod common;
 
 use common::model;
+use common::names::{CABINET, LOAD, SHELL_MOTION as MOTION, SHELL_SENSOR as SENSOR};
 use compressor_suspension::model::{presets, Shell, ShellIntegrator, ShellLoad, ShellState};
 use fmi::fmi2::instance::{CoSimulation, Common};
 use nalgebra::Vector6;
 
 const H: f64 = 1e-3;
-const LOAD: [&str; 6] = [
-    "load.Fx", "load.Fy", "load.Fz", "load.Mx", "load.My", "load.Mz",
-];
-const MOTION: [&str; 12] = [
-    "shell.x",
-    "shell.y",
-    "shell.z",
-    "shell.phi",
-    "shell.theta",
-    "shell.psi",
-    "shell.vx",
-    "shell.vy",
-    "shell.vz",
-    "shell.omegaX",
-    "shell.omegaY",
-    "shell.omegaZ",
-];
-const SENSOR: [&str; 3] = ["shellSensor.ax", "shellSensor.ay", "shellSensor.az"];
-const CABINET: [&str; 6] = [
-    "cabinet.Fx",
-    "cabinet.Fy",
-    "cabinet.Fz",
-    "cabinet.Mx",
-    "cabinet.My",
-    "cabinet.Mz",
-];
 
 fn names() -> Vec<&'static str> {
     [&MOTION[..], &SENSOR, &CABINET].concat()
@@ -90,18 +65,7 @@ fn a_load_held_over_each_step_matches_the_library_shell_integrator() {
         );
     }
     // The same exact steps: 1e-12 of each signal's peak.
-    for (k, name) in names.iter().enumerate() {
-        let peak = want.iter().map(|w| w[k].abs()).fold(0.0, f64::max);
-        assert!(peak > 0.0, "{name} never moved");
-        for (n, (g, w)) in got.iter().zip(&want).enumerate() {
-            assert!(
-                (g[k] - w[k]).abs() <= 1e-12 * peak,
-                "{name} step {n}: {} vs {}",
-                g[k],
-                w[k]
-            );
-        }
-    }
+    common::assert_runs_agree(&names, &got, &want, &common::peaks(&want), 1e-12);
     // 1 s from t = 0: the RMS is the root of the summed square integrals.
     let rms_names: Vec<String> = CABINET.iter().map(|c| format!("rms.{c}")).collect();
     let rms_names: Vec<&str> = rms_names.iter().map(String::as_str).collect();

@@ -8,6 +8,9 @@
 
 #![allow(dead_code)]
 
+pub mod importer;
+pub mod names;
+
 use std::f64::consts::TAU;
 use std::path::{Path, PathBuf};
 use std::sync::{Mutex, OnceLock};
@@ -305,4 +308,35 @@ pub fn get(inst: &mut InstanceCS, names: &[&str]) -> Vec<f64> {
 /// A copy of the CompressorSuspension FMU whose model description carries another GUID.
 pub fn fmu_with_guid(file_name: &str, guid: &str) -> PathBuf {
     model("CompressorSuspension").with_guid(file_name, guid)
+}
+
+/// The largest |value| of each column of `run` (one row per step).
+pub fn peaks(run: &[Vec<f64>]) -> Vec<f64> {
+    (0..run[0].len())
+        .map(|k| run.iter().map(|row| row[k].abs()).fold(0.0, f64::max))
+        .collect()
+}
+
+/// Asserts that two runs (one row per step, columns `names`) agree within
+/// `tolerance` of each column's `peak`, naming the first step that does not.
+pub fn assert_runs_agree(
+    names: &[&str],
+    got: &[Vec<f64>],
+    want: &[Vec<f64>],
+    peak: &[f64],
+    tolerance: f64,
+) {
+    assert_eq!(got.len(), want.len());
+    for (k, name) in names.iter().enumerate() {
+        assert!(peak[k] > 0.0, "{name} never moved");
+        for (n, (g, w)) in got.iter().zip(want).enumerate() {
+            assert!(
+                (g[k] - w[k]).abs() <= tolerance * peak[k],
+                "{name} step {n}: {} vs {} (tolerance {tolerance} of {})",
+                g[k],
+                w[k],
+                peak[k]
+            );
+        }
+    }
 }
