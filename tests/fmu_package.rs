@@ -25,19 +25,11 @@ fn entries(model: &common::Model) -> Vec<(String, Vec<u8>)> {
 
 #[test]
 fn committed_model_descriptions_are_not_stale() {
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("modelDescription");
     for model in REGISTRY {
-        let path = format!(
-            "{}/modelDescription/{}.xml",
-            env!("CARGO_MANIFEST_DIR"),
-            model.identifier
-        );
-        let committed = std::fs::read_to_string(&path).unwrap_or_default();
-        assert!(
-            committed == model.description,
-            "{path} is missing or stale: run `cargo run --release -- build-fmu --model {id} \
-             --output fmu/{id}.fmu --write-description modelDescription/{id}.xml`",
-            id = model.identifier
-        );
+        model
+            .check_committed_description(&dir)
+            .unwrap_or_else(|why| panic!("{why}"));
     }
     assert_eq!(MODEL_DESCRIPTION, REGISTRY[0].description);
 }
