@@ -69,23 +69,19 @@ def uneven(end, seed):
         t += h
 
 
-@pytest.mark.parametrize("start_mode", [1, 2])
-def test_rms_is_the_same_for_any_step_pattern(any_fmu, start_mode):
+def test_rms_is_the_same_for_any_step_pattern(any_fmu):
     model = Interface(any_fmu)
-    if "start.mode" not in model.vr:
-        if start_mode == 2:
-            pytest.skip(f"{model.identifier} starts at rest only")
-        integers = ()
-    else:
-        integers = (("start.mode", start_mode),)
     assert model.rms
-    fixed = run_steps(any_fmu, "fixed", [1e-3] * 1000, integers)
-    # Some RMS may be exactly 0 (the paper excitation is planar: no cabinet.Fz).
-    assert all(x >= 0.0 for x in fixed) and any(x > 0.0 for x in fixed), fixed
-    for name, steps in [("uneven", uneven(1.0, 5)), ("tiny-last", [1e-3] * 1000 + [1e-16]), ("one", [1.0])]:
-        other = run_steps(any_fmu, name, steps, integers)
-        for a, b in zip(other, fixed):
-            assert abs(a - b) <= 1e-9 * b, (name, other, fixed)
+    # Every start mode the model has (the shell alone starts at rest only).
+    starts = [(("start.mode", m),) for m in (1, 2)] if "start.mode" in model.vr else [()]
+    for integers in starts:
+        fixed = run_steps(any_fmu, "fixed", [1e-3] * 1000, integers)
+        # Some RMS may be exactly 0 (the paper excitation is planar: no cabinet.Fz).
+        assert all(x >= 0.0 for x in fixed) and any(x > 0.0 for x in fixed), (integers, fixed)
+        for name, steps in [("uneven", uneven(1.0, 5)), ("tiny-last", [1e-3] * 1000 + [1e-16]), ("one", [1.0])]:
+            other = run_steps(any_fmu, name, steps, integers)
+            for a, b in zip(other, fixed):
+                assert abs(a - b) <= 1e-9 * b, (integers, name, other, fixed)
 
 
 def test_every_sampled_bit_flip_of_a_state_is_refused(any_fmu):

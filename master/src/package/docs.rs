@@ -99,7 +99,18 @@ shell): connect it to the outputs of the same names of CompressorShell, and <cod
     page(
         model,
         "a hermetic compressor on four helical springs",
-        &[intro, COMPRESSOR_BODY, NUMERICS, FMPY_EXAMPLE].concat(),
+        &[
+            intro,
+            COMPRESSOR_BODY,
+            NUMERICS,
+            &fmpy_example(
+                model.identifier,
+                "{'spring.d': 1.8e-3, 'spring.mode': 1, 'spring.material': 4}",
+                "'sensor.ax', 'sensor.ay', 'sensor.az', 'rms.objective', 'base.Fx'",
+                "rms.objective",
+            ),
+        ]
+        .concat(),
     )
 }
 
@@ -130,7 +141,17 @@ value; each is a parameter with a range.</p>
     page(
         model,
         "the compressor shell on four grommets",
-        &[body, NUMERICS].concat(),
+        &[
+            body,
+            NUMERICS,
+            &fmpy_example(
+                model.identifier,
+                "{'load.Fz': -10.0, 'grommet.kz': 1.2e5}",
+                "'shell.z', 'cabinet.Fz', 'rms.cabinet.F'",
+                "cabinet.Fz",
+            ),
+        ]
+        .concat(),
     )
 }
 
@@ -150,7 +171,18 @@ the coupled periodic steady state of the start speed (<code>start.mode</code>).<
     page(
         model,
         "the compressor in its shell on grommets, coupled exactly",
-        &[intro, COMPRESSOR_BODY, NUMERICS].concat(),
+        &[
+            intro,
+            COMPRESSOR_BODY,
+            NUMERICS,
+            &fmpy_example(
+                model.identifier,
+                "{'start.mode': 2, 'grommet.kz': 1.2e5}",
+                "'sensor.ax', 'shellSensor.ax', 'cabinet.Fx', 'rms.cabinet.F'",
+                "rms.cabinet.F",
+            ),
+        ]
+        .concat(),
     )
 }
 
@@ -178,13 +210,18 @@ loaded length <code>h_s = L_s + xi m g / K</code>; lateral rate <code>k' = K / (
 </ul>
 "#;
 
-/// The compressor FMU's example.
-const FMPY_EXAMPLE: &str = r#"<h2>Using it from FMPy</h2>
+/// An FMPy example for the page of `identifier`: a run with `start_values`
+/// (a Python dict) printing the last value of `printed` among `outputs`.
+fn fmpy_example(identifier: &str, start_values: &str, outputs: &str, printed: &str) -> String {
+    format!(
+        r#"<h2>Using it from FMPy</h2>
 <pre>
 from fmpy import simulate_fmu
-result = simulate_fmu('CompressorSuspension.fmu', stop_time=1.0, output_interval=1e-3,
-                      start_values={'spring.d': 1.8e-3, 'spring.mode': 1, 'spring.material': 4},
-                      output=['sensor.ax', 'sensor.ay', 'sensor.az', 'rms.objective', 'base.Fx'])
-print(result['rms.objective'][-1])
+result = simulate_fmu('{identifier}.fmu', stop_time=1.0, output_interval=1e-3,
+                      start_values={start_values},
+                      output=[{outputs}])
+print(result['{printed}'][-1])
 </pre>
-"#;
+"#
+    )
+}
