@@ -15,12 +15,15 @@
 // (the coupled step ran twice as slow that way).
 #![allow(clippy::op_ref)]
 
-use nalgebra::{SMatrix, SVector, Vector6};
+use nalgebra::{SMatrix, SVector, Vector3, Vector6};
 
 use crate::model::coupled::{Coupled, COUPLED_DOF};
 use crate::model::error::ModelError;
 use crate::model::integrate::Outputs;
-use crate::model::linear::{second_order_system, side_by_side, LinearCore, LinearSystem};
+use crate::model::linear::{
+    harmonic_column, harmonic_rotation, second_order_system, side_by_side, LinearCore,
+    LinearSystem, PeriodicCoefficients,
+};
 use crate::model::modes::modes;
 use crate::model::shell_integrate::ShellOutputs;
 use crate::model::steady::PeriodicSolution;
@@ -125,6 +128,18 @@ pub struct CoupledIntegrator {
     minv_stiffness: Matrix12,
     minv_damping: Matrix12,
     minv_force: SMatrix<f64, COUPLED_DOF, 2>,
+    /// `[K_g, C_g]` on the state: the cabinet load.
+    cabinet_rows: SMatrix<f64, 6, 24>,
+    /// Those maps' rows per body (compressor, shell), for one body's acceleration alone.
+    body_rows: [BodyRows; 2],
+}
+
+/// Rows `6 b..6 b + 6` of `M^-1 F_map`, `M^-1 K`, `M^-1 C` for body `b`.
+#[derive(Clone, Debug)]
+struct BodyRows {
+    force: SMatrix<f64, 6, 2>,
+    stiffness: SMatrix<f64, 6, COUPLED_DOF>,
+    damping: SMatrix<f64, 6, COUPLED_DOF>,
 }
 
 impl CoupledIntegrator {
@@ -146,12 +161,9 @@ impl CoupledIntegrator {
         output_state
             .fixed_rows_mut::<3>(0)
             .copy_from(&(coupled.sensor_map * system.fixed_rows::<12>(12)));
-        output_state
-            .fixed_rows_mut::<6>(3)
-            .copy_from(&side_by_side::<6, 12, 24>(
-                &coupled.cabinet_stiffness,
-                &coupled.cabinet_damping,
-            ));
+        let cabinet_rows =
+            side_by_side::<6, 12, 24>(&coupled.cabinet_stiffness, &coupled.cabinet_damping);
+        output_state.fixed_rows_mut::<6>(3).copy_from(&cabinet_rows);
         let mut output_force = SMatrix::<f64, SQUARED, 2>::zeros();
         output_force
             .fixed_rows_mut::<3>(0)
@@ -166,9 +178,16 @@ impl CoupledIntegrator {
             output_force,
             output_input: SMatrix::zeros(),
         })?;
+        let body_rows = [0, 6].map(|first| BodyRows {
+            force: minv_force.fixed_rows::<6>(first).into_owned(),
+            stiffness: minv_stiffness.fixed_rows::<6>(first).into_owned(),
+            damping: minv_damping.fixed_rows::<6>(first).into_owned(),
+        });
         Ok(CoupledIntegrator {
             coupled: coupled.clone(),
             core,
+            cabinet_rows,
+            body_rows,
             minv_stiffness,
             minv_damping,
             minv_force,
@@ -219,6 +238,8 @@ impl CoupledIntegrator {
         integral: Option<&mut [f64; SQUARED]>,
     ) -> Result<(), ModelError> {
         let mut x = state.packed();
+        let (coupled, cabinet) = (&self.coupled, &self.cabinet_rows);
+        let solver = |omega: f64| periodic_coefficients(coupled, cabinet, omega);
         self.core.step(
             &mut x,
             &mut state.angle,
@@ -227,7 +248,7 @@ impl CoupledIntegrator {
             alpha,
             None,
             integral,
-            None,
+            Some(&solver),
         )?;
         state.unpack(&x);
         state.time += h;
@@ -235,30 +256,100 @@ impl CoupledIntegrator {
     }
 
     /// Outputs of `state` with the crank at speed `omega`, acceleration `alpha`.
+    /// Each field is also available alone: [`CoupledIntegrator::accelerations`],
+    /// [`CoupledIntegrator::sensor_acceleration`],
+    /// [`CoupledIntegrator::shell_sensor_acceleration`],
+    /// [`CoupledIntegrator::base_load`], [`CoupledIntegrator::cabinet_load`].
     pub fn outputs(&self, state: &CoupledState, omega: f64, alpha: f64) -> CoupledOutputs {
         let c = &self.coupled;
-        let (sin, cos) = self.core.sin_cos(state.angle);
-        let force = c.compressor.excitation.force_trig(sin, cos, omega, alpha);
-        let (x, v) = state.coordinates();
-        let acc = &self.minv_force * force - &self.minv_stiffness * x - &self.minv_damping * v;
-        let cg_acc = acc.fixed_rows::<6>(0).into_owned();
-        let shell_acc = acc.fixed_rows::<6>(6).into_owned();
-        let model = &c.compressor;
+        let (cg_acc, shell_acc) = self.accelerations(state, omega, alpha);
         CoupledOutputs {
             compressor: Outputs {
-                sensor_acc: &model.sensor_map * cg_acc,
+                sensor_acc: &c.compressor.sensor_map * cg_acc,
                 cg_acc,
                 q: state.q,
                 v: state.v,
-                base: model.shell_load(&state.q, &state.v, &state.shell_q, &state.shell_v),
+                base: self.base_load(state),
             },
             shell: ShellOutputs {
                 q: state.shell_q,
                 v: state.shell_v,
                 sensor_acc: &c.shell.sensor_map * shell_acc,
-                cabinet: c.shell.cabinet_load(&state.shell_q, &state.shell_v),
+                cabinet: self.cabinet_load(state),
             },
         }
+    }
+
+    /// The compressor's CG acceleration `q''` and the shell's at B, `q_s''`
+    /// [m/s^2, rad/s^2].
+    pub fn accelerations(
+        &self,
+        state: &CoupledState,
+        omega: f64,
+        alpha: f64,
+    ) -> (Vector6<f64>, Vector6<f64>) {
+        let c = &self.coupled;
+        let (sin, cos) = self.core.sin_cos(state.angle);
+        let force = c.compressor.excitation.force_trig(sin, cos, omega, alpha);
+        let (x, v) = state.coordinates();
+        let acc = &self.minv_force * force - &self.minv_stiffness * x - &self.minv_damping * v;
+        (
+            acc.fixed_rows::<6>(0).into_owned(),
+            acc.fixed_rows::<6>(6).into_owned(),
+        )
+    }
+
+    /// One body's acceleration (`first` 0: the compressor, 6: the shell), the rows `first..first + 6` of
+    /// [`CoupledIntegrator::accelerations`] with the same bits (each row's
+    /// products run in the same order) at half the products.
+    fn body_acceleration(
+        &self,
+        state: &CoupledState,
+        omega: f64,
+        alpha: f64,
+        first: usize,
+    ) -> Vector6<f64> {
+        let c = &self.coupled;
+        let (sin, cos) = self.core.sin_cos(state.angle);
+        let force = c.compressor.excitation.force_trig(sin, cos, omega, alpha);
+        let (x, v) = state.coordinates();
+        let body = &self.body_rows[first / 6];
+        &body.force * force - &body.stiffness * x - &body.damping * v
+    }
+
+    /// The compressor's sensor acceleration [m/s^2]
+    /// ([`Outputs::sensor_acc`] of [`CoupledOutputs::compressor`]).
+    pub fn sensor_acceleration(
+        &self,
+        state: &CoupledState,
+        omega: f64,
+        alpha: f64,
+    ) -> Vector3<f64> {
+        &self.coupled.compressor.sensor_map * (self.body_acceleration(state, omega, alpha, 0))
+    }
+
+    /// The shell's sensor acceleration [m/s^2] ([`ShellOutputs::sensor_acc`]).
+    pub fn shell_sensor_acceleration(
+        &self,
+        state: &CoupledState,
+        omega: f64,
+        alpha: f64,
+    ) -> Vector3<f64> {
+        &self.coupled.shell.sensor_map * (self.body_acceleration(state, omega, alpha, 6))
+    }
+
+    /// The springs' load on the moving shell at B, `f_B` [N, N m] ([`Outputs::base`]).
+    pub fn base_load(&self, state: &CoupledState) -> Vector6<f64> {
+        self.coupled
+            .compressor
+            .shell_load(&state.q, &state.v, &state.shell_q, &state.shell_v)
+    }
+
+    /// Force [N] and moment [N m] into the cabinet ([`ShellOutputs::cabinet`]).
+    pub fn cabinet_load(&self, state: &CoupledState) -> Vector6<f64> {
+        self.coupled
+            .shell
+            .cabinet_load(&state.shell_q, &state.shell_v)
     }
 
     /// Total mechanical energy `x'^T M_c x' / 2 + x^T K_c x / 2` [J].
@@ -268,9 +359,69 @@ impl CoupledIntegrator {
     }
 }
 
+/// The coupled periodic state and square-integrated outputs at `omega` from
+/// the same harmonic balance as [`CoupledState::periodic`] ([`PeriodicSolution`]):
+/// a state started there stays exactly on the core's periodic solution, its
+/// transient exactly zero (so the square integrals skip the transient terms).
+fn periodic_coefficients(
+    coupled: &Coupled,
+    cabinet_rows: &SMatrix<f64, 6, 24>,
+    omega: f64,
+) -> Result<PeriodicCoefficients<24, SQUARED>, ModelError> {
+    let solution = PeriodicSolution::solve(coupled, omega)?;
+    let mut state = SMatrix::<f64, 24, 4>::zeros();
+    for (harmonic, (position, velocity)) in solution.harmonics.iter().zip(solution.coefficients()) {
+        let column = harmonic_column(harmonic.order)?;
+        state
+            .fixed_view_mut::<COUPLED_DOF, 2>(0, column)
+            .copy_from(&position);
+        state
+            .fixed_view_mut::<COUPLED_DOF, 2>(COUPLED_DOF, column)
+            .copy_from(&velocity);
+    }
+    let mut output = SMatrix::<f64, SQUARED, 4>::zeros();
+    output.fixed_rows_mut::<3>(0).copy_from(
+        &(coupled.sensor_map
+            * state.fixed_rows::<COUPLED_DOF>(COUPLED_DOF)
+            * harmonic_rotation(omega)),
+    );
+    output
+        .fixed_rows_mut::<6>(3)
+        .copy_from(&(cabinet_rows * state));
+    Ok(PeriodicCoefficients { state, output })
+}
+
 fn pack(x: &Vector12, v: &Vector12) -> Vector24 {
     let mut out = Vector24::zeros();
     out.fixed_rows_mut::<12>(0).copy_from(x);
     out.fixed_rows_mut::<12>(12).copy_from(v);
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::presets;
+
+    #[test]
+    fn outputs_alone_have_the_bits_of_outputs() {
+        // One body's rows of the accelerations alone sum in the same order as
+        // the whole product: the per-output methods equal `outputs` bit for bit.
+        let coupled = Coupled::new(&presets::load("paper").unwrap()).unwrap();
+        let mut integrator = CoupledIntegrator::new(&coupled).unwrap();
+        let mut state = CoupledState::rest(0.0);
+        state.angle = 0.7;
+        let omega = coupled.omega();
+        for n in 0..50 {
+            let alpha = 30.0 * f64::from(n % 2);
+            integrator.step(&mut state, 1e-3, omega, alpha).unwrap();
+            let out = integrator.outputs(&state, omega, alpha);
+            let sensor = integrator.sensor_acceleration(&state, omega, alpha);
+            assert_eq!(out.compressor.sensor_acc, sensor);
+            let shell_sensor = integrator.shell_sensor_acceleration(&state, omega, alpha);
+            assert_eq!(out.shell.sensor_acc, shell_sensor);
+            assert_eq!(out.compressor.base, integrator.base_load(&state));
+            assert_eq!(out.shell.cabinet, integrator.cabinet_load(&state));
+        }
+    }
 }

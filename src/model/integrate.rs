@@ -31,7 +31,8 @@ use nalgebra::{SMatrix, SVector, Vector3, Vector6};
 
 use crate::model::error::ModelError;
 use crate::model::linear::{
-    second_order_system, InputRamp, LinearCore, LinearSystem, PeriodicCoefficients, MAX_ORDER,
+    harmonic_column, harmonic_rotation, second_order_system, InputRamp, LinearCore, LinearSystem,
+    PeriodicCoefficients,
 };
 use crate::model::modes::modes;
 use crate::model::steady::PeriodicSolution;
@@ -311,26 +312,46 @@ impl Integrator {
     }
 
     /// Outputs of `state` with the crank at speed `omega`, acceleration `alpha`
-    /// and the shell at rest.
+    /// and the shell at rest. Each field is also available alone, with the
+    /// same arithmetic and so the same bits: [`Integrator::cg_acceleration`],
+    /// [`Integrator::sensor_acceleration`], [`Integrator::base_load`].
     pub fn outputs(&self, state: &State, omega: f64, alpha: f64) -> Outputs {
-        let (sin, cos) = self.core.sin_cos(state.angle);
-        let force = self.model.excitation.force_trig(sin, cos, omega, alpha);
-        let cg_acc = &self.minv_force * force
-            - &self.minv_stiffness * state.q
-            - &self.minv_damping * state.v;
+        let cg_acc = self.cg_acceleration(state, omega, alpha);
         Outputs {
-            sensor_acc: &self.model.sensor_map * cg_acc,
+            sensor_acc: self.sensor_of(&cg_acc),
             cg_acc,
             q: state.q,
             v: state.v,
-            base: &self.model.base_stiffness * (state.q + state.v * self.model.beta),
+            base: self.base_load(state),
         }
+    }
+
+    /// CG linear [m/s^2] and angular [rad/s^2] acceleration `q''` of `state`,
+    /// the shell at rest ([`Outputs::cg_acc`]).
+    pub fn cg_acceleration(&self, state: &State, omega: f64, alpha: f64) -> Vector6<f64> {
+        let (sin, cos) = self.core.sin_cos(state.angle);
+        let force = self.model.excitation.force_trig(sin, cos, omega, alpha);
+        &self.minv_force * force - &self.minv_stiffness * state.q - &self.minv_damping * state.v
+    }
+
+    /// Sensor-point acceleration [m/s^2] of `state`, the shell at rest
+    /// ([`Outputs::sensor_acc`], without the base load's products).
+    pub fn sensor_acceleration(&self, state: &State, omega: f64, alpha: f64) -> Vector3<f64> {
+        self.sensor_of(&self.cg_acceleration(state, omega, alpha))
+    }
+
+    /// Force [N] and moment about the base centre [N m] on the rigid shell,
+    /// `f_B` ([`Outputs::base`]).
+    pub fn base_load(&self, state: &State) -> Vector6<f64> {
+        &self.model.base_stiffness * (state.q + state.v * self.model.beta)
     }
 
     /// Outputs of `state` with the shell at B moving as `shell` at the same
     /// instant (its values `q`, `v`; the derivatives do not enter): the
     /// spring deflections `T(r_i) q - T(rho_i) q_s` set the accelerations and
-    /// the load on the shell `f_B` (docs/model.md §11.2).
+    /// the load on the shell `f_B` (docs/model.md §11.2). Each field is also
+    /// available alone with the same bits: [`Integrator::cg_acceleration_with_shell`],
+    /// [`Integrator::sensor_acceleration_with_shell`], [`Integrator::base_load_with_shell`].
     pub fn outputs_with_shell(
         &self,
         state: &State,
@@ -338,14 +359,55 @@ impl Integrator {
         alpha: f64,
         shell: &ShellMotion,
     ) -> Outputs {
-        let mut out = self.outputs(state, omega, alpha);
-        if shell.q.iter().chain(shell.v.iter()).all(|c| *c == 0.0) {
-            return out;
+        let cg_acc = self.cg_acceleration_with_shell(state, omega, alpha, shell);
+        Outputs {
+            sensor_acc: self.sensor_of(&cg_acc),
+            cg_acc,
+            q: state.q,
+            v: state.v,
+            base: self.base_load_with_shell(state, shell),
         }
-        out.cg_acc += &self.minv_coupling[0] * shell.q + &self.minv_coupling[1] * shell.v;
-        out.sensor_acc = &self.model.sensor_map * out.cg_acc;
-        out.base -= &self.model.shell_stiffness * shell.q + &self.model.shell_damping * shell.v;
-        out
+    }
+
+    /// [`Integrator::cg_acceleration`] with the shell moving as `shell`.
+    pub fn cg_acceleration_with_shell(
+        &self,
+        state: &State,
+        omega: f64,
+        alpha: f64,
+        shell: &ShellMotion,
+    ) -> Vector6<f64> {
+        let cg_acc = self.cg_acceleration(state, omega, alpha);
+        if shell_at_rest(shell) {
+            return cg_acc;
+        }
+        cg_acc + (&self.minv_coupling[0] * shell.q + &self.minv_coupling[1] * shell.v)
+    }
+
+    /// [`Integrator::sensor_acceleration`] with the shell moving as `shell`.
+    pub fn sensor_acceleration_with_shell(
+        &self,
+        state: &State,
+        omega: f64,
+        alpha: f64,
+        shell: &ShellMotion,
+    ) -> Vector3<f64> {
+        self.sensor_of(&self.cg_acceleration_with_shell(state, omega, alpha, shell))
+    }
+
+    /// [`Integrator::base_load`] with the shell moving as `shell`: the load of
+    /// the springs and dampers on it, `f_B`.
+    pub fn base_load_with_shell(&self, state: &State, shell: &ShellMotion) -> Vector6<f64> {
+        let base = self.base_load(state);
+        if shell_at_rest(shell) {
+            return base;
+        }
+        base - (&self.model.shell_stiffness * shell.q + &self.model.shell_damping * shell.v)
+    }
+
+    /// Sensor-point acceleration from the CG acceleration.
+    fn sensor_of(&self, cg_acc: &Vector6<f64>) -> Vector3<f64> {
+        &self.model.sensor_map * cg_acc
     }
 
     /// Total mechanical energy `q'^T M q' / 2 + q^T K q / 2` [J].
@@ -353,6 +415,12 @@ impl Integrator {
         0.5 * state.v.dot(&(self.model.mass * state.v))
             + 0.5 * state.q.dot(&(self.model.stiffness * state.q))
     }
+}
+
+/// Whether the shell's displacement and velocity are zero (its derivatives do
+/// not enter the outputs).
+fn shell_at_rest(shell: &ShellMotion) -> bool {
+    shell.q.iter().chain(shell.v.iter()).all(|c| *c == 0.0)
 }
 
 /// The compressor's periodic state and sensor acceleration at `omega` from its
@@ -364,34 +432,10 @@ fn periodic_coefficients(
     let solution = PeriodicSolution::solve(model, omega)?;
     let mut coefficients = SMatrix::<f64, 12, 4>::zeros();
     for (harmonic, c) in solution.harmonics.iter().zip(solution.state_coefficients()) {
-        if harmonic.order == 0 || harmonic.order > MAX_ORDER {
-            return Err(ModelError::InvalidRequest(format!(
-                "force harmonic {} is beyond the integrator's {MAX_ORDER}",
-                harmonic.order
-            )));
-        }
-        let column = 2 * (harmonic.order as usize - 1);
+        let column = harmonic_column(harmonic.order)?;
         coefficients.fixed_columns_mut::<2>(column).copy_from(&c);
     }
-    // q_p'' = C_v d/dt [cos a, sin a, cos 2a, sin 2a] = C_v Omega [...].
-    let rotation = SMatrix::<f64, 4, 4>::new(
-        0.0,
-        -omega,
-        0.0,
-        0.0, //
-        omega,
-        0.0,
-        0.0,
-        0.0, //
-        0.0,
-        0.0,
-        0.0,
-        -2.0 * omega, //
-        0.0,
-        0.0,
-        2.0 * omega,
-        0.0,
-    );
+    let rotation = harmonic_rotation(omega);
     let output = model.sensor_map * coefficients.fixed_rows::<6>(6) * rotation;
     Ok(PeriodicCoefficients {
         state: coefficients,
@@ -427,6 +471,37 @@ mod tests {
             sum += acc(&integrator, &state, k).map(|a| a * a) * weight;
         }
         (sum * (dt / 3.0)).into()
+    }
+
+    #[test]
+    fn outputs_alone_have_the_bits_of_outputs() {
+        // The FMU computes only what is read: each per-output method must
+        // return exactly what `outputs` does (bit for bit, no tolerance).
+        let model = Model::new(&presets::paper()).unwrap();
+        let mut integrator = Integrator::new(&model).unwrap();
+        let mut state = State::rest(0.0);
+        state.angle = 0.7;
+        let shell = ShellMotion {
+            q: Vector6::repeat(2e-6),
+            v: Vector6::repeat(-1e-4),
+            ..ShellMotion::at_rest()
+        };
+        for n in 0..50 {
+            let (omega, alpha) = (model.omega + f64::from(n), 30.0 * f64::from(n % 2));
+            integrator.step(&mut state, 1e-3, omega, alpha).unwrap();
+            let out = integrator.outputs(&state, omega, alpha);
+            assert_eq!(out.cg_acc, integrator.cg_acceleration(&state, omega, alpha));
+            assert_eq!(
+                out.sensor_acc,
+                integrator.sensor_acceleration(&state, omega, alpha)
+            );
+            assert_eq!(out.base, integrator.base_load(&state));
+            let moving = integrator.outputs_with_shell(&state, omega, alpha, &shell);
+            assert_ne!(moving.base, out.base);
+            let sensor = integrator.sensor_acceleration_with_shell(&state, omega, alpha, &shell);
+            assert_eq!(moving.sensor_acc, sensor);
+            assert_eq!(moving.base, integrator.base_load_with_shell(&state, &shell));
+        }
     }
 
     #[test]
