@@ -1,7 +1,8 @@
 //! What the three bindings share: the inputs that follow their derivative
 //! over a step, the running square integrals behind the `rms.*` outputs, the
-//! settings' and inputs' checks, the spring's derived values, and the bound
-//! that makes a step's finiteness check on the state enough.
+//! settings' and inputs' checks, the spring's derived values, the lazy read
+//! of an output group, and the bound that makes a step's finiteness check on
+//! the state enough.
 
 use std::f64::consts::TAU;
 
@@ -28,6 +29,21 @@ pub const STATE_LIMIT: f64 = 1e100;
 /// Whether every value is finite and within [`STATE_LIMIT`] (NaN is not).
 pub fn bounded<'a>(values: impl IntoIterator<Item = &'a f64>) -> bool {
     values.into_iter().all(|x| x.abs() <= STATE_LIMIT)
+}
+
+/// An output group of one instant read lazily: the value `slot` of `model`
+/// holds, else `compute`'s, kept there (the bindings compute on a read only
+/// the group read and drop every group when a value changes).
+pub fn read_once<M, T: Copy, E>(
+    model: &mut M,
+    slot: fn(&mut M) -> &mut Option<T>,
+    compute: impl FnOnce(&mut M) -> Result<T, E>,
+) -> Result<T, E> {
+    if let Some(value) = *slot(model) {
+        return Ok(value);
+    }
+    let value = compute(model)?;
+    Ok(*slot(model).insert(value))
 }
 
 /// The start mode numbered `value` (as `fmi2SetInteger` passes it).

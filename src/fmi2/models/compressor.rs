@@ -3,10 +3,13 @@
 //! generic FMI layer serves it.
 //!
 //! Inputs: `crank.speed` and the twelve `shell.*` values, each with its first
-//! derivative over the next step. A step advances the state only; the
-//! outputs are computed when first read and kept until a value changes.
+//! derivative over the next step. A step advances the state only; an output
+//! group (the sensor acceleration, the CG acceleration, the base load) is
+//! computed alone when first read and kept until a value changes.
 
 use std::f64::consts::TAU;
+
+use nalgebra::{Vector3, Vector6};
 
 use crate::fmi2::binding::Binding;
 use crate::fmi2::clock::Clock;
@@ -17,7 +20,7 @@ use crate::fmi2::models::compressor_variables::{
 };
 use crate::fmi2::table::Variable;
 use crate::model::params::{check_value, Param};
-use crate::model::{Integrator, Model, ModelError, Outputs, StartMode, State};
+use crate::model::{Integrator, Model, ModelError, Outputs, ShellMotion, StartMode, State};
 
 /// The compressor model of one instance.
 pub struct Compressor {
@@ -26,9 +29,36 @@ pub struct Compressor {
     integrator: Option<Integrator>,
     /// Natural frequencies of that model [Hz], computed on first use.
     frequencies: Option<Vec<f64>>,
-    /// The outputs now, once computed; dropped whenever a value changes.
-    outputs: Option<Outputs>,
+    /// The output groups now, each once read; dropped whenever a value changes.
+    reads: Reads,
 }
+
+/// The output groups of one instant, each computed alone when first read
+/// (the sensor acceleration without the base load, ...) with the bits of
+/// [`Integrator::outputs_with_shell`].
+#[derive(Default)]
+struct Reads {
+    /// The body's state (`cg.x`, `cg.vx`, ..., the crank angle).
+    state: Option<State>,
+    sensor_acc: Option<Vector3<f64>>,
+    cg_acc: Option<Vector6<f64>>,
+    base: Option<Vector6<f64>>,
+}
+
+impl From<(State, &Outputs)> for Reads {
+    fn from((state, outputs): (State, &Outputs)) -> Self {
+        Reads {
+            state: Some(state),
+            sensor_acc: Some(outputs.sensor_acc),
+            cg_acc: Some(outputs.cg_acc),
+            base: Some(outputs.base),
+        }
+    }
+}
+
+/// One output group of the integrator at a state, crank speed and
+/// acceleration [rad/s, rad/s^2] and shell motion.
+type Group<T> = fn(&Integrator, &State, f64, f64, &ShellMotion) -> T;
 
 /// Whether every output of one instant is finite: their sum is, unless one
 /// is NaN or infinite (or they are so large that the sum overflows, which
@@ -92,18 +122,23 @@ impl Compressor {
         }
     }
 
-    fn outputs(&mut self, clock: &Clock) -> Result<&Outputs, ModelError> {
-        Ok(match self.outputs {
-            Some(ref outputs) => outputs,
-            None => {
-                let state = self.current_state(clock)?;
-                let (omega, alpha) = (self.omega(), self.alpha_now());
-                let shell = self.state.shell_now();
-                let outputs = self
-                    .integrator()?
-                    .outputs_with_shell(&state, omega, alpha, &shell);
-                self.outputs.insert(outputs)
-            }
+    /// [`Compressor::current_state`], kept until a value changes.
+    fn state_now(&mut self, clock: &Clock) -> Result<State, ModelError> {
+        common::read_once(self, |m| &mut m.reads.state, |m| m.current_state(clock))
+    }
+
+    /// The output group `compute` now, kept in `slot` until a value changes.
+    fn group<T: Copy>(
+        &mut self,
+        clock: &Clock,
+        slot: fn(&mut Self) -> &mut Option<T>,
+        compute: Group<T>,
+    ) -> Result<T, ModelError> {
+        common::read_once(self, slot, |m| {
+            let state = m.state_now(clock)?;
+            let (omega, alpha) = (m.omega(), m.alpha_now());
+            let shell = m.state.shell_now();
+            Ok(compute(m.integrator()?, &state, omega, alpha, &shell))
         })
     }
 
@@ -127,14 +162,28 @@ impl Compressor {
                 .state
                 .rms
                 .combined(0..3, self.state.rms_duration(clock)),
-            Signal::CrankAngle => self.current_state(clock)?.angle,
-            Signal::SensorAcceleration(i) => self.outputs(clock)?.sensor_acc[i as usize],
-            Signal::CgAcceleration(i) => self.outputs(clock)?.cg_acc[i as usize],
-            Signal::CgDisplacement(i) => self.outputs(clock)?.q[i as usize],
-            Signal::CgVelocity(i) => self.outputs(clock)?.v[i as usize],
-            Signal::BaseLoad(i) => self.outputs(clock)?.base[i as usize],
+            Signal::CrankAngle => self.state_now(clock)?.angle,
+            Signal::SensorAcceleration(i) => {
+                let sensor: Group<Vector3<f64>> = |integrator, state, omega, alpha, shell| {
+                    integrator.sensor_acceleration_with_shell(state, omega, alpha, shell)
+                };
+                self.group(clock, |m| &mut m.reads.sensor_acc, sensor)?[i as usize]
+            }
+            Signal::CgAcceleration(i) => {
+                let cg: Group<Vector6<f64>> = |integrator, state, omega, alpha, shell| {
+                    integrator.cg_acceleration_with_shell(state, omega, alpha, shell)
+                };
+                self.group(clock, |m| &mut m.reads.cg_acc, cg)?[i as usize]
+            }
+            Signal::CgDisplacement(i) => self.state_now(clock)?.q[i as usize],
+            Signal::CgVelocity(i) => self.state_now(clock)?.v[i as usize],
+            Signal::BaseLoad(i) => {
+                let base: Group<Vector6<f64>> =
+                    |integrator, state, _, _, shell| integrator.base_load_with_shell(state, shell);
+                self.group(clock, |m| &mut m.reads.base, base)?[i as usize]
+            }
             Signal::MountExcursion => {
-                let q = self.outputs(clock)?.q;
+                let q = self.state_now(clock)?.q;
                 self.integrator()?.model().mount_excursion(&q)
             }
             other => {
@@ -150,7 +199,7 @@ impl Compressor {
     fn parameters_changed(&mut self) {
         self.integrator = None;
         self.frequencies = None;
-        self.outputs = None;
+        self.reads = Reads::default();
     }
 }
 
@@ -192,7 +241,7 @@ impl Binding for Compressor {
             state: CompressorState::fresh(),
             integrator: None,
             frequencies: None,
-            outputs: None,
+            reads: Reads::default(),
         }
     }
 
@@ -223,7 +272,7 @@ impl Binding for Compressor {
     }
 
     fn write(&mut self, source: Source, value: f64) -> Result<(), String> {
-        self.outputs = None;
+        self.reads = Reads::default();
         match source {
             Source::Parameter(p) => {
                 if p == Param::CrankSpeed {
@@ -259,7 +308,7 @@ impl Binding for Compressor {
             Source::Input(Input::ShellMotion(k)) => self.state.shell.rate[k as usize] = value,
             _ => return Err("only crank.speed and shell.* are inputs".to_string()),
         }
-        self.outputs = None;
+        self.reads = Reads::default();
         Ok(())
     }
 
@@ -269,7 +318,7 @@ impl Binding for Compressor {
         let start = self.initial_state(clock).map_err(|e| e.to_string())?;
         self.state.motion = MotionState::from(&start);
         self.state.rms = common::RunningSquares::zero(3);
-        self.outputs = None;
+        self.reads = Reads::default();
         Ok(())
     }
 
@@ -324,7 +373,7 @@ impl Binding for Compressor {
         self.state.speed_rate_now = rate;
         self.state.speed_rate = 0.0;
         self.state.rms.add(&integral);
-        self.outputs = None;
+        self.reads = Reads::default();
         Ok(())
     }
 
@@ -340,7 +389,7 @@ impl Binding for Compressor {
             state,
             integrator: None,
             frequencies: None,
-            outputs: None,
+            reads: Reads::default(),
         };
         if !clock.is_initialised() {
             return Ok(model);
@@ -348,8 +397,9 @@ impl Binding for Compressor {
         let refused = |e: ModelError| format!("the saved parameters are refused: {e}");
         let integrator =
             Integrator::new(&Model::new(&model.state.params).map_err(refused)?).map_err(refused)?;
+        let state = model.state.motion.state(clock.time);
         let outputs = integrator.outputs_with_shell(
-            &model.state.motion.state(clock.time),
+            &state,
             model.omega(),
             model.alpha_now(),
             &model.state.shell_now(),
@@ -359,7 +409,7 @@ impl Binding for Compressor {
             return Err("the saved state gives outputs that are not finite".to_string());
         }
         model.integrator = Some(integrator);
-        model.outputs = Some(outputs);
+        model.reads = Reads::from((state, &outputs));
         Ok(model)
     }
 }

@@ -4,9 +4,12 @@
 //!
 //! Input: `crank.speed` (with its first derivative). Start at rest or on the
 //! coupled periodic steady state of the start speed. A step advances the
-//! state only; the outputs are computed when first read.
+//! state only; an output group (the compressor's sensor acceleration, the
+//! shell's, the base load, ...) is computed alone when first read.
 
 use std::f64::consts::TAU;
+
+use nalgebra::{Vector3, Vector6};
 
 use crate::fmi2::binding::Binding;
 use crate::fmi2::clock::Clock;
@@ -16,8 +19,7 @@ use crate::fmi2::models::sources::{Derived, Setting, Signal, Source};
 use crate::fmi2::table::Variable;
 use crate::model::params::{check_value, Param};
 use crate::model::{
-    modes, Coupled, CoupledIntegrator, CoupledOutputs, CoupledState, ModelError, Parameters,
-    StartMode,
+    modes, Coupled, CoupledIntegrator, CoupledState, ModelError, Parameters, StartMode,
 };
 
 /// Square-integrated outputs: the compressor sensor acceleration (3), then
@@ -117,9 +119,27 @@ pub struct CompressorInShell {
     integrator: Option<CoupledIntegrator>,
     /// Its natural frequencies [Hz], computed on first use.
     frequencies: Option<Vec<f64>>,
-    /// The outputs now, once computed; dropped whenever a value changes.
-    outputs: Option<CoupledOutputs>,
+    /// The output groups now, each once read; dropped whenever a value changes.
+    reads: Reads,
 }
+
+/// The output groups of one instant, each computed alone when first read
+/// (the compressor's sensor acceleration without the shell's rows, ...) with
+/// the bits of [`CoupledIntegrator::outputs`].
+#[derive(Default)]
+struct Reads {
+    /// Both bodies' state (`cg.*`, `shell.*`, the crank angle).
+    state: Option<CoupledState>,
+    sensor_acc: Option<Vector3<f64>>,
+    cg_acc: Option<Vector6<f64>>,
+    base: Option<Vector6<f64>>,
+    shell_sensor_acc: Option<Vector3<f64>>,
+    cabinet: Option<Vector6<f64>>,
+}
+
+/// One output group of the integrator at a state and crank speed and
+/// acceleration [rad/s, rad/s^2].
+type Group<T> = fn(&CoupledIntegrator, &CoupledState, f64, f64) -> T;
 
 impl CompressorInShell {
     /// The model's serialisable values (for tests).
@@ -159,15 +179,22 @@ impl CompressorInShell {
         }
     }
 
-    fn outputs(&mut self, clock: &Clock) -> Result<&CoupledOutputs, ModelError> {
-        Ok(match self.outputs {
-            Some(ref outputs) => outputs,
-            None => {
-                let state = self.current_state(clock)?;
-                let (omega, alpha) = (self.omega(), omega_of(self.state.speed_rate_now));
-                let outputs = self.integrator()?.outputs(&state, omega, alpha);
-                self.outputs.insert(outputs)
-            }
+    /// [`CompressorInShell::current_state`], kept until a value changes.
+    fn state_now(&mut self, clock: &Clock) -> Result<CoupledState, ModelError> {
+        common::read_once(self, |m| &mut m.reads.state, |m| m.current_state(clock))
+    }
+
+    /// The output group `compute` now, kept in `slot` until a value changes.
+    fn group<T: Copy>(
+        &mut self,
+        clock: &Clock,
+        slot: fn(&mut Self) -> &mut Option<T>,
+        compute: Group<T>,
+    ) -> Result<T, ModelError> {
+        common::read_once(self, slot, |m| {
+            let state = m.state_now(clock)?;
+            let (omega, alpha) = (m.omega(), omega_of(m.state.speed_rate_now));
+            Ok(compute(m.integrator()?, &state, omega, alpha))
         })
     }
 
@@ -190,27 +217,46 @@ impl CompressorInShell {
             Signal::Objective => rms.combined(0..3, duration),
             Signal::CabinetRms(i) => rms.rms(3 + i as usize, duration),
             Signal::CabinetForceRms => rms.combined(3..6, duration),
-            Signal::CrankAngle => self.current_state(clock)?.angle,
-            Signal::SensorAcceleration(i) => self.outputs(clock)?.compressor.sensor_acc[i as usize],
-            Signal::CgAcceleration(i) => self.outputs(clock)?.compressor.cg_acc[i as usize],
-            Signal::CgDisplacement(i) => self.outputs(clock)?.compressor.q[i as usize],
-            Signal::CgVelocity(i) => self.outputs(clock)?.compressor.v[i as usize],
-            Signal::BaseLoad(i) => self.outputs(clock)?.compressor.base[i as usize],
+            Signal::CrankAngle => self.state_now(clock)?.angle,
+            Signal::SensorAcceleration(i) => {
+                let sensor: Group<Vector3<f64>> = CoupledIntegrator::sensor_acceleration;
+                self.group(clock, |m| &mut m.reads.sensor_acc, sensor)?[i as usize]
+            }
+            Signal::CgAcceleration(i) => {
+                let cg: Group<Vector6<f64>> = |integrator, state, omega, alpha| {
+                    integrator.accelerations(state, omega, alpha).0
+                };
+                self.group(clock, |m| &mut m.reads.cg_acc, cg)?[i as usize]
+            }
+            Signal::CgDisplacement(i) => self.state_now(clock)?.q[i as usize],
+            Signal::CgVelocity(i) => self.state_now(clock)?.v[i as usize],
+            Signal::BaseLoad(i) => {
+                let base: Group<Vector6<f64>> =
+                    |integrator, state, _, _| integrator.base_load(state);
+                self.group(clock, |m| &mut m.reads.base, base)?[i as usize]
+            }
             Signal::MountExcursion => {
-                let q = self.outputs(clock)?.compressor.q;
+                let q = self.state_now(clock)?.q;
                 self.integrator()?.coupled().compressor.mount_excursion(&q)
             }
             Signal::ShellMotion(k) => {
-                let shell = &self.outputs(clock)?.shell;
+                let state = self.state_now(clock)?;
                 let k = k as usize;
                 if k < 6 {
-                    shell.q[k]
+                    state.shell_q[k]
                 } else {
-                    shell.v[k - 6]
+                    state.shell_v[k - 6]
                 }
             }
-            Signal::ShellSensorAcceleration(i) => self.outputs(clock)?.shell.sensor_acc[i as usize],
-            Signal::Cabinet(i) => self.outputs(clock)?.shell.cabinet[i as usize],
+            Signal::ShellSensorAcceleration(i) => {
+                let sensor: Group<Vector3<f64>> = CoupledIntegrator::shell_sensor_acceleration;
+                self.group(clock, |m| &mut m.reads.shell_sensor_acc, sensor)?[i as usize]
+            }
+            Signal::Cabinet(i) => {
+                let cabinet: Group<Vector6<f64>> =
+                    |integrator, state, _, _| integrator.cabinet_load(state);
+                self.group(clock, |m| &mut m.reads.cabinet, cabinet)?[i as usize]
+            }
         })
     }
 }
@@ -246,7 +292,7 @@ impl Binding for CompressorInShell {
             state: CoupledFmuState::fresh(),
             integrator: None,
             frequencies: None,
-            outputs: None,
+            reads: Reads::default(),
         }
     }
 
@@ -273,7 +319,7 @@ impl Binding for CompressorInShell {
     }
 
     fn write(&mut self, source: Source, value: f64) -> Result<(), String> {
-        self.outputs = None;
+        self.reads = Reads::default();
         match source {
             Source::Parameter(p) => {
                 if p == Param::CrankSpeed {
@@ -301,7 +347,7 @@ impl Binding for CompressorInShell {
         }
         self.state.speed_rate = value;
         self.state.speed_rate_now = value;
-        self.outputs = None;
+        self.reads = Reads::default();
         Ok(())
     }
 
@@ -311,7 +357,7 @@ impl Binding for CompressorInShell {
         let start = self.initial_state(clock).map_err(|e| e.to_string())?;
         self.state.motion = CoupledMotion::from(&start);
         self.state.rms = RunningSquares::zero(SQUARED);
-        self.outputs = None;
+        self.reads = Reads::default();
         Ok(())
     }
 
@@ -361,7 +407,7 @@ impl Binding for CompressorInShell {
         self.state.speed_rate_now = rate;
         self.state.speed_rate = 0.0;
         self.state.rms.add(&integral);
-        self.outputs = None;
+        self.reads = Reads::default();
         Ok(())
     }
 
@@ -376,7 +422,7 @@ impl Binding for CompressorInShell {
             state,
             integrator: None,
             frequencies: None,
-            outputs: None,
+            reads: Reads::default(),
         };
         if clock.is_initialised() {
             model

@@ -5,9 +5,10 @@
 //! Inputs: `load.Fx` to `load.Mz`, each with its first derivative over the
 //! next step (the load ramps exactly). The shell starts at rest in static
 //! equilibrium (it has no forcing of its own, so no periodic start). A step
-//! advances the state only; the outputs are computed when first read.
+//! advances the state only; the sensor acceleration and the cabinet load are
+//! each computed alone when first read.
 
-use nalgebra::Vector6;
+use nalgebra::{Vector3, Vector6};
 
 use crate::fmi2::binding::Binding;
 use crate::fmi2::clock::Clock;
@@ -15,9 +16,7 @@ use crate::fmi2::models::common::{self, bounded, RampedInputs, RunningSquares};
 use crate::fmi2::models::shell_variables as variables;
 use crate::fmi2::models::sources::{Derived, Input, Setting, Signal, Source};
 use crate::fmi2::table::Variable;
-use crate::model::{
-    ModelError, Parameters, Shell, ShellIntegrator, ShellLoad, ShellOutputs, ShellState,
-};
+use crate::model::{ModelError, Parameters, Shell, ShellIntegrator, ShellLoad, ShellState};
 
 /// Number of load inputs: force and moment at B.
 const LOADS: usize = 6;
@@ -77,8 +76,16 @@ pub struct CompressorShell {
     integrator: Option<ShellIntegrator>,
     /// Natural frequencies of the shell on its grommets [Hz], computed on first use.
     frequencies: Option<Vec<f64>>,
-    /// The outputs now, once computed; dropped whenever a value changes.
-    outputs: Option<ShellOutputs>,
+    /// The output groups now, each once read; dropped whenever a value changes.
+    reads: Reads,
+}
+
+/// The output groups of one instant, each computed alone when first read
+/// with the bits of [`ShellIntegrator::outputs`].
+#[derive(Default)]
+struct Reads {
+    sensor_acc: Option<Vector3<f64>>,
+    cabinet: Option<Vector6<f64>>,
 }
 
 fn load_name(k: usize) -> String {
@@ -109,16 +116,28 @@ impl CompressorShell {
         }
     }
 
-    fn outputs(&mut self, clock: &Clock) -> Result<&ShellOutputs, ModelError> {
-        Ok(match self.outputs {
-            Some(ref outputs) => outputs,
-            None => {
-                let state = self.current_state(clock);
-                let load = self.state.load_now();
-                let outputs = self.integrator()?.outputs(&state, &load);
-                self.outputs.insert(outputs)
-            }
-        })
+    /// The shell's sensor acceleration now, kept until a value changes.
+    fn sensor_acceleration(&mut self, clock: &Clock) -> Result<Vector3<f64>, ModelError> {
+        common::read_once(
+            self,
+            |m| &mut m.reads.sensor_acc,
+            |m| {
+                let (state, load) = (m.current_state(clock), m.state.load_now());
+                Ok(m.integrator()?.sensor_acceleration(&state, &load))
+            },
+        )
+    }
+
+    /// The load into the cabinet now, kept until a value changes.
+    fn cabinet_load(&mut self, clock: &Clock) -> Result<Vector6<f64>, ModelError> {
+        common::read_once(
+            self,
+            |m| &mut m.reads.cabinet,
+            |m| {
+                let state = m.current_state(clock);
+                Ok(m.integrator()?.cabinet_load(&state))
+            },
+        )
     }
 
     fn signal(&mut self, clock: &Clock, signal: Signal) -> Result<f64, ModelError> {
@@ -133,8 +152,8 @@ impl CompressorShell {
                     state.v[k - 6]
                 }
             }
-            Signal::ShellSensorAcceleration(i) => self.outputs(clock)?.sensor_acc[i as usize],
-            Signal::Cabinet(i) => self.outputs(clock)?.cabinet[i as usize],
+            Signal::ShellSensorAcceleration(i) => self.sensor_acceleration(clock)?[i as usize],
+            Signal::Cabinet(i) => self.cabinet_load(clock)?[i as usize],
             Signal::CabinetRms(i) => self.state.rms.rms(i as usize, duration),
             Signal::CabinetForceRms => self.state.rms.combined(0..3, duration),
             other => {
@@ -179,7 +198,7 @@ impl Binding for CompressorShell {
             state: ShellFmuState::fresh(),
             integrator: None,
             frequencies: None,
-            outputs: None,
+            reads: Reads::default(),
         }
     }
 
@@ -216,7 +235,7 @@ impl Binding for CompressorShell {
     }
 
     fn write(&mut self, source: Source, value: f64) -> Result<(), String> {
-        self.outputs = None;
+        self.reads = Reads::default();
         match source {
             Source::Parameter(p) => {
                 if common::write_parameter(&mut self.state.params, p, value)? {
@@ -238,7 +257,7 @@ impl Binding for CompressorShell {
             Source::Input(Input::Load(k)) => self.state.load.rate[k as usize] = value,
             _ => return Err("only load.* are inputs".to_string()),
         }
-        self.outputs = None;
+        self.reads = Reads::default();
         Ok(())
     }
 
@@ -248,7 +267,7 @@ impl Binding for CompressorShell {
         self.state.q = [0.0; 6];
         self.state.v = [0.0; 6];
         self.state.rms = RunningSquares::zero(SQUARED);
-        self.outputs = None;
+        self.reads = Reads::default();
         Ok(())
     }
 
@@ -290,7 +309,7 @@ impl Binding for CompressorShell {
         self.state.q = q;
         self.state.v = v;
         self.state.rms.add(&integral);
-        self.outputs = None;
+        self.reads = Reads::default();
         Ok(())
     }
 
@@ -305,7 +324,7 @@ impl Binding for CompressorShell {
             state,
             integrator: None,
             frequencies: None,
-            outputs: None,
+            reads: Reads::default(),
         };
         if clock.is_initialised() {
             model
