@@ -113,18 +113,20 @@ impl Compressor {
         }
     }
 
-    /// The body's state now: the initial state before initialisation is done.
+    /// The body's state now, the initial state before initialisation is
+    /// done; kept until a value changes.
     fn current_state(&mut self, clock: &Clock) -> Result<State, ModelError> {
-        if clock.is_initialised() {
-            Ok(self.state.motion.state(clock.time))
-        } else {
-            self.initial_state(clock)
-        }
-    }
-
-    /// [`Compressor::current_state`], kept until a value changes.
-    fn state_now(&mut self, clock: &Clock) -> Result<State, ModelError> {
-        common::read_once(self, |m| &mut m.reads.state, |m| m.current_state(clock))
+        common::read_once(
+            self,
+            |m| &mut m.reads.state,
+            |m| {
+                if clock.is_initialised() {
+                    Ok(m.state.motion.state(clock.time))
+                } else {
+                    m.initial_state(clock)
+                }
+            },
+        )
     }
 
     /// The output group `compute` now, kept in `slot` until a value changes.
@@ -135,7 +137,7 @@ impl Compressor {
         compute: Group<T>,
     ) -> Result<T, ModelError> {
         common::read_once(self, slot, |m| {
-            let state = m.state_now(clock)?;
+            let state = m.current_state(clock)?;
             let (omega, alpha) = (m.omega(), m.alpha_now());
             let shell = m.state.shell_now();
             Ok(compute(m.integrator()?, &state, omega, alpha, &shell))
@@ -162,7 +164,7 @@ impl Compressor {
                 .state
                 .rms
                 .combined(0..3, self.state.rms_duration(clock)),
-            Signal::CrankAngle => self.state_now(clock)?.angle,
+            Signal::CrankAngle => self.current_state(clock)?.angle,
             Signal::SensorAcceleration(i) => {
                 let sensor: Group<Vector3<f64>> = |integrator, state, omega, alpha, shell| {
                     integrator.sensor_acceleration_with_shell(state, omega, alpha, shell)
@@ -175,15 +177,15 @@ impl Compressor {
                 };
                 self.group(clock, |m| &mut m.reads.cg_acc, cg)?[i as usize]
             }
-            Signal::CgDisplacement(i) => self.state_now(clock)?.q[i as usize],
-            Signal::CgVelocity(i) => self.state_now(clock)?.v[i as usize],
+            Signal::CgDisplacement(i) => self.current_state(clock)?.q[i as usize],
+            Signal::CgVelocity(i) => self.current_state(clock)?.v[i as usize],
             Signal::BaseLoad(i) => {
                 let base: Group<Vector6<f64>> =
                     |integrator, state, _, _, shell| integrator.base_load_with_shell(state, shell);
                 self.group(clock, |m| &mut m.reads.base, base)?[i as usize]
             }
             Signal::MountExcursion => {
-                let q = self.state_now(clock)?.q;
+                let q = self.current_state(clock)?.q;
                 self.integrator()?.model().mount_excursion(&q)
             }
             other => {

@@ -171,17 +171,20 @@ impl CompressorInShell {
         }
     }
 
+    /// Both bodies' state now, the initial state before initialisation is
+    /// done; kept until a value changes.
     fn current_state(&mut self, clock: &Clock) -> Result<CoupledState, ModelError> {
-        if clock.is_initialised() {
-            Ok(self.state.motion.state(clock.time))
-        } else {
-            self.initial_state(clock)
-        }
-    }
-
-    /// [`CompressorInShell::current_state`], kept until a value changes.
-    fn state_now(&mut self, clock: &Clock) -> Result<CoupledState, ModelError> {
-        common::read_once(self, |m| &mut m.reads.state, |m| m.current_state(clock))
+        common::read_once(
+            self,
+            |m| &mut m.reads.state,
+            |m| {
+                if clock.is_initialised() {
+                    Ok(m.state.motion.state(clock.time))
+                } else {
+                    m.initial_state(clock)
+                }
+            },
+        )
     }
 
     /// The output group `compute` now, kept in `slot` until a value changes.
@@ -192,7 +195,7 @@ impl CompressorInShell {
         compute: Group<T>,
     ) -> Result<T, ModelError> {
         common::read_once(self, slot, |m| {
-            let state = m.state_now(clock)?;
+            let state = m.current_state(clock)?;
             let (omega, alpha) = (m.omega(), omega_of(m.state.speed_rate_now));
             Ok(compute(m.integrator()?, &state, omega, alpha))
         })
@@ -217,7 +220,7 @@ impl CompressorInShell {
             Signal::Objective => rms.combined(0..3, duration),
             Signal::CabinetRms(i) => rms.rms(3 + i as usize, duration),
             Signal::CabinetForceRms => rms.combined(3..6, duration),
-            Signal::CrankAngle => self.state_now(clock)?.angle,
+            Signal::CrankAngle => self.current_state(clock)?.angle,
             Signal::SensorAcceleration(i) => {
                 let sensor: Group<Vector3<f64>> = CoupledIntegrator::sensor_acceleration;
                 self.group(clock, |m| &mut m.reads.sensor_acc, sensor)?[i as usize]
@@ -228,19 +231,19 @@ impl CompressorInShell {
                 };
                 self.group(clock, |m| &mut m.reads.cg_acc, cg)?[i as usize]
             }
-            Signal::CgDisplacement(i) => self.state_now(clock)?.q[i as usize],
-            Signal::CgVelocity(i) => self.state_now(clock)?.v[i as usize],
+            Signal::CgDisplacement(i) => self.current_state(clock)?.q[i as usize],
+            Signal::CgVelocity(i) => self.current_state(clock)?.v[i as usize],
             Signal::BaseLoad(i) => {
                 let base: Group<Vector6<f64>> =
                     |integrator, state, _, _| integrator.base_load(state);
                 self.group(clock, |m| &mut m.reads.base, base)?[i as usize]
             }
             Signal::MountExcursion => {
-                let q = self.state_now(clock)?.q;
+                let q = self.current_state(clock)?.q;
                 self.integrator()?.coupled().compressor.mount_excursion(&q)
             }
             Signal::ShellMotion(k) => {
-                let state = self.state_now(clock)?;
+                let state = self.current_state(clock)?;
                 let k = k as usize;
                 if k < 6 {
                     state.shell_q[k]
