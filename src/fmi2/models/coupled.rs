@@ -476,6 +476,38 @@ mod tests {
     }
 
     #[test]
+    fn each_output_group_read_alone_has_the_bits_of_the_library_outputs() {
+        // One variable per call, so each group is computed by its own method
+        // (the compressor's sensor rows without the shell's, ...): exact
+        // equality, as the per-output methods run the same products in the
+        // same order as CoupledIntegrator::outputs.
+        let mut i = started::<CompressorInShell>(|_| {});
+        let before = i.model().state().motion.state(0.0);
+        i.do_step(0.0, 1e-3).unwrap();
+        let params = Parameters::default();
+        let mut integrator = CoupledIntegrator::new(&Coupled::new(&params).unwrap()).unwrap();
+        let omega = TAU * params[Param::CrankSpeed];
+        let mut state = before;
+        integrator.step(&mut state, 1e-3, omega, 0.0).unwrap();
+        let want = integrator.outputs(&state, omega, 0.0);
+        let (c, s) = (&want.compressor, &want.shell);
+        let cases = [
+            ("cabinet.Fz", s.cabinet[2]),
+            ("sensor.ay", c.sensor_acc[1]),
+            ("base.My", c.base[4]),
+            ("shellSensor.az", s.sensor_acc[2]),
+            ("cg.alphaX", c.cg_acc[3]),
+            ("cg.z", c.q[2]),
+            ("shell.vy", s.v[1]),
+            ("sensor.ax", c.sensor_acc[0]),
+        ];
+        for (name, value) in cases {
+            let got = reals(&mut i, &[name])[0];
+            assert_eq!(got.to_bits(), value.to_bits(), "{name}: {got} vs {value}");
+        }
+    }
+
+    #[test]
     fn a_speed_ramp_steps_as_the_library() {
         let mut i = started::<CompressorInShell>(|_| {});
         let before = i.model().state().motion.state(0.0);
