@@ -4,9 +4,12 @@
 //!
 //! Input: `crank.speed` (with its first derivative). Start at rest or on the
 //! coupled periodic steady state of the start speed. A step advances the
-//! state only; the outputs are computed when first read.
+//! state only; an output group (the compressor's sensor acceleration, the
+//! shell's, the base load, ...) is computed alone when first read.
 
 use std::f64::consts::TAU;
+
+use nalgebra::{Vector3, Vector6};
 
 use crate::fmi2::binding::Binding;
 use crate::fmi2::clock::Clock;
@@ -16,8 +19,7 @@ use crate::fmi2::models::sources::{Derived, Setting, Signal, Source};
 use crate::fmi2::table::Variable;
 use crate::model::params::{check_value, Param};
 use crate::model::{
-    modes, Coupled, CoupledIntegrator, CoupledOutputs, CoupledState, ModelError, Parameters,
-    StartMode,
+    modes, Coupled, CoupledIntegrator, CoupledState, ModelError, Parameters, StartMode,
 };
 
 /// Square-integrated outputs: the compressor sensor acceleration (3), then
@@ -117,9 +119,27 @@ pub struct CompressorInShell {
     integrator: Option<CoupledIntegrator>,
     /// Its natural frequencies [Hz], computed on first use.
     frequencies: Option<Vec<f64>>,
-    /// The outputs now, once computed; dropped whenever a value changes.
-    outputs: Option<CoupledOutputs>,
+    /// The output groups now, each once read; dropped whenever a value changes.
+    reads: Reads,
 }
+
+/// The output groups of one instant, each computed alone when first read
+/// (the compressor's sensor acceleration without the shell's rows, ...) with
+/// the bits of [`CoupledIntegrator::outputs`].
+#[derive(Default)]
+struct Reads {
+    /// Both bodies' state (`cg.*`, `shell.*`, the crank angle).
+    state: Option<CoupledState>,
+    sensor_acc: Option<Vector3<f64>>,
+    cg_acc: Option<Vector6<f64>>,
+    base: Option<Vector6<f64>>,
+    shell_sensor_acc: Option<Vector3<f64>>,
+    cabinet: Option<Vector6<f64>>,
+}
+
+/// One output group of the integrator at a state and crank speed and
+/// acceleration [rad/s, rad/s^2].
+type Group<T> = fn(&CoupledIntegrator, &CoupledState, f64, f64) -> T;
 
 impl CompressorInShell {
     /// The model's serialisable values (for tests).
@@ -151,23 +171,33 @@ impl CompressorInShell {
         }
     }
 
+    /// Both bodies' state now, the initial state before initialisation is
+    /// done; kept until a value changes.
     fn current_state(&mut self, clock: &Clock) -> Result<CoupledState, ModelError> {
-        if clock.is_initialised() {
-            Ok(self.state.motion.state(clock.time))
-        } else {
-            self.initial_state(clock)
-        }
+        common::read_once(
+            self,
+            |m| &mut m.reads.state,
+            |m| {
+                if clock.is_initialised() {
+                    Ok(m.state.motion.state(clock.time))
+                } else {
+                    m.initial_state(clock)
+                }
+            },
+        )
     }
 
-    fn outputs(&mut self, clock: &Clock) -> Result<&CoupledOutputs, ModelError> {
-        Ok(match self.outputs {
-            Some(ref outputs) => outputs,
-            None => {
-                let state = self.current_state(clock)?;
-                let (omega, alpha) = (self.omega(), omega_of(self.state.speed_rate_now));
-                let outputs = self.integrator()?.outputs(&state, omega, alpha);
-                self.outputs.insert(outputs)
-            }
+    /// The output group `compute` now, kept in `slot` until a value changes.
+    fn group<T: Copy>(
+        &mut self,
+        clock: &Clock,
+        slot: fn(&mut Self) -> &mut Option<T>,
+        compute: Group<T>,
+    ) -> Result<T, ModelError> {
+        common::read_once(self, slot, |m| {
+            let state = m.current_state(clock)?;
+            let (omega, alpha) = (m.omega(), omega_of(m.state.speed_rate_now));
+            Ok(compute(m.integrator()?, &state, omega, alpha))
         })
     }
 
@@ -191,26 +221,45 @@ impl CompressorInShell {
             Signal::CabinetRms(i) => rms.rms(3 + i as usize, duration),
             Signal::CabinetForceRms => rms.combined(3..6, duration),
             Signal::CrankAngle => self.current_state(clock)?.angle,
-            Signal::SensorAcceleration(i) => self.outputs(clock)?.compressor.sensor_acc[i as usize],
-            Signal::CgAcceleration(i) => self.outputs(clock)?.compressor.cg_acc[i as usize],
-            Signal::CgDisplacement(i) => self.outputs(clock)?.compressor.q[i as usize],
-            Signal::CgVelocity(i) => self.outputs(clock)?.compressor.v[i as usize],
-            Signal::BaseLoad(i) => self.outputs(clock)?.compressor.base[i as usize],
+            Signal::SensorAcceleration(i) => {
+                let sensor: Group<Vector3<f64>> = CoupledIntegrator::sensor_acceleration;
+                self.group(clock, |m| &mut m.reads.sensor_acc, sensor)?[i as usize]
+            }
+            Signal::CgAcceleration(i) => {
+                let cg: Group<Vector6<f64>> = |integrator, state, omega, alpha| {
+                    integrator.accelerations(state, omega, alpha).0
+                };
+                self.group(clock, |m| &mut m.reads.cg_acc, cg)?[i as usize]
+            }
+            Signal::CgDisplacement(i) => self.current_state(clock)?.q[i as usize],
+            Signal::CgVelocity(i) => self.current_state(clock)?.v[i as usize],
+            Signal::BaseLoad(i) => {
+                let base: Group<Vector6<f64>> =
+                    |integrator, state, _, _| integrator.base_load(state);
+                self.group(clock, |m| &mut m.reads.base, base)?[i as usize]
+            }
             Signal::MountExcursion => {
-                let q = self.outputs(clock)?.compressor.q;
+                let q = self.current_state(clock)?.q;
                 self.integrator()?.coupled().compressor.mount_excursion(&q)
             }
             Signal::ShellMotion(k) => {
-                let shell = &self.outputs(clock)?.shell;
+                let state = self.current_state(clock)?;
                 let k = k as usize;
                 if k < 6 {
-                    shell.q[k]
+                    state.shell_q[k]
                 } else {
-                    shell.v[k - 6]
+                    state.shell_v[k - 6]
                 }
             }
-            Signal::ShellSensorAcceleration(i) => self.outputs(clock)?.shell.sensor_acc[i as usize],
-            Signal::Cabinet(i) => self.outputs(clock)?.shell.cabinet[i as usize],
+            Signal::ShellSensorAcceleration(i) => {
+                let sensor: Group<Vector3<f64>> = CoupledIntegrator::shell_sensor_acceleration;
+                self.group(clock, |m| &mut m.reads.shell_sensor_acc, sensor)?[i as usize]
+            }
+            Signal::Cabinet(i) => {
+                let cabinet: Group<Vector6<f64>> =
+                    |integrator, state, _, _| integrator.cabinet_load(state);
+                self.group(clock, |m| &mut m.reads.cabinet, cabinet)?[i as usize]
+            }
         })
     }
 }
@@ -246,7 +295,7 @@ impl Binding for CompressorInShell {
             state: CoupledFmuState::fresh(),
             integrator: None,
             frequencies: None,
-            outputs: None,
+            reads: Reads::default(),
         }
     }
 
@@ -273,7 +322,7 @@ impl Binding for CompressorInShell {
     }
 
     fn write(&mut self, source: Source, value: f64) -> Result<(), String> {
-        self.outputs = None;
+        self.reads = Reads::default();
         match source {
             Source::Parameter(p) => {
                 if p == Param::CrankSpeed {
@@ -301,7 +350,7 @@ impl Binding for CompressorInShell {
         }
         self.state.speed_rate = value;
         self.state.speed_rate_now = value;
-        self.outputs = None;
+        self.reads = Reads::default();
         Ok(())
     }
 
@@ -311,7 +360,7 @@ impl Binding for CompressorInShell {
         let start = self.initial_state(clock).map_err(|e| e.to_string())?;
         self.state.motion = CoupledMotion::from(&start);
         self.state.rms = RunningSquares::zero(SQUARED);
-        self.outputs = None;
+        self.reads = Reads::default();
         Ok(())
     }
 
@@ -361,7 +410,7 @@ impl Binding for CompressorInShell {
         self.state.speed_rate_now = rate;
         self.state.speed_rate = 0.0;
         self.state.rms.add(&integral);
-        self.outputs = None;
+        self.reads = Reads::default();
         Ok(())
     }
 
@@ -376,7 +425,7 @@ impl Binding for CompressorInShell {
             state,
             integrator: None,
             frequencies: None,
-            outputs: None,
+            reads: Reads::default(),
         };
         if clock.is_initialised() {
             model
@@ -423,6 +472,38 @@ mod tests {
                 end[k],
                 start[k]
             );
+        }
+    }
+
+    #[test]
+    fn each_output_group_read_alone_has_the_bits_of_the_library_outputs() {
+        // One variable per call, so each group is computed by its own method
+        // (the compressor's sensor rows without the shell's, ...): exact
+        // equality, as the per-output methods run the same products in the
+        // same order as CoupledIntegrator::outputs.
+        let mut i = started::<CompressorInShell>(|_| {});
+        let before = i.model().state().motion.state(0.0);
+        i.do_step(0.0, 1e-3).unwrap();
+        let params = Parameters::default();
+        let mut integrator = CoupledIntegrator::new(&Coupled::new(&params).unwrap()).unwrap();
+        let omega = TAU * params[Param::CrankSpeed];
+        let mut state = before;
+        integrator.step(&mut state, 1e-3, omega, 0.0).unwrap();
+        let want = integrator.outputs(&state, omega, 0.0);
+        let (c, s) = (&want.compressor, &want.shell);
+        let cases = [
+            ("cabinet.Fz", s.cabinet[2]),
+            ("sensor.ay", c.sensor_acc[1]),
+            ("base.My", c.base[4]),
+            ("shellSensor.az", s.sensor_acc[2]),
+            ("cg.alphaX", c.cg_acc[3]),
+            ("cg.z", c.q[2]),
+            ("shell.vy", s.v[1]),
+            ("sensor.ax", c.sensor_acc[0]),
+        ];
+        for (name, value) in cases {
+            let got = reals(&mut i, &[name])[0];
+            assert_eq!(got.to_bits(), value.to_bits(), "{name}: {got} vs {value}");
         }
     }
 
