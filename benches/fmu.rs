@@ -28,6 +28,7 @@ use compressor_suspension::fmi2::binding::Binding;
 use compressor_suspension::fmi2::instance::{Fmu, Instance, LogSink};
 use compressor_suspension::fmi2::models::compressor::Compressor;
 use compressor_suspension::fmi2::models::coupled::CompressorInShell;
+use compressor_suspension::fmi2::models::sources::{Source, SHELL_MOTION};
 use compressor_suspension::fmi2::table::{value_reference_in, CallKind};
 use compressor_suspension::model::{
     Coupled, CoupledIntegrator, CoupledState, Integrator, Model, Parameters, ShellMotion, State,
@@ -116,20 +117,20 @@ fn references<M: Binding>(names: &[&str]) -> Vec<u32> {
 }
 
 const SENSOR: [&str; 3] = ["sensor.ax", "sensor.ay", "sensor.az"];
-const SHELL_INPUTS: [&str; 12] = [
-    "shell.x",
-    "shell.y",
-    "shell.z",
-    "shell.phi",
-    "shell.theta",
-    "shell.psi",
-    "shell.vx",
-    "shell.vy",
-    "shell.vz",
-    "shell.omegaX",
-    "shell.omegaY",
-    "shell.omegaZ",
-];
+/// Value references of the shell-motion inputs in `M`'s table, in the
+/// order of `sources::SHELL_MOTION` (shell.x ... shell.omegaZ).
+fn shell_input_references<M: Binding<Source = Source>>() -> Vec<u32> {
+    SHELL_MOTION
+        .iter()
+        .map(|wanted| {
+            let vr = M::table()
+                .iter()
+                .position(|v| v.source == *wanted)
+                .expect("the model takes the shell motion");
+            u32::try_from(vr).expect("value references fit in u32")
+        })
+        .collect()
+}
 
 /// Changing non-zero shell motions, `INPUT_ROWS` rows of 12 (computed before
 /// the timing, so that the cycle measures the FMU and not `sin`).
@@ -177,9 +178,9 @@ fn through_fmi_crate(
 
 /// ns per cycle of the generic layer and the binding of `M` called
 /// in-process, as [`through_fmi_crate`].
-fn in_process<M: Binding>(shell: Option<&[[f64; 12]]>) -> f64 {
+fn in_process<M: Binding<Source = Source>>(shell: Option<&[[f64; 12]]>) -> f64 {
     let sensor = references::<M>(&SENSOR);
-    let shell_vrs = shell.map(|_| references::<M>(&SHELL_INPUTS));
+    let shell_vrs = shell.map(|_| shell_input_references::<M>());
     let log: LogSink = Box::new(|_, _, _| {});
     let mut inst: Box<dyn Fmu> = Box::new(Instance::<M>::new("bench", log, false));
     inst.setup_experiment(None, 0.0, None).unwrap();
@@ -330,7 +331,7 @@ fn main() {
     };
     let rows = shell_rows();
     let sensor = references::<Compressor>(&SENSOR);
-    let shell = references::<Compressor>(&SHELL_INPUTS);
+    let shell = shell_input_references::<Compressor>();
     let coupled_sensor = references::<CompressorInShell>(&SENSOR);
     // Alternate the FMUs so that all see the same machine load; best of 3.
     let mut best = [f64::INFINITY; 4];
