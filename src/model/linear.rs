@@ -147,6 +147,9 @@ pub type PeriodicSolver<'a, const N: usize, const Y: usize> =
 struct Propagator<const N: usize, const U: usize, const Y: usize> {
     h: f64,
     transition: Square<N>,
+    /// `transition * 0`: the transient's share when the state is exactly on
+    /// the periodic solution (the signs of its zeros are the product's).
+    zero_response: SVector<f64, N>,
     /// Crank-force input matrices at the Gauss nodes, weights and h/2 included.
     gauss: [SMatrix<f64, N, 2>; 5],
     /// The input's exact response, when an input was given.
@@ -374,7 +377,14 @@ where
             let start = periodic.state_at(*angle);
             let end = periodic.state(sin, cos);
             transient = *x - start;
-            x1 = end + &self.propagators[propagator].transition * transient;
+            let propagator = &self.propagators[propagator];
+            // On the periodic solution the transient is exactly +0: its
+            // product is known (the same bits, without the product's work).
+            x1 = if transient.iter().all(|t| t.to_bits() == 0) {
+                end + propagator.zero_response
+            } else {
+                end + &propagator.transition * transient
+            };
             periodic.last = Some((next_angle, end));
         } else {
             transient = *x;
@@ -474,8 +484,23 @@ where
     }
 
     /// Index of the closed-form terms for propagator `p` at the current speed.
-    #[inline(never)]
     fn periodic_square(&mut self, p: usize) -> Result<usize, ModelError> {
+        let h = self.propagators[p].h;
+        match self
+            .periodic
+            .as_ref()
+            .and_then(|periodic| periodic.squares.iter().position(|sq| sq.h == h))
+        {
+            Some(i) => Ok(i),
+            None => self.build_periodic_square(p),
+        }
+    }
+
+    /// Computes the closed-form terms for propagator `p` at the current
+    /// speed: once per step length and speed, out of line.
+    #[cold]
+    #[inline(never)]
+    fn build_periodic_square(&mut self, p: usize) -> Result<usize, ModelError> {
         let h = self.propagators[p].h;
         if self.periodic.is_none() {
             // Nothing periodic drives the system: a zero periodic part.
@@ -653,7 +678,18 @@ where
     /// pure function of `h`, so results stay reproducible bit for bit.
     fn propagator(&mut self, h: f64, with_input: bool) -> usize {
         let h = quantized(h);
-        let index = match self.propagators.iter().rposition(|p| p.h == h) {
+        match self.propagators.iter().rposition(|p| p.h == h) {
+            Some(i) if !with_input || self.propagators[i].ramp.is_some() => i,
+            found => self.build_propagator(h, found, with_input),
+        }
+    }
+
+    /// Computes the propagator for the quantized `h` (or, when `found`, its
+    /// missing input matrices): once per step length, out of line.
+    #[cold]
+    #[inline(never)]
+    fn build_propagator(&mut self, h: f64, found: Option<usize>, with_input: bool) -> usize {
+        let index = match found {
             Some(i) => i,
             None => {
                 let transition = (self.sys.system * h).exp();
@@ -668,6 +704,7 @@ where
                 }
                 self.propagators.push(Propagator {
                     h,
+                    zero_response: &transition * SVector::<f64, N>::zeros(),
                     transition,
                     gauss,
                     ramp: None,

@@ -46,6 +46,44 @@ pub fn read_once<M, T: Copy, E>(
     Ok(*slot(model).insert(value))
 }
 
+/// A model's state now: `now`'s once initialised; before, the initial state
+/// `initial` makes (it may solve the periodic start), kept in `slot` until a
+/// value changes.
+pub fn state_now<M, S: Copy, E>(
+    model: &mut M,
+    clock: &Clock,
+    slot: fn(&mut M) -> &mut Option<S>,
+    now: impl FnOnce(&M) -> S,
+    initial: impl FnOnce(&mut M) -> Result<S, E>,
+) -> Result<S, E> {
+    if clock.is_initialised() {
+        return Ok(now(model));
+    }
+    read_once(model, slot, initial)
+}
+
+/// The value in `slot`, made by `build` when missing. The build runs out of
+/// line: an integrator holds kilobytes of matrices, and building one inline
+/// would give every hot caller a frame of that size.
+pub fn built<T, E>(
+    slot: &mut Option<T>,
+    build: impl FnOnce() -> Result<T, E>,
+) -> Result<&mut T, E> {
+    match slot {
+        Some(value) => Ok(value),
+        None => build_into(slot, build),
+    }
+}
+
+#[cold]
+#[inline(never)]
+fn build_into<T, E>(
+    slot: &mut Option<T>,
+    build: impl FnOnce() -> Result<T, E>,
+) -> Result<&mut T, E> {
+    Ok(slot.insert(build()?))
+}
+
 /// The start mode numbered `value` (as `fmi2SetInteger` passes it).
 pub fn start_mode(value: f64) -> Result<StartMode, ModelError> {
     let whole = value as i32;
@@ -128,6 +166,10 @@ impl RampedInputs {
     /// Checks that the ramps stay within the declared range over a step of
     /// `h`; `names` gives the inputs' names for the message.
     pub fn check_step(&self, h: f64, names: impl Fn(usize) -> String) -> Result<(), String> {
+        if self.rate.iter().all(|rate| *rate == 0.0) {
+            // The values hold: each was checked when it was set.
+            return Ok(());
+        }
         for (k, (value, rate)) in self.value.iter().zip(&self.rate).enumerate() {
             let end = value + rate * h;
             if !(end.is_finite() && end.abs() <= INPUT_LIMIT) {
@@ -138,6 +180,12 @@ impl RampedInputs {
             }
         }
         Ok(())
+    }
+
+    /// Whether every value and every rate is zero (for the shell motion: the
+    /// rigid shell, which takes the library's path without an input).
+    pub fn is_still(&self) -> bool {
+        self.value.iter().chain(&self.rate).all(|x| *x == 0.0)
     }
 
     /// Moves the values to the end of a step of `h` and holds them there.

@@ -31,6 +31,10 @@ pub struct Compressor {
     frequencies: Option<Vec<f64>>,
     /// The output groups now, each once read; dropped whenever a value changes.
     reads: Reads,
+    /// Whether every shell input and its derivative is known to be zero (the
+    /// rigid shell). False allows zeros too: the shell path gives a zero
+    /// motion the rigid shell's bits, at more cost.
+    shell_still: bool,
 }
 
 /// The output groups of one instant, each computed alone when first read
@@ -57,8 +61,8 @@ impl From<(State, &Outputs)> for Reads {
 }
 
 /// One output group of the integrator at a state, crank speed and
-/// acceleration [rad/s, rad/s^2] and shell motion.
-type Group<T> = fn(&Integrator, &State, f64, f64, &ShellMotion) -> T;
+/// acceleration [rad/s, rad/s^2] and shell motion (`None`: the rigid shell).
+type Group<T> = fn(&Integrator, &State, f64, f64, Option<&ShellMotion>) -> T;
 
 /// Whether every output of one instant is finite: their sum is, unless one
 /// is NaN or infinite (or they are so large that the sum overflows, which
@@ -82,14 +86,10 @@ impl Compressor {
     }
 
     /// The model for the current parameters, built when missing.
-    /// (Matched in place: an integrator holds kilobytes of matrices, too
-    /// many to move on every step.)
     fn integrator(&mut self) -> Result<&mut Integrator, ModelError> {
-        Ok(match self.integrator {
-            Some(ref mut integrator) => integrator,
-            None => self
-                .integrator
-                .insert(Integrator::new(&Model::new(&self.state.params)?)?),
+        let params = &self.state.params;
+        common::built(&mut self.integrator, || {
+            Integrator::new(&Model::new(params)?)
         })
     }
 
@@ -113,20 +113,26 @@ impl Compressor {
         }
     }
 
-    /// The body's state now, the initial state before initialisation is
-    /// done; kept until a value changes.
+    /// The body's state now; before initialisation is done the initial
+    /// state, kept until a value changes.
     fn current_state(&mut self, clock: &Clock) -> Result<State, ModelError> {
-        common::read_once(
+        common::state_now(
             self,
+            clock,
             |m| &mut m.reads.state,
-            |m| {
-                if clock.is_initialised() {
-                    Ok(m.state.motion.state(clock.time))
-                } else {
-                    m.initial_state(clock)
-                }
-            },
+            |m| m.state.motion.state(clock.time),
+            |m| m.initial_state(clock),
         )
+    }
+
+    /// The shell motion now, `None` while the shell is rigid.
+    fn moving_shell(&self) -> Option<ShellMotion> {
+        (!self.shell_still).then(|| self.state.shell_now())
+    }
+
+    /// Looks again whether the shell is still (after a step or a restore).
+    fn shell_changed(&mut self) {
+        self.shell_still = self.state.shell.is_still();
     }
 
     /// The output group `compute` now, kept in `slot` until a value changes.
@@ -137,10 +143,21 @@ impl Compressor {
         compute: Group<T>,
     ) -> Result<T, ModelError> {
         common::read_once(self, slot, |m| {
-            let state = m.current_state(clock)?;
+            // Built in place once initialised (no Result to move through).
+            let state = if clock.is_initialised() {
+                m.state.motion.state(clock.time)
+            } else {
+                m.current_state(clock)?
+            };
             let (omega, alpha) = (m.omega(), m.alpha_now());
-            let shell = m.state.shell_now();
-            Ok(compute(m.integrator()?, &state, omega, alpha, &shell))
+            let shell = m.moving_shell();
+            Ok(compute(
+                m.integrator()?,
+                &state,
+                omega,
+                alpha,
+                shell.as_ref(),
+            ))
         })
     }
 
@@ -166,22 +183,31 @@ impl Compressor {
                 .combined(0..3, self.state.rms_duration(clock)),
             Signal::CrankAngle => self.current_state(clock)?.angle,
             Signal::SensorAcceleration(i) => {
-                let sensor: Group<Vector3<f64>> = |integrator, state, omega, alpha, shell| {
-                    integrator.sensor_acceleration_with_shell(state, omega, alpha, shell)
-                };
+                let sensor: Group<Vector3<f64>> =
+                    |integrator, state, omega, alpha, shell| match shell {
+                        Some(shell) => {
+                            integrator.sensor_acceleration_with_shell(state, omega, alpha, shell)
+                        }
+                        None => integrator.sensor_acceleration(state, omega, alpha),
+                    };
                 self.group(clock, |m| &mut m.reads.sensor_acc, sensor)?[i as usize]
             }
             Signal::CgAcceleration(i) => {
-                let cg: Group<Vector6<f64>> = |integrator, state, omega, alpha, shell| {
-                    integrator.cg_acceleration_with_shell(state, omega, alpha, shell)
+                let cg: Group<Vector6<f64>> = |integrator, state, omega, alpha, shell| match shell {
+                    Some(shell) => {
+                        integrator.cg_acceleration_with_shell(state, omega, alpha, shell)
+                    }
+                    None => integrator.cg_acceleration(state, omega, alpha),
                 };
                 self.group(clock, |m| &mut m.reads.cg_acc, cg)?[i as usize]
             }
             Signal::CgDisplacement(i) => self.current_state(clock)?.q[i as usize],
             Signal::CgVelocity(i) => self.current_state(clock)?.v[i as usize],
             Signal::BaseLoad(i) => {
-                let base: Group<Vector6<f64>> =
-                    |integrator, state, _, _, shell| integrator.base_load_with_shell(state, shell);
+                let base: Group<Vector6<f64>> = |integrator, state, _, _, shell| match shell {
+                    Some(shell) => integrator.base_load_with_shell(state, shell),
+                    None => integrator.base_load(state),
+                };
                 self.group(clock, |m| &mut m.reads.base, base)?[i as usize]
             }
             Signal::MountExcursion => {
@@ -244,6 +270,7 @@ impl Binding for Compressor {
             integrator: None,
             frequencies: None,
             reads: Reads::default(),
+            shell_still: true,
         }
     }
 
@@ -289,7 +316,10 @@ impl Binding for Compressor {
                 self.state.start_mode = start_mode(value).map_err(|e| e.to_string())?;
             }
             Source::Setting(Setting::RmsStartTime) => self.state.rms_start = value,
-            Source::Input(Input::ShellMotion(k)) => self.state.shell.value[k as usize] = value,
+            Source::Input(Input::ShellMotion(k)) => {
+                self.state.shell.value[k as usize] = value;
+                self.shell_still &= value == 0.0;
+            }
             Source::Time | Source::Derived(_) | Source::Signal(_) | Source::Input(_) => {
                 return Err("the variable cannot be set".to_string())
             }
@@ -307,7 +337,10 @@ impl Binding for Compressor {
                 self.state.speed_rate = value;
                 self.state.speed_rate_now = value;
             }
-            Source::Input(Input::ShellMotion(k)) => self.state.shell.rate[k as usize] = value,
+            Source::Input(Input::ShellMotion(k)) => {
+                self.state.shell.rate[k as usize] = value;
+                self.shell_still &= value == 0.0;
+            }
             _ => return Err("only crank.speed and shell.* are inputs".to_string()),
         }
         self.reads = Reads::default();
@@ -331,8 +364,14 @@ impl Binding for Compressor {
         let speed = self.state.params[Param::CrankSpeed];
         let rate = self.state.speed_rate;
         let end_speed = common::speed_ramp(speed, rate, h)?;
-        self.state.shell.check_step(h, shell_input_name)?;
-        let shell = self.state.shell_motion();
+        // The rigid shell takes the library's path without an input (the
+        // path a zero shell motion takes too, at less cost).
+        let shell = if self.shell_still {
+            None
+        } else {
+            self.state.shell.check_step(h, shell_input_name)?;
+            Some(self.state.shell_motion())
+        };
         let (omega, alpha) = (omega_of(speed), omega_of(rate));
         // The part of the step before rms.startTime is not counted.
         let uncounted = common::uncounted(self.state.rms_start, clock, h);
@@ -340,20 +379,27 @@ impl Binding for Compressor {
         let integrator = self.integrator().map_err(|e| e.to_string())?;
         let mut integral = [0.0; 3];
         if uncounted > 0.0 {
-            integrator
-                .step_with_shell(&mut state, uncounted, omega, alpha, &shell)
-                .map_err(|e| e.to_string())?;
+            match &shell {
+                Some(shell) => {
+                    integrator.step_with_shell(&mut state, uncounted, omega, alpha, shell)
+                }
+                None => integrator.step(&mut state, uncounted, omega, alpha),
+            }
+            .map_err(|e| e.to_string())?;
         }
         if uncounted < h {
-            integral = integrator
-                .step_with_shell_and_square_integral(
+            let (rest, omega) = (h - uncounted, omega + alpha * uncounted);
+            integral = match &shell {
+                Some(shell) => integrator.step_with_shell_and_square_integral(
                     &mut state,
-                    h - uncounted,
-                    omega + alpha * uncounted,
+                    rest,
+                    omega,
                     alpha,
                     &shell.after(uncounted),
-                )
-                .map_err(|e| e.to_string())?;
+                ),
+                None => integrator.step_with_square_integral(&mut state, rest, omega, alpha),
+            }
+            .map_err(|e| e.to_string())?;
         }
         let motion = MotionState::from(&state);
         if !(bounded(motion.q.iter().chain(&motion.v)) && integral.iter().all(|x| x.is_finite())) {
@@ -370,7 +416,10 @@ impl Binding for Compressor {
                 .set(Param::CrankSpeed, end_speed)
                 .map_err(|e| e.to_string())?;
         }
-        self.state.shell.advance(h);
+        if shell.is_some() {
+            self.state.shell.advance(h);
+            self.shell_changed();
+        }
         self.state.motion = motion;
         self.state.speed_rate_now = rate;
         self.state.speed_rate = 0.0;
@@ -392,7 +441,9 @@ impl Binding for Compressor {
             integrator: None,
             frequencies: None,
             reads: Reads::default(),
+            shell_still: true,
         };
+        model.shell_changed();
         if !clock.is_initialised() {
             return Ok(model);
         }

@@ -148,11 +148,9 @@ impl CompressorInShell {
     }
 
     fn integrator(&mut self) -> Result<&mut CoupledIntegrator, ModelError> {
-        Ok(match self.integrator {
-            Some(ref mut integrator) => integrator,
-            None => self
-                .integrator
-                .insert(CoupledIntegrator::new(&Coupled::new(&self.state.params)?)?),
+        let params = &self.state.params;
+        common::built(&mut self.integrator, || {
+            CoupledIntegrator::new(&Coupled::new(params)?)
         })
     }
 
@@ -171,19 +169,15 @@ impl CompressorInShell {
         }
     }
 
-    /// Both bodies' state now, the initial state before initialisation is
-    /// done; kept until a value changes.
+    /// Both bodies' state now; before initialisation is done the initial
+    /// state, kept until a value changes.
     fn current_state(&mut self, clock: &Clock) -> Result<CoupledState, ModelError> {
-        common::read_once(
+        common::state_now(
             self,
+            clock,
             |m| &mut m.reads.state,
-            |m| {
-                if clock.is_initialised() {
-                    Ok(m.state.motion.state(clock.time))
-                } else {
-                    m.initial_state(clock)
-                }
-            },
+            |m| m.state.motion.state(clock.time),
+            |m| m.initial_state(clock),
         )
     }
 

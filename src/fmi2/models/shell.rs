@@ -99,11 +99,9 @@ impl CompressorShell {
     }
 
     fn integrator(&mut self) -> Result<&mut ShellIntegrator, ModelError> {
-        Ok(match self.integrator {
-            Some(ref mut integrator) => integrator,
-            None => self
-                .integrator
-                .insert(ShellIntegrator::new(&Shell::new(&self.state.params)?)?),
+        let params = &self.state.params;
+        common::built(&mut self.integrator, || {
+            ShellIntegrator::new(&Shell::new(params)?)
         })
     }
 
