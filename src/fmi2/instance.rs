@@ -51,6 +51,7 @@ impl<M: Binding> Instance<M> {
         &self.clock
     }
 
+    #[inline(always)]
     fn variable(&self, vr: u32, function: &str) -> CallResult<&'static Variable<M::Source>> {
         let table = M::table();
         table.get(vr as usize).ok_or_else(|| {
@@ -61,6 +62,7 @@ impl<M: Binding> Instance<M> {
         })
     }
 
+    #[inline(always)]
     fn typed_variable(
         &self,
         vr: u32,
@@ -99,6 +101,23 @@ impl<M: Binding> Instance<M> {
             _ => "is the independent variable and cannot be set",
         };
         Err(error(format!("{function}: {} {what}", v.name)))
+    }
+
+    /// `value` for the variable `vr` checked for an `fmi2Set*` call of `kind`.
+    /// (Inlined into the call's loop: a result returned through memory
+    /// costs a store-forwarding stall per value.)
+    #[inline(always)]
+    fn settable_value(
+        &self,
+        function: &str,
+        kind: CallKind,
+        vr: u32,
+        value: f64,
+    ) -> CallResult<(M::Source, f64)> {
+        let v = self.typed_variable(vr, function, kind)?;
+        self.check_settable(v, function)?;
+        M::validate(v.source, value).map_err(|e| error(format!("{function}: {e}")))?;
+        Ok((v.source, value))
     }
 
     fn apply(&mut self, function: &str, checked: &[(M::Source, f64)]) -> CallResult {
@@ -341,13 +360,7 @@ impl<M: Binding> Fmu for Instance<M> {
         values: &dyn Fn(usize) -> f64,
     ) -> CallResult {
         self.check_phase(Call::SetValues, function)?;
-        let check = |k: usize, vr: u32| -> CallResult<(M::Source, f64)> {
-            let v = self.typed_variable(vr, function, kind)?;
-            self.check_settable(v, function)?;
-            let value = values(k);
-            M::validate(v.source, value).map_err(|e| error(format!("{function}: {e}")))?;
-            Ok((v.source, value))
-        };
+        let check = |k: usize, vr: u32| self.settable_value(function, kind, vr, values(k));
         if vrs.len() <= SET_INLINE {
             let mut checked = [(M::table()[0].source, 0.0); SET_INLINE];
             for (k, vr) in vrs.iter().enumerate() {

@@ -49,6 +49,16 @@ struct Reads {
     base: Option<Vector6<f64>>,
 }
 
+impl Reads {
+    /// Drops every group (each field's tag only: cheaper than a new value).
+    fn clear(&mut self) {
+        self.state = None;
+        self.sensor_acc = None;
+        self.cg_acc = None;
+        self.base = None;
+    }
+}
+
 impl From<(State, &Outputs)> for Reads {
     fn from((state, outputs): (State, &Outputs)) -> Self {
         Reads {
@@ -227,7 +237,7 @@ impl Compressor {
     fn parameters_changed(&mut self) {
         self.integrator = None;
         self.frequencies = None;
-        self.reads = Reads::default();
+        self.reads.clear();
     }
 }
 
@@ -301,7 +311,7 @@ impl Binding for Compressor {
     }
 
     fn write(&mut self, source: Source, value: f64) -> Result<(), String> {
-        self.reads = Reads::default();
+        self.reads.clear();
         match source {
             Source::Parameter(p) => {
                 if p == Param::CrankSpeed {
@@ -343,7 +353,7 @@ impl Binding for Compressor {
             }
             _ => return Err("only crank.speed and shell.* are inputs".to_string()),
         }
-        self.reads = Reads::default();
+        self.reads.clear();
         Ok(())
     }
 
@@ -353,7 +363,7 @@ impl Binding for Compressor {
         let start = self.initial_state(clock).map_err(|e| e.to_string())?;
         self.state.motion = MotionState::from(&start);
         self.state.rms = common::RunningSquares::zero(3);
-        self.reads = Reads::default();
+        self.reads.clear();
         Ok(())
     }
 
@@ -424,7 +434,7 @@ impl Binding for Compressor {
         self.state.speed_rate_now = rate;
         self.state.speed_rate = 0.0;
         self.state.rms.add(&integral);
-        self.reads = Reads::default();
+        self.reads.clear();
         Ok(())
     }
 

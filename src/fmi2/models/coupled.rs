@@ -137,6 +137,18 @@ struct Reads {
     cabinet: Option<Vector6<f64>>,
 }
 
+impl Reads {
+    /// Drops every group (each field's tag only: cheaper than a new value).
+    fn clear(&mut self) {
+        self.state = None;
+        self.sensor_acc = None;
+        self.cg_acc = None;
+        self.base = None;
+        self.shell_sensor_acc = None;
+        self.cabinet = None;
+    }
+}
+
 /// One output group of the integrator at a state and crank speed and
 /// acceleration [rad/s, rad/s^2].
 type Group<T> = fn(&CoupledIntegrator, &CoupledState, f64, f64) -> T;
@@ -316,7 +328,7 @@ impl Binding for CompressorInShell {
     }
 
     fn write(&mut self, source: Source, value: f64) -> Result<(), String> {
-        self.reads = Reads::default();
+        self.reads.clear();
         match source {
             Source::Parameter(p) => {
                 if p == Param::CrankSpeed {
@@ -344,7 +356,7 @@ impl Binding for CompressorInShell {
         }
         self.state.speed_rate = value;
         self.state.speed_rate_now = value;
-        self.reads = Reads::default();
+        self.reads.clear();
         Ok(())
     }
 
@@ -354,7 +366,7 @@ impl Binding for CompressorInShell {
         let start = self.initial_state(clock).map_err(|e| e.to_string())?;
         self.state.motion = CoupledMotion::from(&start);
         self.state.rms = RunningSquares::zero(SQUARED);
-        self.reads = Reads::default();
+        self.reads.clear();
         Ok(())
     }
 
@@ -404,7 +416,7 @@ impl Binding for CompressorInShell {
         self.state.speed_rate_now = rate;
         self.state.speed_rate = 0.0;
         self.state.rms.add(&integral);
-        self.reads = Reads::default();
+        self.reads.clear();
         Ok(())
     }
 

@@ -88,6 +88,14 @@ struct Reads {
     cabinet: Option<Vector6<f64>>,
 }
 
+impl Reads {
+    /// Drops every group (each field's tag only: cheaper than a new value).
+    fn clear(&mut self) {
+        self.sensor_acc = None;
+        self.cabinet = None;
+    }
+}
+
 fn load_name(k: usize) -> String {
     common::name_of(variables::table(), Source::Input(Input::Load(k as u8)))
 }
@@ -233,7 +241,7 @@ impl Binding for CompressorShell {
     }
 
     fn write(&mut self, source: Source, value: f64) -> Result<(), String> {
-        self.reads = Reads::default();
+        self.reads.clear();
         match source {
             Source::Parameter(p) => {
                 if common::write_parameter(&mut self.state.params, p, value)? {
@@ -255,7 +263,7 @@ impl Binding for CompressorShell {
             Source::Input(Input::Load(k)) => self.state.load.rate[k as usize] = value,
             _ => return Err("only load.* are inputs".to_string()),
         }
-        self.reads = Reads::default();
+        self.reads.clear();
         Ok(())
     }
 
@@ -265,7 +273,7 @@ impl Binding for CompressorShell {
         self.state.q = [0.0; 6];
         self.state.v = [0.0; 6];
         self.state.rms = RunningSquares::zero(SQUARED);
-        self.reads = Reads::default();
+        self.reads.clear();
         Ok(())
     }
 
@@ -307,7 +315,7 @@ impl Binding for CompressorShell {
         self.state.q = q;
         self.state.v = v;
         self.state.rms.add(&integral);
-        self.reads = Reads::default();
+        self.reads.clear();
         Ok(())
     }
 
