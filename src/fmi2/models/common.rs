@@ -6,6 +6,8 @@
 
 use std::f64::consts::TAU;
 
+use nalgebra::{Vector3, Vector6};
+
 use crate::fmi2::clock::Clock;
 use crate::fmi2::models::rows::Variable;
 use crate::fmi2::models::rows::INPUT_LIMIT;
@@ -44,6 +46,41 @@ pub fn read_once<M, T: Copy, E>(
     }
     let value = compute(model)?;
     Ok(*slot(model).insert(value))
+}
+
+/// The compressor's output groups of one instant, each computed alone when
+/// first read and kept until a value changes; `S` is the model's state (the
+/// compressor's, or both bodies' in the coupled model).
+pub struct CompressorReads<S> {
+    /// The model's state (`cg.x`, `cg.vx`, ..., the crank angle).
+    pub state: Option<S>,
+    /// The sensor acceleration.
+    pub sensor_acc: Option<Vector3<f64>>,
+    /// The CG acceleration.
+    pub cg_acc: Option<Vector6<f64>>,
+    /// The load on the shell at B.
+    pub base: Option<Vector6<f64>>,
+}
+
+impl<S> Default for CompressorReads<S> {
+    fn default() -> Self {
+        CompressorReads {
+            state: None,
+            sensor_acc: None,
+            cg_acc: None,
+            base: None,
+        }
+    }
+}
+
+impl<S> CompressorReads<S> {
+    /// Drops every group (each field's tag only: cheaper than a new value).
+    pub fn clear(&mut self) {
+        self.state = None;
+        self.sensor_acc = None;
+        self.cg_acc = None;
+        self.base = None;
+    }
 }
 
 /// A model's state now: `now`'s once initialised; before, the initial state

@@ -13,7 +13,7 @@ use nalgebra::{Vector3, Vector6};
 
 use crate::fmi2::binding::Binding;
 use crate::fmi2::clock::Clock;
-use crate::fmi2::models::common::{self, bounded, omega_of, start_mode};
+use crate::fmi2::models::common::{self, bounded, omega_of, start_mode, CompressorReads};
 use crate::fmi2::models::compressor_state::{CompressorState, MotionState, SHELL_INPUTS};
 use crate::fmi2::models::compressor_variables::{
     self as variables, Derived, Input, Setting, Signal, Source,
@@ -40,33 +40,14 @@ pub struct Compressor {
 /// The output groups of one instant, each computed alone when first read
 /// (the sensor acceleration without the base load, ...) with the bits of
 /// [`Integrator::outputs_with_shell`].
-#[derive(Default)]
-struct Reads {
-    /// The body's state (`cg.x`, `cg.vx`, ..., the crank angle).
-    state: Option<State>,
-    sensor_acc: Option<Vector3<f64>>,
-    cg_acc: Option<Vector6<f64>>,
-    base: Option<Vector6<f64>>,
-}
+type Reads = CompressorReads<State>;
 
-impl Reads {
-    /// Drops every group (each field's tag only: cheaper than a new value).
-    fn clear(&mut self) {
-        self.state = None;
-        self.sensor_acc = None;
-        self.cg_acc = None;
-        self.base = None;
-    }
-}
-
-impl From<(State, &Outputs)> for Reads {
-    fn from((state, outputs): (State, &Outputs)) -> Self {
-        Reads {
-            state: Some(state),
-            sensor_acc: Some(outputs.sensor_acc),
-            cg_acc: Some(outputs.cg_acc),
-            base: Some(outputs.base),
-        }
+fn reads_of(state: State, outputs: &Outputs) -> Reads {
+    Reads {
+        state: Some(state),
+        sensor_acc: Some(outputs.sensor_acc),
+        cg_acc: Some(outputs.cg_acc),
+        base: Some(outputs.base),
     }
 }
 
@@ -472,7 +453,7 @@ impl Binding for Compressor {
             return Err("the saved state gives outputs that are not finite".to_string());
         }
         model.integrator = Some(integrator);
-        model.reads = Reads::from((state, &outputs));
+        model.reads = reads_of(state, &outputs);
         Ok(model)
     }
 }

@@ -13,7 +13,9 @@ use nalgebra::{Vector3, Vector6};
 
 use crate::fmi2::binding::Binding;
 use crate::fmi2::clock::Clock;
-use crate::fmi2::models::common::{self, bounded, omega_of, start_mode, RunningSquares};
+use crate::fmi2::models::common::{
+    self, bounded, omega_of, start_mode, CompressorReads, RunningSquares,
+};
 use crate::fmi2::models::coupled_variables as variables;
 use crate::fmi2::models::sources::{Derived, Setting, Signal, Source};
 use crate::fmi2::table::Variable;
@@ -128,11 +130,9 @@ pub struct CompressorInShell {
 /// the bits of [`CoupledIntegrator::outputs`].
 #[derive(Default)]
 struct Reads {
-    /// Both bodies' state (`cg.*`, `shell.*`, the crank angle).
-    state: Option<CoupledState>,
-    sensor_acc: Option<Vector3<f64>>,
-    cg_acc: Option<Vector6<f64>>,
-    base: Option<Vector6<f64>>,
+    /// The compressor's groups, with both bodies' state (`cg.*`, `shell.*`,
+    /// the crank angle).
+    compressor: CompressorReads<CoupledState>,
     shell_sensor_acc: Option<Vector3<f64>>,
     cabinet: Option<Vector6<f64>>,
 }
@@ -140,10 +140,7 @@ struct Reads {
 impl Reads {
     /// Drops every group (each field's tag only: cheaper than a new value).
     fn clear(&mut self) {
-        self.state = None;
-        self.sensor_acc = None;
-        self.cg_acc = None;
-        self.base = None;
+        self.compressor.clear();
         self.shell_sensor_acc = None;
         self.cabinet = None;
     }
@@ -187,7 +184,7 @@ impl CompressorInShell {
         common::state_now(
             self,
             clock,
-            |m| &mut m.reads.state,
+            |m| &mut m.reads.compressor.state,
             |m| m.state.motion.state(clock.time),
             |m| m.initial_state(clock),
         )
@@ -229,20 +226,20 @@ impl CompressorInShell {
             Signal::CrankAngle => self.current_state(clock)?.angle,
             Signal::SensorAcceleration(i) => {
                 let sensor: Group<Vector3<f64>> = CoupledIntegrator::sensor_acceleration;
-                self.group(clock, |m| &mut m.reads.sensor_acc, sensor)?[i as usize]
+                self.group(clock, |m| &mut m.reads.compressor.sensor_acc, sensor)?[i as usize]
             }
             Signal::CgAcceleration(i) => {
                 let cg: Group<Vector6<f64>> = |integrator, state, omega, alpha| {
                     integrator.accelerations(state, omega, alpha).0
                 };
-                self.group(clock, |m| &mut m.reads.cg_acc, cg)?[i as usize]
+                self.group(clock, |m| &mut m.reads.compressor.cg_acc, cg)?[i as usize]
             }
             Signal::CgDisplacement(i) => self.current_state(clock)?.q[i as usize],
             Signal::CgVelocity(i) => self.current_state(clock)?.v[i as usize],
             Signal::BaseLoad(i) => {
                 let base: Group<Vector6<f64>> =
                     |integrator, state, _, _| integrator.base_load(state);
-                self.group(clock, |m| &mut m.reads.base, base)?[i as usize]
+                self.group(clock, |m| &mut m.reads.compressor.base, base)?[i as usize]
             }
             Signal::MountExcursion => {
                 let q = self.current_state(clock)?.q;
