@@ -208,10 +208,11 @@ fn per_step(start: Instant) -> f64 {
 
 /// ns per step of the library's own calls, without the FMI layer: the
 /// compressor's state update alone, with the outputs, with the exact RMS
-/// integral and the outputs (what the binding's step and read call), the
-/// same with the shell moving, and the coupled system's step with its
-/// square integrals and outputs.
-fn library_step(rows: &[[f64; 12]]) -> [f64; 5] {
+/// integral and the outputs, the same with the shell moving, the coupled
+/// system's step with its square integrals and outputs, and the compressor's
+/// step with the RMS integral and the sensor acceleration alone (what the
+/// bench's FMU cycle calls).
+fn library_step(rows: &[[f64; 12]]) -> [f64; 6] {
     let model = Model::new(&Parameters::default()).unwrap();
     let omega = model.omega;
     let mut integrator = Integrator::new(&model).unwrap();
@@ -240,6 +241,15 @@ fn library_step(rows: &[[f64; 12]]) -> [f64; 5] {
         black_box(integrator.outputs(&state, omega, 0.0));
     }
     let with_integral = per_step(start);
+    let start = Instant::now();
+    for _ in 0..STEPS {
+        let integral = integrator
+            .step_with_square_integral(black_box(&mut state), H, omega, 0.0)
+            .unwrap();
+        black_box(integral);
+        black_box(integrator.sensor_acceleration(&state, omega, 0.0));
+    }
+    let fmu_cycle = per_step(start);
     let motions: Vec<ShellMotion> = rows
         .iter()
         .map(|row| ShellMotion {
@@ -270,7 +280,7 @@ fn library_step(rows: &[[f64; 12]]) -> [f64; 5] {
         black_box(integrator.outputs(&state, omega, 0.0));
     }
     let coupled_step = per_step(start);
-    [update, plain, with_integral, with_shell, coupled_step]
+    [update, plain, with_integral, with_shell, coupled_step, fmu_cycle]
 }
 
 fn best_of_3(mut measure: impl FnMut() -> f64) -> f64 {
@@ -374,14 +384,17 @@ fn main() {
          {:7.1} CompressorInShell (ns per cycle, no C ABI, best of 3)",
         layer[0], layer[1], layer[2]
     );
-    let [update, plain, with_integral, with_shell, coupled] = (0..3)
+    let [update, plain, with_integral, with_shell, coupled, fmu_cycle] = (0..3)
         .map(|_| library_step(&rows))
-        .fold([f64::INFINITY; 5], |best, t| {
+        .fold([f64::INFINITY; 6], |best, t| {
             std::array::from_fn(|k| best[k].min(t[k]))
         });
     println!(
         "library, compressor:     {update:7.1} ns per state update, {plain:7.1} with the outputs, \
          {with_integral:7.1} with the exact RMS integral too, {with_shell:7.1} with the shell moving (best of 3)"
+    );
+    println!(
+        "library, the FMU cycle:  {fmu_cycle:7.1} ns per step with the exact RMS integral and the sensor acceleration alone (best of 3)"
     );
     println!(
         "library, coupled:        {coupled:7.1} ns per step with the square integrals and the outputs (best of 3)"
