@@ -280,7 +280,14 @@ fn library_step(rows: &[[f64; 12]]) -> [f64; 6] {
         black_box(integrator.outputs(&state, omega, 0.0));
     }
     let coupled_step = per_step(start);
-    [update, plain, with_integral, with_shell, coupled_step, fmu_cycle]
+    [
+        update,
+        plain,
+        with_integral,
+        with_shell,
+        coupled_step,
+        fmu_cycle,
+    ]
 }
 
 fn best_of_3(mut measure: impl FnMut() -> f64) -> f64 {
