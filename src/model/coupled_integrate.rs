@@ -21,7 +21,7 @@ use crate::model::coupled::{Coupled, COUPLED_DOF};
 use crate::model::error::ModelError;
 use crate::model::integrate::Outputs;
 use crate::model::linear::{
-    harmonic_column, harmonic_rotation, second_order_system, side_by_side, LinearCore,
+    harmonic_column, harmonic_rotation, mat_vec, second_order_system, side_by_side, LinearCore,
     LinearSystem, PeriodicCoefficients,
 };
 use crate::model::modes::modes;
@@ -90,8 +90,14 @@ impl CoupledState {
     }
 
     fn packed(&self) -> Vector24 {
-        let (x, v) = self.coordinates();
-        pack(&x, &v)
+        let mut out = Vector24::zeros();
+        for (k, part) in [&self.q, &self.shell_q, &self.v, &self.shell_v]
+            .into_iter()
+            .enumerate()
+        {
+            out.fixed_rows_mut::<6>(6 * k).copy_from(part);
+        }
+        out
     }
 
     fn unpack(&mut self, x: &Vector24) {
@@ -314,7 +320,7 @@ impl CoupledIntegrator {
         let force = c.compressor.excitation.force_trig(sin, cos, omega, alpha);
         let (x, v) = state.coordinates();
         let body = &self.body_rows[first / 6];
-        &body.force * force - &body.stiffness * x - &body.damping * v
+        mat_vec(&body.force, &force) - mat_vec(&body.stiffness, &x) - mat_vec(&body.damping, &v)
     }
 
     /// The compressor's sensor acceleration [m/s^2]
@@ -325,7 +331,10 @@ impl CoupledIntegrator {
         omega: f64,
         alpha: f64,
     ) -> Vector3<f64> {
-        &self.coupled.compressor.sensor_map * (self.body_acceleration(state, omega, alpha, 0))
+        mat_vec(
+            &self.coupled.compressor.sensor_map,
+            &self.body_acceleration(state, omega, alpha, 0),
+        )
     }
 
     /// The shell's sensor acceleration [m/s^2] ([`ShellOutputs::sensor_acc`]).
@@ -335,7 +344,10 @@ impl CoupledIntegrator {
         omega: f64,
         alpha: f64,
     ) -> Vector3<f64> {
-        &self.coupled.shell.sensor_map * (self.body_acceleration(state, omega, alpha, 6))
+        mat_vec(
+            &self.coupled.shell.sensor_map,
+            &self.body_acceleration(state, omega, alpha, 6),
+        )
     }
 
     /// The springs' load on the moving shell at B, `f_B` [N, N m] ([`Outputs::base`]).

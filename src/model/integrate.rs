@@ -31,8 +31,8 @@ use nalgebra::{SMatrix, SVector, Vector3, Vector6};
 
 use crate::model::error::ModelError;
 use crate::model::linear::{
-    harmonic_column, harmonic_rotation, second_order_system, InputRamp, LinearCore, LinearSystem,
-    PeriodicCoefficients,
+    harmonic_column, harmonic_rotation, mat_vec, second_order_system, InputRamp, LinearCore,
+    LinearSystem, PeriodicCoefficients,
 };
 use crate::model::modes::modes;
 use crate::model::steady::PeriodicSolution;
@@ -331,7 +331,9 @@ impl Integrator {
     pub fn cg_acceleration(&self, state: &State, omega: f64, alpha: f64) -> Vector6<f64> {
         let (sin, cos) = self.core.sin_cos(state.angle);
         let force = self.model.excitation.force_trig(sin, cos, omega, alpha);
-        &self.minv_force * force - &self.minv_stiffness * state.q - &self.minv_damping * state.v
+        mat_vec(&self.minv_force, &force)
+            - mat_vec(&self.minv_stiffness, &state.q)
+            - mat_vec(&self.minv_damping, &state.v)
     }
 
     /// Sensor-point acceleration [m/s^2] of `state`, the shell at rest
@@ -343,7 +345,10 @@ impl Integrator {
     /// Force [N] and moment about the base centre [N m] on the rigid shell,
     /// `f_B` ([`Outputs::base`]).
     pub fn base_load(&self, state: &State) -> Vector6<f64> {
-        &self.model.base_stiffness * (state.q + state.v * self.model.beta)
+        mat_vec(
+            &self.model.base_stiffness,
+            &(state.q + state.v * self.model.beta),
+        )
     }
 
     /// Outputs of `state` with the shell at B moving as `shell` at the same
@@ -381,7 +386,9 @@ impl Integrator {
         if shell_at_rest(shell) {
             return cg_acc;
         }
-        cg_acc + (&self.minv_coupling[0] * shell.q + &self.minv_coupling[1] * shell.v)
+        cg_acc
+            + (mat_vec(&self.minv_coupling[0], &shell.q)
+                + mat_vec(&self.minv_coupling[1], &shell.v))
     }
 
     /// [`Integrator::sensor_acceleration`] with the shell moving as `shell`.
@@ -402,12 +409,13 @@ impl Integrator {
         if shell_at_rest(shell) {
             return base;
         }
-        base - (&self.model.shell_stiffness * shell.q + &self.model.shell_damping * shell.v)
+        base - (mat_vec(&self.model.shell_stiffness, &shell.q)
+            + mat_vec(&self.model.shell_damping, &shell.v))
     }
 
     /// Sensor-point acceleration from the CG acceleration.
     fn sensor_of(&self, cg_acc: &Vector6<f64>) -> Vector3<f64> {
-        &self.model.sensor_map * cg_acc
+        mat_vec(&self.model.sensor_map, cg_acc)
     }
 
     /// Total mechanical energy `q'^T M q' / 2 + q^T K q / 2` [J].

@@ -220,7 +220,7 @@ struct Periodic<const N: usize, const Y: usize> {
 impl<const N: usize, const Y: usize> Periodic<N, Y> {
     fn state(&self, sin: f64, cos: f64) -> SVector<f64, N> {
         let harmonics = Vector4::new(cos, sin, cos * cos - sin * sin, 2.0 * sin * cos);
-        &self.coefficients * harmonics
+        mat_vec(&self.coefficients, &harmonics)
     }
 
     fn state_at(&self, angle: f64) -> SVector<f64, N> {
@@ -383,7 +383,7 @@ where
             x1 = if transient.iter().all(|t| t.to_bits() == 0) {
                 end + propagator.zero_response
             } else {
-                end + &propagator.transition * transient
+                end + mat_vec(&propagator.transition, &transient)
             };
             periodic.last = Some((next_angle, end));
         } else {
@@ -391,7 +391,7 @@ where
             x1 = &self.propagators[propagator].transition * transient;
         }
         if let (Some(ramp), Some(maps)) = (input, &self.propagators[propagator].ramp) {
-            x1 += &maps.value * ramp.value + &maps.rate * ramp.rate;
+            x1 += mat_vec(&maps.value, &ramp.value) + mat_vec(&maps.rate, &ramp.rate);
         }
         if let Some(out) = integral {
             *out = self.constant_square_integral(propagator, *angle, &transient, input)?;
@@ -426,10 +426,12 @@ where
         // The input's particular solution alpha + beta s and its output a + b s.
         let polynomial = match (input, &self.particular) {
             (Some(ramp), Some(part)) => {
-                let alpha = &part[0] * ramp.value + &part[1] * ramp.rate;
-                let beta = &part[2] * ramp.rate;
-                let a = &self.sys.output_state * alpha + &self.sys.output_input * ramp.value;
-                let b = &self.sys.output_state * beta + &self.sys.output_input * ramp.rate;
+                let alpha = mat_vec(&part[0], &ramp.value) + mat_vec(&part[1], &ramp.rate);
+                let beta = mat_vec(&part[2], &ramp.rate);
+                let a = mat_vec(&self.sys.output_state, &alpha)
+                    + mat_vec(&self.sys.output_input, &ramp.value);
+                let b = mat_vec(&self.sys.output_state, &beta)
+                    + mat_vec(&self.sys.output_input, &ramp.rate);
                 Some((alpha, a, b))
             }
             _ => None,
@@ -444,9 +446,7 @@ where
             d.norm()
         };
         if size > 0.0 && self.propagators[p].gramians.is_none() {
-            let w = gramians(&self.sys.system, h, &self.sys.output_state);
-            let norms = w.map(|wi| wi.norm());
-            self.propagators[p].gramians = Some(Box::new(Gramians { w, norms }));
+            self.propagators[p].gramians = Some(transient_gramians(&self.sys, h));
         }
         let propagator = &self.propagators[p];
         let mut out = [0.0; Y];
@@ -456,7 +456,7 @@ where
             if let (true, Some(g)) = (size > 0.0, &propagator.gramians) {
                 let bound = g.norms[axis] * size * size + 2.0 * square.cross_norms[axis] * size;
                 if bound > NEGLIGIBLE_SHARE * value.abs() {
-                    value += d.dot(&(&g.w[axis] * d));
+                    value += d.dot(&mat_vec(&g.w[axis], &d));
                     let [(c1, s1), (c2, s2)] = &square.cross[axis];
                     // 2 Re(z (c1 + i s1) d + z^2 (c2 + i s2) d).
                     value += 2.0
@@ -618,8 +618,7 @@ where
         let sub = h / substeps as f64;
         let p = self.propagator(sub, input.is_some());
         if integral.is_some() && self.propagators[p].nodes.is_none() {
-            let nodes = node_matrices(&self.sys, self.propagators[p].h);
-            self.propagators[p].nodes = Some(Box::new(nodes));
+            self.propagators[p].nodes = Some(boxed_node_matrices(&self.sys, self.propagators[p].h));
         }
         let force_at = |angle0: f64, w0: f64, s: f64| {
             excitation.force(angle0 + w0 * s + 0.5 * alpha * s * s, w0 + alpha * s, alpha)
@@ -704,7 +703,7 @@ where
                 }
                 self.propagators.push(Propagator {
                     h,
-                    zero_response: &transition * SVector::<f64, N>::zeros(),
+                    zero_response: mat_vec(&transition, &SVector::<f64, N>::zeros()),
                     transition,
                     gauss,
                     ramp: None,
@@ -942,6 +941,57 @@ fn ramp_integrals<const N: usize>(system: &Square<N>, h: f64) -> (Square<N>, Squ
         Square::<N>::from_fn(|i, j| e[(i, N + j)]),
         Square::<N>::from_fn(|i, j| e[(i, 2 * N + j)]),
     )
+}
+
+/// `a x` with the arithmetic of nalgebra's product for static sizes, column
+/// by column (`y = a_0 x_0`, then `y += a_j x_j`), and so its bits;
+/// inlined into the caller, without the out-of-line product's copies.
+#[inline(always)]
+pub(crate) fn mat_vec<const R: usize, const C: usize>(
+    a: &SMatrix<f64, R, C>,
+    x: &SVector<f64, C>,
+) -> SVector<f64, R> {
+    let mut y = SVector::<f64, R>::zeros();
+    for i in 0..R {
+        y[i] = a[(i, 0)] * x[0];
+    }
+    for j in 1..C {
+        let xj = x[j];
+        for i in 0..R {
+            y[i] += a[(i, j)] * xj;
+        }
+    }
+    y
+}
+
+/// [`node_matrices`], boxed, out of line (as [`transient_gramians`]).
+#[cold]
+#[inline(never)]
+fn boxed_node_matrices<const N: usize, const U: usize, const Y: usize>(
+    sys: &LinearSystem<N, U, Y>,
+    h: f64,
+) -> Box<NodeMatrices<N, U>>
+where
+    Const<N>: DimMin<Const<N>, Output = Const<N>>,
+{
+    Box::new(node_matrices(sys, h))
+}
+
+/// The transient Gramians of `sys` over a step of `h` and their norms,
+/// boxed: once per step length, out of line (built inline, their arrays
+/// would give every step a frame of tens of kilobytes to probe).
+#[cold]
+#[inline(never)]
+fn transient_gramians<const N: usize, const U: usize, const Y: usize>(
+    sys: &LinearSystem<N, U, Y>,
+    h: f64,
+) -> Box<Gramians<N, Y>>
+where
+    Const<N>: DimMin<Const<N>, Output = Const<N>>,
+{
+    let w = gramians(&sys.system, h, &sys.output_state);
+    let norms = w.map(|wi| wi.norm());
+    Box::new(Gramians { w, norms })
 }
 
 /// `W_i = int_0^h e^{A^T s} r_i r_i^T e^{A s} ds` for the rows `r_i`:

@@ -93,6 +93,10 @@ impl Compressor {
     }
 
     /// The state the run starts from with the current values.
+    // Out of line: solving the start or the modes needs a large frame
+    // that the reads of every step should not carry.
+    #[cold]
+    #[inline(never)]
     fn initial_state(&mut self, clock: &Clock) -> Result<State, ModelError> {
         let start = clock.start_time;
         let omega = self.omega();
@@ -152,6 +156,10 @@ impl Compressor {
         })
     }
 
+    // Out of line: solving the start or the modes needs a large frame
+    // that the reads of every step should not carry.
+    #[cold]
+    #[inline(never)]
     fn derived(&mut self, which: Derived) -> Result<f64, ModelError> {
         if let Derived::NaturalFrequency(k) = which {
             let model = self.integrator()?.model().clone();

@@ -167,6 +167,10 @@ impl CompressorInShell {
         omega_of(self.state.params[Param::CrankSpeed])
     }
 
+    // Out of line: solving the start or the modes needs a large frame
+    // that the reads of every step should not carry.
+    #[cold]
+    #[inline(never)]
     fn initial_state(&mut self, clock: &Clock) -> Result<CoupledState, ModelError> {
         let start = clock.start_time;
         let omega = self.omega();
@@ -204,6 +208,10 @@ impl CompressorInShell {
         })
     }
 
+    // Out of line: solving the start or the modes needs a large frame
+    // that the reads of every step should not carry.
+    #[cold]
+    #[inline(never)]
     fn derived(&mut self, which: Derived) -> Result<f64, ModelError> {
         let coupled = self.integrator()?.coupled();
         if let Derived::NaturalFrequency(k) = which {
