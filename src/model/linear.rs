@@ -394,7 +394,7 @@ where
             x1 += mat_vec(&maps.value, &ramp.value) + mat_vec(&maps.rate, &ramp.rate);
         }
         if let Some(out) = integral {
-            *out = self.constant_square_integral(propagator, *angle, &transient, input)?;
+            self.constant_square_integral(propagator, *angle, &transient, input, out)?;
         }
         self.trig.set((next_angle, sin, cos));
         *x = x1;
@@ -403,7 +403,9 @@ where
     }
 
     /// The closed-form integral of the squared outputs over the constant-speed
-    /// step `p` from `angle` with `x - x_p` = `transient` and the input `input`.
+    /// step `p` from `angle` with `x - x_p` = `transient` and the input `input`,
+    /// written into `out` (in place: an array returned through memory is read
+    /// back before its stores have landed); unchanged on error.
     #[inline(never)]
     fn constant_square_integral(
         &mut self,
@@ -411,7 +413,8 @@ where
         angle: f64,
         transient: &SVector<f64, N>,
         input: Option<&InputRamp<U>>,
-    ) -> Result<[f64; Y], ModelError> {
+        out: &mut [f64; Y],
+    ) -> Result<(), ModelError> {
         let h = self.propagators[p].h;
         let square = self.periodic_square(p)?;
         let Some(periodic) = self.periodic.as_ref() else {
@@ -449,7 +452,6 @@ where
             self.propagators[p].gramians = Some(transient_gramians(&self.sys, h));
         }
         let propagator = &self.propagators[p];
-        let mut out = [0.0; Y];
         for (axis, total) in out.iter_mut().enumerate() {
             let (constant, [c1, c2, c3, c4]) = square.periodic_terms[axis];
             let mut value = constant + (c1 * z.conj() + c2 * z2 + c3 * z3 + c4 * z4).re;
@@ -480,7 +482,7 @@ where
             // The integral of a square: only rounding can make it negative.
             *total = value.max(0.0);
         }
-        Ok(out)
+        Ok(())
     }
 
     /// Index of the closed-form terms for propagator `p` at the current speed.
