@@ -254,6 +254,21 @@ impl Integrator {
         Ok(integral)
     }
 
+    /// [`Integrator::step_with_shell_and_square_integral`] (`None`: the shell
+    /// at rest) writing the integrals into `integral` in place, which saves
+    /// the hot caller a copy of a result read back before its stores land.
+    pub fn step_into(
+        &mut self,
+        state: &mut State,
+        h: f64,
+        omega: f64,
+        alpha: f64,
+        shell: Option<&ShellMotion>,
+        integral: &mut [f64; 3],
+    ) -> Result<(), ModelError> {
+        self.advance(state, h, omega, alpha, shell, Some(integral))
+    }
+
     /// [`Integrator::step`] with the shell moving as `shell` over the step
     /// (its values at the step's start and their derivatives).
     pub fn step_with_shell(

@@ -222,6 +222,24 @@ impl Compressor {
         })
     }
 
+    /// The value of `source` now, computing its group when needed.
+    #[inline(never)]
+    fn compute(&mut self, clock: &Clock, source: Source) -> Result<f64, String> {
+        let value = match source {
+            Source::Time => clock.time,
+            Source::Parameter(p) => self.state.params[p],
+            Source::Setting(Setting::StartMode) => f64::from(self.state.start_mode.value()),
+            Source::Setting(Setting::RmsStartTime) => self.state.rms_start,
+            Source::Input(Input::ShellMotion(k)) => self.state.shell.value[k as usize],
+            Source::Derived(d) => self.derived(d).map_err(|e| e.to_string())?,
+            Source::Signal(s) => self.signal(clock, s).map_err(|e| e.to_string())?,
+            Source::Input(Input::Load(_)) => {
+                return Err(common::not_served(source, variables::MODEL_IDENTIFIER))
+            }
+        };
+        Ok(value)
+    }
+
     /// Forgets everything computed from the parameters.
     fn parameters_changed(&mut self) {
         self.integrator = None;
@@ -273,20 +291,22 @@ impl Binding for Compressor {
         }
     }
 
+    /// An output group already computed at this instant serves its value
+    /// here; everything else is computed out of line ([`Compressor::compute`]).
+    #[inline]
     fn read(&mut self, clock: &Clock, source: Source) -> Result<f64, String> {
-        let value = match source {
-            Source::Time => clock.time,
-            Source::Parameter(p) => self.state.params[p],
-            Source::Setting(Setting::StartMode) => f64::from(self.state.start_mode.value()),
-            Source::Setting(Setting::RmsStartTime) => self.state.rms_start,
-            Source::Input(Input::ShellMotion(k)) => self.state.shell.value[k as usize],
-            Source::Derived(d) => self.derived(d).map_err(|e| e.to_string())?,
-            Source::Signal(s) => self.signal(clock, s).map_err(|e| e.to_string())?,
-            Source::Input(Input::Load(_)) => {
-                return Err(common::not_served(source, Self::IDENTIFIER))
+        let cached = match source {
+            Source::Signal(Signal::SensorAcceleration(i)) => {
+                self.reads.sensor_acc.map(|a| a[i as usize])
             }
+            Source::Signal(Signal::CgAcceleration(i)) => self.reads.cg_acc.map(|a| a[i as usize]),
+            Source::Signal(Signal::BaseLoad(i)) => self.reads.base.map(|a| a[i as usize]),
+            _ => None,
         };
-        Ok(value)
+        match cached {
+            Some(value) => Ok(value),
+            None => self.compute(clock, source),
+        }
     }
 
     fn validate(source: Source, value: f64) -> Result<(), String> {
@@ -388,17 +408,17 @@ impl Binding for Compressor {
         }
         if uncounted < h {
             let (rest, omega) = (h - uncounted, omega + alpha * uncounted);
-            integral = match &shell {
-                Some(shell) => integrator.step_with_shell_and_square_integral(
+            let shell = shell.map(|s| s.after(uncounted));
+            integrator
+                .step_into(
                     &mut state,
                     rest,
                     omega,
                     alpha,
-                    &shell.after(uncounted),
-                ),
-                None => integrator.step_with_square_integral(&mut state, rest, omega, alpha),
-            }
-            .map_err(|e| e.to_string())?;
+                    shell.as_ref(),
+                    &mut integral,
+                )
+                .map_err(|e| e.to_string())?;
         }
         let motion = MotionState::from(&state);
         if !(bounded(motion.q.iter().chain(&motion.v)) && integral.iter().all(|x| x.is_finite())) {
