@@ -237,7 +237,7 @@ impl Integrator {
         omega: f64,
         alpha: f64,
     ) -> Result<(), ModelError> {
-        self.advance(state, h, omega, alpha, None, None)
+        self.step_into(state, h, omega, alpha, None, None)
     }
 
     /// [`Integrator::step`], returning the integral over the step of the
@@ -250,23 +250,8 @@ impl Integrator {
         alpha: f64,
     ) -> Result<[f64; 3], ModelError> {
         let mut integral = [0.0; 3];
-        self.advance(state, h, omega, alpha, None, Some(&mut integral))?;
+        self.step_into(state, h, omega, alpha, None, Some(&mut integral))?;
         Ok(integral)
-    }
-
-    /// [`Integrator::step_with_shell_and_square_integral`] (`None`: the shell
-    /// at rest) writing the integrals into `integral` in place, which saves
-    /// the hot caller a copy of a result read back before its stores land.
-    pub fn step_into(
-        &mut self,
-        state: &mut State,
-        h: f64,
-        omega: f64,
-        alpha: f64,
-        shell: Option<&ShellMotion>,
-        integral: &mut [f64; 3],
-    ) -> Result<(), ModelError> {
-        self.advance(state, h, omega, alpha, shell, Some(integral))
     }
 
     /// [`Integrator::step`] with the shell moving as `shell` over the step
@@ -279,7 +264,7 @@ impl Integrator {
         alpha: f64,
         shell: &ShellMotion,
     ) -> Result<(), ModelError> {
-        self.advance(state, h, omega, alpha, Some(shell), None)
+        self.step_into(state, h, omega, alpha, Some(shell), None)
     }
 
     /// [`Integrator::step_with_shell`], returning the integral over the step of
@@ -293,11 +278,14 @@ impl Integrator {
         shell: &ShellMotion,
     ) -> Result<[f64; 3], ModelError> {
         let mut integral = [0.0; 3];
-        self.advance(state, h, omega, alpha, Some(shell), Some(&mut integral))?;
+        self.step_into(state, h, omega, alpha, Some(shell), Some(&mut integral))?;
         Ok(integral)
     }
 
-    fn advance(
+    /// The step all the others are: the shell moving as `shell` (`None`: at
+    /// rest), the square integrals written into `integral` in place when
+    /// given (a hot caller's own array: no result copied back).
+    pub fn step_into(
         &mut self,
         state: &mut State,
         h: f64,

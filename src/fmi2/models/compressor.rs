@@ -398,13 +398,9 @@ impl Binding for Compressor {
         let integrator = self.integrator().map_err(|e| e.to_string())?;
         let mut integral = [0.0; 3];
         if uncounted > 0.0 {
-            match &shell {
-                Some(shell) => {
-                    integrator.step_with_shell(&mut state, uncounted, omega, alpha, shell)
-                }
-                None => integrator.step(&mut state, uncounted, omega, alpha),
-            }
-            .map_err(|e| e.to_string())?;
+            integrator
+                .step_into(&mut state, uncounted, omega, alpha, shell.as_ref(), None)
+                .map_err(|e| e.to_string())?;
         }
         if uncounted < h {
             let (rest, omega) = (h - uncounted, omega + alpha * uncounted);
@@ -416,7 +412,7 @@ impl Binding for Compressor {
                     omega,
                     alpha,
                     shell.as_ref(),
-                    &mut integral,
+                    Some(&mut integral),
                 )
                 .map_err(|e| e.to_string())?;
         }
