@@ -4,6 +4,10 @@
 
 use crate::fmi2::machine::Phase;
 
+/// The refusal of a saved state from before initialisation that holds a run
+/// (time moved, or a model's integrals or motion not at their start).
+pub const BEFORE_INITIALISATION: &str = "a state before initialisation holds a run";
+
 /// The part of an instance's state that is not the model's: what
 /// `fmi2Reset` restores and an FMU state saves besides the model's values.
 #[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
@@ -148,7 +152,7 @@ impl Clock {
             return Err(format!("phase {} cannot be restored", self.phase.name()));
         }
         if !self.is_initialised() && self.time != self.start_time {
-            return Err("a state before initialisation holds a run".to_string());
+            return Err(BEFORE_INITIALISATION.to_string());
         }
         Ok(())
     }

@@ -449,7 +449,8 @@ where
             d.norm()
         };
         if size > 0.0 && self.propagators[p].gramians.is_none() {
-            self.propagators[p].gramians = Some(transient_gramians(&self.sys, h));
+            let sys = &self.sys;
+            self.propagators[p].gramians = Some(boxed_out_of_line(|| transient_gramians(sys, h)));
         }
         let propagator = &self.propagators[p];
         for (axis, total) in out.iter_mut().enumerate() {
@@ -620,7 +621,8 @@ where
         let sub = h / substeps as f64;
         let p = self.propagator(sub, input.is_some());
         if integral.is_some() && self.propagators[p].nodes.is_none() {
-            self.propagators[p].nodes = Some(boxed_node_matrices(&self.sys, self.propagators[p].h));
+            let (sys, h) = (&self.sys, self.propagators[p].h);
+            self.propagators[p].nodes = Some(boxed_out_of_line(|| node_matrices(sys, h)));
         }
         let force_at = |angle0: f64, w0: f64, s: f64| {
             excitation.force(angle0 + w0 * s + 0.5 * alpha * s * s, w0 + alpha * s, alpha)
@@ -966,34 +968,26 @@ pub(crate) fn mat_vec<const R: usize, const C: usize>(
     y
 }
 
-/// [`node_matrices`], boxed, out of line (as [`transient_gramians`]).
+/// `make()`, boxed, out of line: once per step length, for the matrices a
+/// step uses when present (built inline, their arrays would give every step
+/// a frame of tens of kilobytes to probe).
 #[cold]
 #[inline(never)]
-fn boxed_node_matrices<const N: usize, const U: usize, const Y: usize>(
-    sys: &LinearSystem<N, U, Y>,
-    h: f64,
-) -> Box<NodeMatrices<N, U>>
-where
-    Const<N>: DimMin<Const<N>, Output = Const<N>>,
-{
-    Box::new(node_matrices(sys, h))
+fn boxed_out_of_line<T>(make: impl FnOnce() -> T) -> Box<T> {
+    Box::new(make())
 }
 
-/// The transient Gramians of `sys` over a step of `h` and their norms,
-/// boxed: once per step length, out of line (built inline, their arrays
-/// would give every step a frame of tens of kilobytes to probe).
-#[cold]
-#[inline(never)]
+/// The transient Gramians of `sys` over a step of `h`, with their norms.
 fn transient_gramians<const N: usize, const U: usize, const Y: usize>(
     sys: &LinearSystem<N, U, Y>,
     h: f64,
-) -> Box<Gramians<N, Y>>
+) -> Gramians<N, Y>
 where
     Const<N>: DimMin<Const<N>, Output = Const<N>>,
 {
     let w = gramians(&sys.system, h, &sys.output_state);
     let norms = w.map(|wi| wi.norm());
-    Box::new(Gramians { w, norms })
+    Gramians { w, norms }
 }
 
 /// `W_i = int_0^h e^{A^T s} r_i r_i^T e^{A s} ds` for the rows `r_i`:

@@ -8,7 +8,7 @@ use std::f64::consts::TAU;
 
 use nalgebra::{Vector3, Vector6};
 
-use crate::fmi2::clock::Clock;
+use crate::fmi2::clock::{Clock, BEFORE_INITIALISATION};
 use crate::fmi2::models::rows::Variable;
 use crate::fmi2::models::rows::INPUT_LIMIT;
 use crate::fmi2::models::sources::{Derived, Setting, Source};
@@ -300,9 +300,10 @@ impl RunningSquares {
             .sqrt()
     }
 
-    /// Every integral finite, non-negative and within its rounding, and none
-    /// before any time counted: what a restored state must satisfy.
-    pub fn check(&self, n: usize, duration: f64) -> Result<(), String> {
+    /// Every integral finite, non-negative and within its rounding, none
+    /// before any time counted and none before initialisation (`initialised`
+    /// false): what a restored state must satisfy.
+    pub fn check(&self, n: usize, duration: f64, initialised: bool) -> Result<(), String> {
         if self.integral.len() != n || self.error.len() != n {
             return Err(format!("the RMS integrals are not {n} values"));
         }
@@ -320,6 +321,9 @@ impl RunningSquares {
             if duration == 0.0 && *integral != 0.0 {
                 return Err("an RMS integral before rms.startTime".to_string());
             }
+        }
+        if !initialised && !self.is_zero() {
+            return Err(BEFORE_INITIALISATION.to_string());
         }
         Ok(())
     }

@@ -138,12 +138,7 @@ impl Compressor {
         compute: Group<T>,
     ) -> Result<T, ModelError> {
         common::read_once(self, slot, |m| {
-            // Built in place once initialised (no Result to move through).
-            let state = if clock.is_initialised() {
-                m.state.motion.state(clock.time)
-            } else {
-                m.current_state(clock)?
-            };
+            let state = m.current_state(clock)?;
             let (omega, alpha) = (m.omega(), m.alpha_now());
             let shell = m.moving_shell();
             Ok(compute(
@@ -261,12 +256,10 @@ fn check_saved(state: &CompressorState, clock: &Clock) -> Result<(), String> {
             "the body motion is not finite or the crank angle is outside [0, 2 pi)".to_string(),
         );
     }
-    state.rms.check(3, state.rms_duration(clock))?;
     // start.mode needs no check here: decoding refuses a number that names no item.
-    if !clock.is_initialised() && !state.rms.is_zero() {
-        return Err("a state before initialisation holds a run".to_string());
-    }
-    Ok(())
+    state
+        .rms
+        .check(3, state.rms_duration(clock), clock.is_initialised())
 }
 
 impl Binding for Compressor {

@@ -282,11 +282,9 @@ fn check_saved(state: &CoupledFmuState, clock: &Clock) -> Result<(), String> {
     if !bounded(state.motion.values()) || !(0.0..TAU).contains(&state.motion.angle) {
         return Err("the motion is not finite or the crank angle is outside [0, 2 pi)".to_string());
     }
-    state.rms.check(SQUARED, state.rms_duration(clock))?;
-    if !clock.is_initialised() && !state.rms.is_zero() {
-        return Err("a state before initialisation holds a run".to_string());
-    }
-    Ok(())
+    state
+        .rms
+        .check(SQUARED, state.rms_duration(clock), clock.is_initialised())
 }
 
 impl Binding for CompressorInShell {

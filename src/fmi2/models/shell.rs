@@ -11,7 +11,7 @@
 use nalgebra::{Vector3, Vector6};
 
 use crate::fmi2::binding::Binding;
-use crate::fmi2::clock::Clock;
+use crate::fmi2::clock::{Clock, BEFORE_INITIALISATION};
 use crate::fmi2::models::common::{self, bounded, RampedInputs, RunningSquares};
 use crate::fmi2::models::shell_variables as variables;
 use crate::fmi2::models::sources::{Derived, Input, Setting, Signal, Source};
@@ -178,11 +178,11 @@ fn check_saved(state: &ShellFmuState, clock: &Clock) -> Result<(), String> {
     if !bounded(state.q.iter().chain(&state.v)) {
         return Err("the shell motion is not finite".to_string());
     }
-    state.rms.check(SQUARED, state.rms_duration(clock))?;
-    if !clock.is_initialised()
-        && (!state.rms.is_zero() || state.q != [0.0; 6] || state.v != [0.0; 6])
-    {
-        return Err("a state before initialisation holds a run".to_string());
+    state
+        .rms
+        .check(SQUARED, state.rms_duration(clock), clock.is_initialised())?;
+    if !clock.is_initialised() && (state.q != [0.0; 6] || state.v != [0.0; 6]) {
+        return Err(BEFORE_INITIALISATION.to_string());
     }
     Ok(())
 }
