@@ -14,6 +14,8 @@ mod fmi2_compressor_variables;
 mod fmi2_coupled_variables;
 #[path = "src/fmi2/description.rs"]
 mod fmi2_description;
+#[path = "src/fmi2/models/drive_variables.rs"]
+mod fmi2_drive_variables;
 #[path = "src/fmi2/fingerprint.rs"]
 mod fmi2_fingerprint;
 #[path = "src/fmi2/models/rows.rs"]
@@ -73,6 +75,7 @@ fn main() {
         "src/fmi2/table.rs",
         "src/fmi2/models/compressor_variables.rs",
         "src/fmi2/models/coupled_variables.rs",
+        "src/fmi2/models/drive_variables.rs",
         "src/fmi2/models/rows.rs",
         "src/fmi2/models/shell_variables.rs",
         "src/fmi2/models/sources.rs",
@@ -85,6 +88,7 @@ fn main() {
         fmi2_compressor_variables::interface(),
         fmi2_shell_variables::interface(),
         fmi2_coupled_variables::interface(),
+        fmi2_drive_variables::interface(),
     ]
     .map(|interface| {
         let (xml, guid) = fmi2::description::model_description(&interface)

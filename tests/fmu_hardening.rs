@@ -224,7 +224,7 @@ fn declared_min_and_max_are_exactly_the_accepted_range() {
             "{}: no range for {unranged:?}",
             model.id()
         );
-        assert!(checked > 10, "{}", model.id());
+        assert!(checked >= 5, "{}", model.id());
     }
 }
 
@@ -338,6 +338,19 @@ fn rms_names(model: &Model) -> Vec<&'static str> {
     model.names_where(|v| v.causality == Causality::Output && v.name.starts_with("rms."))
 }
 
+/// The models with running RMS outputs (every body model; not the drive).
+fn rms_models() -> Vec<&'static Model> {
+    let with_rms: Vec<&Model> = models()
+        .iter()
+        .filter(|m| !rms_names(m).is_empty())
+        .collect();
+    assert!(
+        with_rms.len() >= 3,
+        "the three body models have RMS outputs"
+    );
+    with_rms
+}
+
 /// Every RMS after running `steps` (step sizes) from the start, with the
 /// driven inputs held constant when `held` (constant: the inputs do not
 /// depend on the steps), else at their start values.
@@ -403,13 +416,8 @@ fn running_rms_does_not_depend_on_the_step_pattern() {
     let uneven = uneven_steps(1.0, 3);
     let mut with_tiny = fixed.clone();
     with_tiny.push(1e-16);
-    for model in models() {
+    for model in rms_models() {
         let import = model.import();
-        assert!(
-            !rms_names(model).is_empty(),
-            "{}: no running RMS",
-            model.id()
-        );
         for start in start_modes(model) {
             let what = format!("{} {start:?}", model.id());
             let a = rms_after(model, &import, ("rms-fixed", true), &start, &fixed);
@@ -432,7 +440,7 @@ fn running_rms_does_not_depend_on_the_step_pattern() {
 fn rms_counts_from_its_start_time_inside_a_step() {
     // rms.startTime at 0.5 s falls inside the 0.4-0.6 s step: the FMU splits it.
     let start = [("rms.startTime", 0.5)];
-    for model in models() {
+    for model in rms_models() {
         let import = model.import();
         let long = rms_after(
             model,

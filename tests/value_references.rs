@@ -11,6 +11,7 @@ const FROZEN: &[(&str, &[(&str, u32)])] = &[
     ("CompressorSuspension", COMPRESSOR_SUSPENSION),
     ("CompressorShell", COMPRESSOR_SHELL),
     ("CompressorInShell", COMPRESSOR_IN_SHELL),
+    ("CompressorDrive", COMPRESSOR_DRIVE),
 ];
 
 /// CompressorSuspension's first release (value references 0..87), then the
@@ -329,6 +330,19 @@ const COMPRESSOR_IN_SHELL: &[(&str, u32)] = &[
     ("rms.cabinet.My", 139),
     ("rms.cabinet.Mz", 140),
     ("rms.cabinet.F", 141),
+];
+
+/// CompressorDrive's first release (issue 10).
+const COMPRESSOR_DRIVE: &[(&str, u32)] = &[
+    ("time", 0),
+    ("drive.nominalSpeed", 1),
+    ("drive.rampTime", 2),
+    ("drive.onTime", 3),
+    ("drive.offTime", 4),
+    ("drive.coastTimeConstant", 5),
+    ("drive.cycles", 6),
+    ("crank.speed", 7),
+    ("crank.speedRate", 8),
 ];
 
 /// The frozen list of the model `identifier`.

@@ -21,6 +21,9 @@ pub trait Binding: Sized + 'static {
     const DESCRIPTION: &'static str;
     /// The GUID of [`Binding::DESCRIPTION`].
     const GUID: &'static str;
+    /// The highest order of `fmi2GetRealOutputDerivatives` served, as the
+    /// description declares it (0: none).
+    const MAX_OUTPUT_DERIVATIVE_ORDER: u32 = 0;
 
     /// The variable table; a value reference is an index.
     fn table() -> &'static [Variable<Self::Source>];
@@ -42,6 +45,18 @@ pub trait Binding: Sized + 'static {
     /// Applies one value that [`Binding::validate`] and, between steps,
     /// [`Binding::check_combination`] accepted.
     fn write(&mut self, source: Self::Source, value: f64) -> Result<(), String>;
+
+    /// The derivative of order `order` (1 to
+    /// [`Binding::MAX_OUTPUT_DERIVATIVE_ORDER`]) of the continuous output
+    /// `source` now.
+    fn output_derivative(
+        &mut self,
+        _clock: &Clock,
+        _source: Self::Source,
+        _order: u32,
+    ) -> Result<f64, String> {
+        Err("this model serves no output derivatives".to_string())
+    }
 
     /// Sets the first time derivative of an input for the next step.
     fn set_input_derivative(&mut self, source: Self::Source, value: f64) -> Result<(), String>;

@@ -41,6 +41,7 @@ fn write_with_guid<S: PartialEq + 'static>(
     interface: &Interface<S>,
     guid: &str,
 ) -> io::Result<String> {
+    let capabilities = interface.capabilities;
     let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
     w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
     w.create_element("fmiModelDescription")
@@ -56,8 +57,21 @@ fn write_with_guid<S: PartialEq + 'static>(
                 .with_attribute(("modelIdentifier", interface.identifier))
                 .with_attribute(("needsExecutionTool", "false"))
                 .with_attribute(("canHandleVariableCommunicationStepSize", "true"))
-                .with_attribute(("canInterpolateInputs", "true"))
-                .with_attribute(("maxOutputDerivativeOrder", "0"))
+                .with_attribute((
+                    "canInterpolateInputs",
+                    if capabilities.can_interpolate_inputs {
+                        "true"
+                    } else {
+                        "false"
+                    },
+                ))
+                .with_attribute((
+                    "maxOutputDerivativeOrder",
+                    capabilities
+                        .max_output_derivative_order
+                        .to_string()
+                        .as_str(),
+                ))
                 .with_attribute(("canRunAsynchronuously", "false"))
                 .with_attribute(("canBeInstantiatedOnlyOncePerProcess", "false"))
                 .with_attribute(("canNotUseMemoryManagementFunctions", "true"))
@@ -78,7 +92,7 @@ fn write_with_guid<S: PartialEq + 'static>(
             })?;
             w.create_element("DefaultExperiment")
                 .with_attribute(("startTime", "0"))
-                .with_attribute(("stopTime", "1"))
+                .with_attribute(("stopTime", number(capabilities.stop_time).as_str()))
                 .with_attribute(("stepSize", "0.001"))
                 .write_empty()?;
             w.create_element("ModelVariables")

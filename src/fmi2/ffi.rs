@@ -880,16 +880,18 @@ const _: fmi2SetRealInputDerivativesTYPE = Some(fmi2SetRealInputDerivatives);
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
     c: fmi2Component,
-    _vr: *const fmi2ValueReference,
-    _nvr: usize,
-    _order: *const fmi2Integer,
-    _value: *mut fmi2Real,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    order: *const fmi2Integer,
+    value: *mut fmi2Real,
 ) -> fmi2Status {
-    call(c, "fmi2GetRealOutputDerivatives", |inst| {
-        Err(inst.unsupported(
-            "fmi2GetRealOutputDerivatives",
-            "maxOutputDerivativeOrder is 0",
-        ))
+    let function = "fmi2GetRealOutputDerivatives";
+    call(c, function, |inst| {
+        check_count(function, "nvr", nvr, inst.variable_count(), "variables")?;
+        // SAFETY: the three arrays hold nvr elements per the standard.
+        let (vrs, orders, out) =
+            unsafe { (input(vr, nvr)?, input(order, nvr)?, output(value, nvr)?) };
+        inst.get_output_derivatives(vrs, orders, out)
     })
 }
 const _: fmi2GetRealOutputDerivativesTYPE = Some(fmi2GetRealOutputDerivatives);

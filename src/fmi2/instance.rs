@@ -188,6 +188,14 @@ pub trait Fmu {
     ) -> CallResult;
     /// `fmi2SetRealInputDerivatives`.
     fn set_input_derivatives(&mut self, vrs: &[u32], orders: &[i32], values: &[f64]) -> CallResult;
+    /// `fmi2GetRealOutputDerivatives`: every request is checked before any
+    /// value is written.
+    fn get_output_derivatives(
+        &mut self,
+        vrs: &[u32],
+        orders: &[i32],
+        values: &mut [f64],
+    ) -> CallResult;
     /// `fmi2DoStep` from `t` over `h`.
     fn do_step(&mut self, t: f64, h: f64) -> CallResult;
     /// `fmi2GetRealStatus(fmi2LastSuccessfulTime)`.
@@ -403,6 +411,48 @@ impl<M: Binding> Fmu for Instance<M> {
             self.model
                 .set_input_derivative(source, *value)
                 .map_err(|e| error(format!("{function}: {e}")))?;
+        }
+        Ok(())
+    }
+
+    fn get_output_derivatives(
+        &mut self,
+        vrs: &[u32],
+        orders: &[i32],
+        values: &mut [f64],
+    ) -> CallResult {
+        let function = "fmi2GetRealOutputDerivatives";
+        if M::MAX_OUTPUT_DERIVATIVE_ORDER == 0 {
+            return Err(self.unsupported(function, "maxOutputDerivativeOrder is 0"));
+        }
+        self.check_phase(Call::GetOutputDerivatives, function)?;
+        let mut requests = Vec::with_capacity(vrs.len());
+        for (vr, order) in vrs.iter().zip(orders) {
+            let v = self.typed_variable(*vr, function, CallKind::Real)?;
+            if v.causality != Causality::Output || v.variability != Variability::Continuous {
+                return Err(error(format!(
+                    "{function}: {} is not a continuous output",
+                    v.name
+                )));
+            }
+            let max = M::MAX_OUTPUT_DERIVATIVE_ORDER;
+            let order = u32::try_from(*order)
+                .ok()
+                .filter(|o| (1..=max).contains(o))
+                .ok_or_else(|| {
+                    error(format!(
+                        "{function}: derivative order {order} of {} is out of range: \
+                         valid is [1, {max}] (maxOutputDerivativeOrder)",
+                        v.name
+                    ))
+                })?;
+            requests.push((v, order));
+        }
+        for ((v, order), value) in requests.into_iter().zip(values.iter_mut()) {
+            *value = self
+                .model
+                .output_derivative(&self.clock, v.source, order)
+                .map_err(|e| error(format!("{function}: {}: {e}", v.name)))?;
         }
         Ok(())
     }

@@ -184,6 +184,28 @@ pub struct Interface<S: 'static> {
     pub units: &'static [UnitDefinition],
     /// The enumeration types the variables use.
     pub enumerations: &'static [&'static Enumeration],
+    /// What the co-simulation interface offers beyond what every model does.
+    pub capabilities: Capabilities,
+}
+
+/// The `<CoSimulation>` flags and the default experiment that differ between models.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Capabilities {
+    /// `canInterpolateInputs`: the inputs follow `fmi2SetRealInputDerivatives`.
+    pub can_interpolate_inputs: bool,
+    /// `maxOutputDerivativeOrder`.
+    pub max_output_derivative_order: u32,
+    /// `DefaultExperiment stopTime` [s].
+    pub stop_time: f64,
+}
+
+impl Capabilities {
+    /// A model with inputs it interpolates, no output derivatives, a 1 s experiment.
+    pub const INTERPOLATING: Capabilities = Capabilities {
+        can_interpolate_inputs: true,
+        max_output_derivative_order: 0,
+        stop_time: 1.0,
+    };
 }
 
 /// Log categories of every model: name and description. The instance's

@@ -46,10 +46,23 @@ pub struct ParamSpec {
     pub description: &'static str,
 }
 
+/// The model a parameter belongs to.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ParamGroup {
+    /// The compressor on its springs (docs/model.md §2 to §10).
+    Compressor,
+    /// The shell on its grommets (docs/model.md §11.3).
+    Shell,
+    /// The drive's thermostat cycle (docs/model.md §12).
+    Drive,
+}
+
 /// An upper bound for lengths and positions: 1 m is far beyond any compressor.
 const METRE: f64 = 1.0;
 /// The smallest mount distance, spring length or crank part: 1 mm.
 const MILLIMETRE: f64 = 1.0e-3;
+/// The shortest phase of the drive's cycle: 1 ms, a step at 1 kHz.
+const MILLISECOND: f64 = 1.0e-3;
 
 macro_rules! parameter_table {
     ($( $id:ident => $name:literal, $kind:expr, $unit:literal, $display:expr, $range:expr, $desc:literal; )*) => {
@@ -196,6 +209,18 @@ parameter_table! {
         "Shell accelerometer position y relative to B";
     ShellSensorZ => "shellSensor.z", Kind::Real, "m", Some("mm"), Range::closed(-METRE, METRE),
         "Shell accelerometer position z relative to B";
+    DriveNominalSpeed => "drive.nominalSpeed", Kind::Real, "Hz", None, Range::closed(0.0, 500.0),
+        "Crank speed the motor runs at while switched on";
+    DriveRampTime => "drive.rampTime", Kind::Real, "s", Some("ms"), Range::closed(MILLISECOND, 60.0),
+        "Duration of the linear start ramp from standstill to the nominal speed";
+    DriveOnTime => "drive.onTime", Kind::Real, "s", None, Range::closed(MILLISECOND, 1.0e6),
+        "Time from switch-on to switch-off in each thermostat cycle (start ramp included)";
+    DriveOffTime => "drive.offTime", Kind::Real, "s", None, Range::closed(MILLISECOND, 1.0e6),
+        "Time from switch-off to the next switch-on in each thermostat cycle";
+    DriveCoastTimeConstant => "drive.coastTimeConstant", Kind::Real, "s", Some("ms"), Range::closed(MILLISECOND, 60.0),
+        "Time constant of the exponential coast-down after switch-off";
+    DriveCycles => "drive.cycles", Kind::Integer, "", None, Range::closed(1.0, 1.0e6),
+        "Number of on/off cycles; after the last switch-off the crank coasts to rest";
 }
 
 impl Param {
@@ -222,11 +247,22 @@ impl Param {
     /// Number of parameters.
     pub const COUNT: usize = Param::ALL.len();
 
+    /// The model that reads the parameter.
+    pub fn group(self) -> ParamGroup {
+        if self >= Param::DriveNominalSpeed {
+            ParamGroup::Drive
+        } else if self >= Param::ShellMass {
+            ParamGroup::Shell
+        } else {
+            ParamGroup::Compressor
+        }
+    }
+
     /// True for the parameters of the shell on its grommets (docs/model.md
     /// §11.3: `shell.*`, `grommet.*`, `shellSensor.*`), which the compressor
     /// on a rigid shell does not read.
     pub fn is_shell(self) -> bool {
-        self >= Param::ShellMass
+        self.group() == ParamGroup::Shell
     }
 }
 
@@ -546,6 +582,21 @@ mod tests {
         for (index, param) in Param::ALL.iter().enumerate() {
             assert_eq!(*param as usize, index);
             assert_eq!(Param::from_name(param.name()), Some(*param));
+        }
+    }
+
+    #[test]
+    fn each_group_is_named_by_its_prefixes() {
+        for param in Param::ALL {
+            let name = param.name();
+            let prefixed = |prefixes: &[&str]| prefixes.iter().any(|p| name.starts_with(p));
+            match param.group() {
+                ParamGroup::Drive => assert!(prefixed(&["drive."]), "{name}"),
+                ParamGroup::Shell => assert!(prefixed(&["shell", "grommet."]), "{name}"),
+                ParamGroup::Compressor => {
+                    assert!(!prefixed(&["drive.", "shell", "grommet."]), "{name}")
+                }
+            }
         }
     }
 

@@ -23,12 +23,28 @@ DEFAULT_FMU = os.path.join(ROOT, "fmu", "CompressorSuspension.fmu")
 MODELS = sorted(name[:-4] for name in os.listdir(os.path.join(ROOT, "modelDescription")) if name.endswith(".xml"))
 
 
+def _has_rms(model):
+    with open(os.path.join(ROOT, "modelDescription", f"{model}.xml"), encoding="utf-8") as f:
+        return 'name="rms.' in f.read()
+
+
+#: The models with running RMS outputs (the three bodies; not the drive).
+RMS_MODELS = [m for m in MODELS if _has_rms(m)]
+
+
 def fmu_path(model):
     """The packaged FMU of `model`, beside the one `$FMU` names."""
     folder = os.path.dirname(os.path.abspath(os.environ.get("FMU", DEFAULT_FMU)))
     path = os.path.join(folder, f"{model}.fmu")
     assert os.path.isfile(path), f"{path} is missing: run scripts/test, which builds it (scripts/build)"
     return path
+
+
+def model_fmu(model):
+    """The packaged FMU of `model`, which must be one of the registry's."""
+    if model not in MODELS:
+        pytest.fail(f"{model} is not among the models {MODELS}")
+    return fmu_path(model)
 
 
 @pytest.fixture(scope="session")
@@ -40,6 +56,12 @@ def fmu():
 
 @pytest.fixture(scope="session", params=MODELS)
 def any_fmu(request):
+    return fmu_path(request.param)
+
+
+@pytest.fixture(scope="session", params=RMS_MODELS)
+def rms_fmu(request):
+    assert len(RMS_MODELS) >= 3, RMS_MODELS
     return fmu_path(request.param)
 
 

@@ -69,17 +69,17 @@ def uneven(end, seed):
         t += h
 
 
-def test_rms_is_the_same_for_any_step_pattern(any_fmu):
-    model = Interface(any_fmu)
+def test_rms_is_the_same_for_any_step_pattern(rms_fmu):
+    model = Interface(rms_fmu)
     assert model.rms
     # Every start mode the model has (the shell alone starts at rest only).
     starts = [(("start.mode", m),) for m in (1, 2)] if "start.mode" in model.vr else [()]
     for integers in starts:
-        fixed = run_steps(any_fmu, "fixed", [1e-3] * 1000, integers)
+        fixed = run_steps(rms_fmu, "fixed", [1e-3] * 1000, integers)
         # Some RMS may be exactly 0 (the paper excitation is planar: no cabinet.Fz).
         assert all(x >= 0.0 for x in fixed) and any(x > 0.0 for x in fixed), (integers, fixed)
         for name, steps in [("uneven", uneven(1.0, 5)), ("tiny-last", [1e-3] * 1000 + [1e-16]), ("one", [1.0])]:
-            other = run_steps(any_fmu, name, steps, integers)
+            other = run_steps(rms_fmu, name, steps, integers)
             for a, b in zip(other, fixed):
                 assert abs(a - b) <= 1e-9 * b, (integers, name, other, fixed)
 

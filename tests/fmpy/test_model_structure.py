@@ -3,10 +3,9 @@ dependencies, so that a master orders the coupling of the compressor and the
 shell correctly (base.* depend on the shell motion, the shell's motion on
 nothing)."""
 
-import pytest
 from fmpy import read_model_description
 
-from conftest import MODELS, fmu_path
+from conftest import model_fmu as require
 
 SHELL_MOTION = [f"shell.{c}" for c in ["x", "y", "z", "phi", "theta", "psi", "vx", "vy", "vz", "omegaX", "omegaY", "omegaZ"]]
 LOADS = [f"load.{c}" for c in ["Fx", "Fy", "Fz", "Mx", "My", "Mz"]]
@@ -24,12 +23,6 @@ def test_every_output_is_listed_and_depends_only_on_inputs(any_fmu):
     inputs = {v.name for v in md.modelVariables if v.causality == "input"}
     for name, on in deps.items():
         assert set(on) <= inputs, (name, on)
-
-
-def require(model):
-    if model not in MODELS:
-        pytest.fail(f"{model} is not among the models {MODELS}")
-    return fmu_path(model)
 
 
 def test_the_compressor_base_load_depends_on_the_shell_motion():

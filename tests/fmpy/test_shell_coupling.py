@@ -7,11 +7,10 @@ compressor and shell FMUs connected as docs/fmu.md says converge to it."""
 import math
 
 import numpy as np
-import pytest
 from fmpy import extract, read_model_description, simulate_fmu
 from fmpy.fmi2 import FMU2Slave
 
-from conftest import MODELS, fmu_path
+from conftest import model_fmu as path
 
 SHELL_MOTION = [f"shell.{c}" for c in ["x", "y", "z", "phi", "theta", "psi", "vx", "vy", "vz", "omegaX", "omegaY", "omegaZ"]]
 BASE = [f"base.{c}" for c in ["Fx", "Fy", "Fz", "Mx", "My", "Mz"]]
@@ -19,12 +18,6 @@ LOAD = [f"load.{c}" for c in ["Fx", "Fy", "Fz", "Mx", "My", "Mz"]]
 CABINET = [f"cabinet.{c}" for c in ["Fx", "Fy", "Fz", "Mx", "My", "Mz"]]
 SENSOR = ["sensor.ax", "sensor.ay", "sensor.az"]
 H = 1e-3
-
-
-def path(model):
-    if model not in MODELS:
-        pytest.fail(f"{model} is not among the models {MODELS}")
-    return fmu_path(model)
 
 
 class Slave:

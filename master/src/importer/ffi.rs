@@ -392,6 +392,27 @@ impl Instance {
         })
     }
 
+    /// `fmi2GetRealOutputDerivatives`, or None when the library lacks it.
+    pub fn get_real_output_derivatives(
+        &mut self,
+        vrs: &[u32],
+        orders: &[i32],
+        values: &mut [f64],
+    ) -> Option<Status> {
+        self.binding.fmi2GetRealOutputDerivatives.as_ref().ok()?;
+        let n = vrs.len().min(orders.len()).min(values.len());
+        // SAFETY: the three arrays hold at least n elements; values is writable.
+        Some(unsafe {
+            self.binding.fmi2GetRealOutputDerivatives(
+                self.component,
+                vrs.as_ptr(),
+                n,
+                orders.as_ptr(),
+                values.as_mut_ptr(),
+            )
+        })
+    }
+
     /// `fmi2DoStep`.
     pub fn do_step(&mut self, t: f64, h: f64) -> Status {
         // SAFETY: a live component; plain values.

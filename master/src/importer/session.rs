@@ -303,6 +303,32 @@ impl<'f> Session<'f> {
         }
     }
 
+    /// The time derivatives of order `order` of real outputs now, for FMUs
+    /// that declare `maxOutputDerivativeOrder >= order`.
+    pub fn output_derivatives(
+        &mut self,
+        vrs: &[u32],
+        order: i32,
+        values: &mut [f64],
+    ) -> Result<(), MasterError> {
+        let orders = vec![order; vrs.len()];
+        let before = self.instance.log().count();
+        match self
+            .instance
+            .get_real_output_derivatives(vrs, &orders, values)
+        {
+            Some(s) => self.check("fmi2GetRealOutputDerivatives", before, s),
+            None => Err(MasterError::Fmu {
+                instance: self.name.clone(),
+                call: "fmi2GetRealOutputDerivatives",
+                message: format!(
+                    "{} does not export fmi2GetRealOutputDerivatives",
+                    self.fmu.path.display()
+                ),
+            }),
+        }
+    }
+
     /// One communication step from `t` of length `h`.
     pub fn step(&mut self, t: f64, h: f64) -> Result<(), MasterError> {
         let before = self.instance.log().count();

@@ -46,6 +46,7 @@ pub fn index_html(model: &Entry) -> Result<String, MasterError> {
         "CompressorSuspension" => Ok(compressor_suspension(model)),
         "CompressorShell" => Ok(compressor_shell(model)),
         "CompressorInShell" => Ok(compressor_in_shell(model)),
+        "CompressorDrive" => Ok(compressor_drive(model)),
         other => Err(MasterError::Experiment(format!(
             "no documentation page is written for model {other}"
         ))),
@@ -180,6 +181,47 @@ the coupled periodic steady state of the start speed (<code>start.mode</code>).<
                 "{'start.mode': 2, 'grommet.kz': 1.2e5}",
                 "'sensor.ax', 'shellSensor.ax', 'cabinet.Fx', 'rms.cabinet.F'",
                 "rms.cabinet.F",
+            ),
+        ]
+        .concat(),
+    )
+}
+
+fn compressor_drive(model: &Entry) -> String {
+    let body = r#"<p>The compressor's drive: the thermostat switches the motor on and
+off, and the crank speed follows. Connect <code>crank.speed</code> to the compressor FMU's input of the same name.
+The output has its first time derivative (<code>fmi2GetRealOutputDerivatives</code>, order 1;
+<code>maxOutputDerivativeOrder = 1</code>), so a master that extrapolates inputs can pass it on with
+<code>fmi2SetRealInputDerivatives</code>. No inputs and no state: the speed is a closed form of the time since the
+start, the same for any communication step.</p>
+<h2>Speed history</h2>
+<p>Cycle <code>k = 0 .. drive.cycles - 1</code> starts at <code>k P</code>, <code>P = T_on + T_off</code>. With
+<code>u</code> the time since the cycle's start, <code>f_n</code> = <code>drive.nominalSpeed</code>,
+<code>T_r</code> = <code>drive.rampTime</code>, <code>tau</code> = <code>drive.coastTimeConstant</code>:</p>
+<ul>
+<li>start ramp, <code>u &lt; min(T_r, T_on)</code>: <code>f = f_k + (f_n - f_k) u / T_r</code>;</li>
+<li>running, <code>T_r &lt;= u &lt; T_on</code>: <code>f = f_n</code>;</li>
+<li>coast-down after switch-off, <code>u &gt;= T_on</code>: <code>f = f_off exp(-(u - T_on) / tau)</code> with
+<code>f_off</code> the speed at switch-off. The crank passes back through the suspension's resonances: the
+stop knock. After the last cycle the coast-down goes on.</li>
+</ul>
+<p><code>f_k</code> is what is left of the previous coast-down (0 for the first cycle), so the speed is continuous.
+Its rate <code>crank.speedRate</code> is right-continuous at the switches: the rate of the phase that begins there.</p>
+<h2>Assumptions</h2>
+<p>The paper runs at a constant 50 Hz. The linear start ramp (0.2 s), the exponential coast-down (0.1 s) and the
+shortened on and off times (6 s, 3 s; real ones are minutes, but after 6 s the slowest start transient, the
+4.3 Hz mode, is down to about 4 %) are assumptions, each a parameter with a range.</p>
+"#;
+    page(
+        model,
+        "the thermostat cycle as crank speed",
+        &[
+            body,
+            &fmpy_example(
+                model.identifier,
+                "{'drive.rampTime': 0.5}",
+                "'crank.speed', 'crank.speedRate'",
+                "crank.speed",
             ),
         ]
         .concat(),

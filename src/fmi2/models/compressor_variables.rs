@@ -14,10 +14,10 @@ use crate::fmi2::models::rows;
 pub use crate::fmi2::models::rows::{Variable, UNITS};
 pub use crate::fmi2::models::sources::{Derived, Input, Setting, Signal, Source};
 use crate::fmi2::models::sources::{CRANK_SPEED_AND_SHELL_MOTION, SHELL_MOTION};
-use crate::fmi2::table::{self, Interface};
+use crate::fmi2::table::{self, Capabilities, Interface};
 pub use crate::fmi2::table::{Causality, UnitDefinition, ValueType, Variability};
 use crate::model::choices::ENUMERATIONS;
-use crate::model::params::{Param, Parameters};
+use crate::model::params::{Param, ParamGroup, Parameters};
 use crate::model::presets;
 
 /// The FMU's model identifier (library and archive name).
@@ -34,7 +34,7 @@ fn build_table() -> Vec<Variable> {
     // the given motion at B, not a body.
     let (first_release, added) = Param::ALL
         .iter()
-        .filter(|p| !p.is_shell())
+        .filter(|p| p.group() == ParamGroup::Compressor)
         .partition::<Vec<Param>, _>(|p| **p <= LAST_FIRST_RELEASE_PARAMETER);
     let mut table = vec![rows::time()];
     table.extend(first_release.iter().map(|p| rows::parameter(*p, &defaults)));
@@ -75,6 +75,7 @@ pub fn interface() -> Interface<Source> {
              (zero: a rigid shell), exact linear time integration",
         variables: table(),
         units: UNITS,
+        capabilities: Capabilities::INTERPOLATING,
         enumerations: &ENUMERATIONS,
     }
 }

@@ -271,6 +271,12 @@ impl CompressorInShell {
                     |integrator, state, _, _| integrator.cabinet_load(state);
                 self.group(clock, |m| &mut m.reads.cabinet, cabinet)?[i as usize]
             }
+            other @ (Signal::CrankSpeed | Signal::CrankSpeedRate) => {
+                return Err(ModelError::InvalidRequest(common::not_served(
+                    Source::Signal(other),
+                    variables::MODEL_IDENTIFIER,
+                )))
+            }
         })
     }
 }

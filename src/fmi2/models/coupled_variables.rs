@@ -9,18 +9,16 @@ use std::sync::LazyLock;
 
 use crate::fmi2::models::rows::{self, Variable, UNITS};
 use crate::fmi2::models::sources::{Source, CRANK_SPEED};
-use crate::fmi2::table::{self, Interface};
+use crate::fmi2::table::{self, Capabilities, Interface};
 use crate::model::choices::ENUMERATIONS;
-use crate::model::params::{Param, Parameters};
-use crate::model::presets;
+use crate::model::params::ParamGroup;
 
 /// The FMU's model identifier (library and archive name).
 pub const MODEL_IDENTIFIER: &str = "CompressorInShell";
 
 fn build_table() -> Vec<Variable> {
-    let defaults: Parameters = presets::paper();
     let mut table = vec![rows::time()];
-    table.extend(Param::ALL.iter().map(|p| rows::parameter(*p, &defaults)));
+    table.extend(rows::parameters(|p| p.group() != ParamGroup::Drive));
     table.push(rows::start_mode());
     table.push(rows::rms_start_time(
         "Time from which rms.x, rms.y, rms.z, rms.objective and rms.cabinet.* average their squares",
@@ -53,6 +51,7 @@ pub fn interface() -> Interface<Source> {
              excitation, exact linear time integration",
         variables: table(),
         units: UNITS,
+        capabilities: Capabilities::INTERPOLATING,
         enumerations: &ENUMERATIONS,
     }
 }

@@ -9,6 +9,8 @@ pub mod compressor_state;
 pub mod compressor_variables;
 pub mod coupled;
 pub mod coupled_variables;
+pub mod drive;
+pub mod drive_variables;
 pub mod rows;
 pub mod shell;
 pub mod shell_variables;
@@ -95,6 +97,7 @@ pub static REGISTRY: &[Entry] = &[
     Entry::of::<compressor::Compressor>(),
     Entry::of::<shell::CompressorShell>(),
     Entry::of::<coupled::CompressorInShell>(),
+    Entry::of::<drive::CompressorDrive>(),
 ];
 
 /// The model whose GUID is `guid`.

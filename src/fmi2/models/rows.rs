@@ -32,6 +32,20 @@ pub const UNITS: &[UnitDefinition] = &[
     ("rad/s2", [0, 0, -2, 1], &[]),
 ];
 
+/// The unit of the drive's speed rate (only the drive's description lists it).
+pub const SPEED_RATE_UNIT: UnitDefinition = ("Hz/s", [0, 0, -2, 0], &[]);
+
+/// The units of [`UNITS`] and [`SPEED_RATE_UNIT`] that the variables of
+/// `table` use, in that order.
+pub fn units_used(table: &[Variable]) -> Vec<UnitDefinition> {
+    UNITS
+        .iter()
+        .chain([&SPEED_RATE_UNIT])
+        .filter(|(name, _, _)| table.iter().any(|v| v.unit == *name))
+        .copied()
+        .collect()
+}
+
 /// Largest magnitude of a shell-motion or load input, as declared: a bound
 /// far beyond any physical value that keeps every output finite.
 pub const INPUT_LIMIT: f64 = 1e9;
@@ -116,6 +130,17 @@ pub fn parameter(param: Param, defaults: &Parameters) -> Variable {
         source: Source::Parameter(param),
         dependencies: &[],
     }
+}
+
+/// The variables of the parameters that `keep`, in table order, starting at
+/// their values in the `paper` preset.
+pub fn parameters(keep: impl Fn(Param) -> bool) -> Vec<Variable> {
+    let defaults = crate::model::presets::paper();
+    Param::ALL
+        .iter()
+        .filter(|p| keep(**p))
+        .map(|p| parameter(*p, &defaults))
+        .collect()
 }
 
 /// `start.mode`: rest or the periodic steady state of the start speed.
@@ -431,6 +456,28 @@ pub fn shell_outputs(sensor: &'static [Source]) -> Vec<Variable> {
         output("rms.cabinet.My", "Time-average RMS of cabinet.My since rms.startTime, exact over each step", "N.m", None, S::CabinetRms(4), &[]),
         output("rms.cabinet.Mz", "Time-average RMS of cabinet.Mz since rms.startTime, exact over each step", "N.m", None, S::CabinetRms(5), &[]),
         output("rms.cabinet.F", "sqrt(rms.cabinet.Fx^2 + rms.cabinet.Fy^2 + rms.cabinet.Fz^2)", "N", None, S::CabinetForceRms, &[]),
+    ]
+}
+
+/// The drive's outputs: the crank speed and its rate, functions of time.
+pub fn drive_outputs() -> Vec<Variable> {
+    vec![
+        output(
+            "crank.speed",
+            "Crank speed of the thermostat cycle (connect to the compressor's crank.speed input)",
+            "Hz",
+            None,
+            Signal::CrankSpeed,
+            &[],
+        ),
+        output(
+            "crank.speedRate",
+            "Time derivative of crank.speed (right-continuous at the switches)",
+            "Hz/s",
+            None,
+            Signal::CrankSpeedRate,
+            &[],
+        ),
     ]
 }
 

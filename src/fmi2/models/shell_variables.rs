@@ -9,22 +9,15 @@ use std::sync::LazyLock;
 
 use crate::fmi2::models::rows::{self, Variable, UNITS};
 use crate::fmi2::models::sources::{Source, LOAD};
-use crate::fmi2::table::{self, Interface};
-use crate::model::params::{Param, Parameters};
-use crate::model::presets;
+use crate::fmi2::table::{self, Capabilities, Interface};
+use crate::model::params::Param;
 
 /// The FMU's model identifier (library and archive name).
 pub const MODEL_IDENTIFIER: &str = "CompressorShell";
 
 fn build_table() -> Vec<Variable> {
-    let defaults: Parameters = presets::paper();
     let mut table = vec![rows::time()];
-    table.extend(
-        Param::ALL
-            .iter()
-            .filter(|p| p.is_shell())
-            .map(|p| rows::parameter(*p, &defaults)),
-    );
+    table.extend(rows::parameters(Param::is_shell));
     table.push(rows::rms_start_time(
         "Time from which the rms.cabinet.* values average the squared cabinet force and moment",
     ));
@@ -53,6 +46,7 @@ pub fn interface() -> Interface<Source> {
              integration",
         variables: table(),
         units: UNITS,
+        capabilities: Capabilities::INTERPOLATING,
         enumerations: &[],
     }
 }

@@ -79,6 +79,10 @@ pub enum Signal {
     CabinetRms(u8),
     /// Root sum of squares of the three cabinet force RMS values [N].
     CabinetForceRms,
+    /// The drive's crank speed [Hz].
+    CrankSpeed,
+    /// Its rate [Hz/s].
+    CrankSpeedRate,
 }
 
 /// What a variable reads or writes.

@@ -1,5 +1,6 @@
 //! `suspension report`: what the model says about one parameter set.
 
+use compressor_suspension::model::params::ParamGroup;
 use compressor_suspension::model::steady::Amplitude;
 use compressor_suspension::model::{
     modes, simulate, Coupled, CoupledSteady, Model, Param, Parameters, PeriodicSolution,
@@ -219,7 +220,11 @@ fn parameter_map(
 ) -> serde_json::Map<String, serde_json::Value> {
     Param::ALL
         .iter()
-        .filter(|p| with_shell || !p.is_shell())
+        .filter(|p| match p.group() {
+            ParamGroup::Compressor => true,
+            ParamGroup::Shell => with_shell,
+            ParamGroup::Drive => false,
+        })
         .map(|p| {
             let value = match p.spec().kind {
                 compressor_suspension::model::params::Kind::Real => {
