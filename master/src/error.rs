@@ -28,6 +28,14 @@ pub enum MasterError {
         /// The FMU's last logged message, or the status.
         message: String,
     },
+    /// A component of a co-simulated system failed or refused a call.
+    #[error("component '{component}': {source}")]
+    Component {
+        /// The component's name in the system.
+        component: String,
+        /// What went wrong, with the FMU's own message.
+        source: Box<MasterError>,
+    },
     /// An experiment that cannot run (times, steps).
     #[error("{0}")]
     Experiment(String),

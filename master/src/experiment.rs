@@ -342,6 +342,28 @@ impl Outputs {
     }
 }
 
+/// The CSV header line of a run recording `names`: `time,name,...`.
+pub fn csv_header(names: &[String]) -> String {
+    let mut head = String::from("time");
+    for n in names {
+        head.push(',');
+        head.push_str(n);
+    }
+    head.push('\n');
+    head
+}
+
+/// One CSV row: `t` and `values`, shortest round-trip numbers.
+pub fn csv_row(t: f64, values: &[f64]) -> String {
+    let mut row = t.to_string();
+    for v in values {
+        row.push(',');
+        row.push_str(&v.to_string());
+    }
+    row.push('\n');
+    row
+}
+
 /// Records outputs as CSV rows written as they come (`time` and the
 /// outputs, shortest round-trip numbers), and optionally a thinned copy in
 /// memory for plots. Memory stays bounded for any run length.
@@ -390,23 +412,14 @@ impl<W: Write> Recorder for CsvRecorder<W> {
         if let Some(keep) = self.keep {
             self.stride = (steps + 1).div_ceil(keep.max(1) as u64).max(1);
         }
-        let mut head = String::from("time");
-        for n in &self.outputs.names {
-            head.push(',');
-            head.push_str(n);
-        }
-        head.push('\n');
-        self.writer.write_all(head.as_bytes()).map_err(write_error)
+        self.writer
+            .write_all(csv_header(&self.outputs.names).as_bytes())
+            .map_err(write_error)
     }
 
     fn record(&mut self, session: &mut Session, t: f64) -> Result<(), MasterError> {
         session.get_reals(&self.outputs.value_references, &mut self.values)?;
-        let mut row = t.to_string();
-        for v in &self.values {
-            row.push(',');
-            row.push_str(&v.to_string());
-        }
-        row.push('\n');
+        let row = csv_row(t, &self.values);
         self.writer.write_all(row.as_bytes()).map_err(write_error)?;
         if self.keep.is_some() && self.count % self.stride == 0 {
             self.series.push(t, &self.values);

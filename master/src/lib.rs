@@ -17,6 +17,7 @@
 #![deny(unsafe_code)]
 #![warn(missing_docs)]
 
+pub mod cosim;
 pub mod designs;
 pub mod error;
 pub mod experiment;

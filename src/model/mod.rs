@@ -5,6 +5,7 @@ pub mod choices;
 pub mod conditioning;
 pub mod coupled;
 pub mod coupled_integrate;
+pub mod cycle;
 pub mod drive;
 pub mod error;
 pub mod excitation;

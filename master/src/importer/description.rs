@@ -166,6 +166,10 @@ pub struct ModelInfo {
     pub variables: Vec<VariableInfo>,
     /// Enumeration types.
     pub enumerations: Vec<EnumerationInfo>,
+    /// `<ModelStructure><Outputs>`: each output's variable index (0-based
+    /// into `variables`) and the indices it depends on directly (`None`: no
+    /// `dependencies` attribute, so it may depend on every input).
+    pub output_dependencies: Vec<(usize, Option<Vec<usize>>)>,
 }
 
 fn attributes(e: &BytesStart) -> Result<Vec<(String, String)>, String> {
@@ -196,6 +200,7 @@ impl ModelInfo {
         let mut type_units: Vec<(String, String)> = Vec::new();
         let mut simple_type: Option<String> = None;
         let mut seen_root = false;
+        let mut in_outputs = false;
         loop {
             let event = reader
                 .read_event()
@@ -216,6 +221,7 @@ impl ModelInfo {
                             }
                             simple_type = None;
                         }
+                        b"Outputs" => in_outputs = false,
                         _ => {}
                     }
                     (None, false)
@@ -251,6 +257,20 @@ impl ModelInfo {
                 }
                 b"SimpleType" => {
                     simple_type = get(&attrs, "name");
+                }
+                b"Outputs" => in_outputs = !is_empty,
+                b"Unknown" if in_outputs => {
+                    let index = |text: &str| {
+                        text.parse::<usize>()
+                            .ok()
+                            .and_then(|i| i.checked_sub(1))
+                            .ok_or_else(|| format!("an output Unknown has a bad index '{text}'"))
+                    };
+                    let output = index(&get(&attrs, "index").unwrap_or_default())?;
+                    let dependencies = get(&attrs, "dependencies")
+                        .map(|list| list.split_whitespace().map(index).collect())
+                        .transpose()?;
+                    info.output_dependencies.push((output, dependencies));
                 }
                 b"Enumeration" if current.is_none() => {
                     enumeration = Some(EnumerationInfo {
@@ -341,6 +361,43 @@ impl ModelInfo {
     /// The enumeration type named `name`.
     pub fn enumeration(&self, name: &str) -> Option<&EnumerationInfo> {
         self.enumerations.iter().find(|e| e.name == name)
+    }
+
+    /// The value of the `<CoSimulation>` capability `name`, as written.
+    pub fn capability(&self, name: &str) -> Option<&str> {
+        self.capabilities
+            .iter()
+            .find(|(k, _)| k == name)
+            .map(|(_, v)| v.as_str())
+    }
+
+    /// Whether the capability flag `name` is `true`.
+    pub fn can(&self, name: &str) -> bool {
+        self.capability(name) == Some("true")
+    }
+
+    /// The inputs the output `name` depends on directly (by name), from
+    /// `<ModelStructure>`; every input when the description does not say.
+    pub fn direct_inputs(&self, name: &str) -> Vec<String> {
+        let inputs = || {
+            self.variables
+                .iter()
+                .filter(|v| v.causality == Causality::Input)
+                .map(|v| v.name.clone())
+                .collect()
+        };
+        let Some(index) = self.variables.iter().position(|v| v.name == name) else {
+            return inputs();
+        };
+        match self.output_dependencies.iter().find(|(o, _)| *o == index) {
+            Some((_, Some(list))) => list
+                .iter()
+                .filter_map(|i| self.variables.get(*i))
+                .filter(|v| v.causality == Causality::Input)
+                .map(|v| v.name.clone())
+                .collect(),
+            _ => inputs(),
+        }
     }
 
     /// Names of the outputs, in file order.

@@ -74,48 +74,7 @@ impl Fmu {
         let file = std::fs::File::open(path).map_err(|e| fail(format!("cannot open: {e}")))?;
         let mut archive = zip::ZipArchive::new(file)
             .map_err(|e| fail(format!("not an FMU: not a zip archive ({e})")))?;
-        let mut total = 0u64;
-        for i in 0..archive.len() {
-            let entry = archive
-                .by_index(i)
-                .map_err(|e| fail(format!("unreadable archive entry: {e}")))?;
-            let name = entry.name().to_string();
-            if entry.enclosed_name().is_none() || name.starts_with('/') {
-                return Err(fail(format!(
-                    "refusing archive entry '{name}': its path leaves the archive"
-                )));
-            }
-            if entry.is_symlink() {
-                return Err(fail(format!(
-                    "refusing archive entry '{name}': it is a symbolic link"
-                )));
-            }
-            let size = entry.size();
-            let cap = if name == "modelDescription.xml" {
-                limits.description
-            } else {
-                limits.entry
-            };
-            if size > cap {
-                return Err(fail(format!(
-                    "archive entry '{name}' unpacks to {size} bytes, more than the limit of {cap}"
-                )));
-            }
-            if size > (1 << 20) && size > limits.ratio.saturating_mul(entry.compressed_size()) {
-                return Err(fail(format!(
-                    "archive entry '{name}' is compressed {}:1, more than the limit of {}:1",
-                    size / entry.compressed_size().max(1),
-                    limits.ratio
-                )));
-            }
-            total = total.saturating_add(size);
-            if total > limits.total {
-                return Err(fail(format!(
-                    "the archive unpacks to more than the limit of {} bytes",
-                    limits.total
-                )));
-            }
-        }
+        check_entries(&mut archive, limits, "modelDescription.xml").map_err(fail)?;
         let xml = {
             let entry = archive
                 .by_name("modelDescription.xml")
@@ -184,8 +143,60 @@ impl Fmu {
     }
 }
 
+/// Checks every entry's path, kind and size against `limits` before anything
+/// is written (`description` names the entry held to the description limit).
+pub(crate) fn check_entries<R: Read + std::io::Seek>(
+    archive: &mut zip::ZipArchive<R>,
+    limits: ArchiveLimits,
+    description: &str,
+) -> Result<(), String> {
+    let mut total = 0u64;
+    for i in 0..archive.len() {
+        let entry = archive
+            .by_index(i)
+            .map_err(|e| format!("unreadable archive entry: {e}"))?;
+        let name = entry.name().to_string();
+        if entry.enclosed_name().is_none() || name.starts_with('/') {
+            return Err(format!(
+                "refusing archive entry '{name}': its path leaves the archive"
+            ));
+        }
+        if entry.is_symlink() {
+            return Err(format!(
+                "refusing archive entry '{name}': it is a symbolic link"
+            ));
+        }
+        let size = entry.size();
+        let cap = if name == description {
+            limits.description
+        } else {
+            limits.entry
+        };
+        if size > cap {
+            return Err(format!(
+                "archive entry '{name}' unpacks to {size} bytes, more than the limit of {cap}"
+            ));
+        }
+        if size > (1 << 20) && size > limits.ratio.saturating_mul(entry.compressed_size()) {
+            return Err(format!(
+                "archive entry '{name}' is compressed {}:1, more than the limit of {}:1",
+                size / entry.compressed_size().max(1),
+                limits.ratio
+            ));
+        }
+        total = total.saturating_add(size);
+        if total > limits.total {
+            return Err(format!(
+                "the archive unpacks to more than the limit of {} bytes",
+                limits.total
+            ));
+        }
+    }
+    Ok(())
+}
+
 /// Writes the checked entries, each cut at its limit whatever its header says.
-fn extract<R: Read + std::io::Seek>(
+pub(crate) fn extract<R: Read + std::io::Seek>(
     archive: &mut zip::ZipArchive<R>,
     dir: &Path,
     limits: ArchiveLimits,

@@ -240,6 +240,19 @@ impl<'f> Session<'f> {
         stop: Option<f64>,
         values: &[Assignment],
     ) -> Result<(), MasterError> {
+        self.enter_initialization(start, stop, values)?;
+        self.exit_initialization()
+    }
+
+    /// setupExperiment, enterInitializationMode and the assignments: the
+    /// instance stays in Initialization Mode (inputs can be set from other
+    /// instances' outputs before [`Session::exit_initialization`]).
+    pub fn enter_initialization(
+        &mut self,
+        start: f64,
+        stop: Option<f64>,
+        values: &[Assignment],
+    ) -> Result<(), MasterError> {
         let before = self.instance.log().count();
         let s = self.instance.setup_experiment(start, stop);
         self.check("fmi2SetupExperiment", before, s)?;
@@ -249,6 +262,11 @@ impl<'f> Session<'f> {
         for a in values {
             self.set(a)?;
         }
+        Ok(())
+    }
+
+    /// exitInitializationMode.
+    pub fn exit_initialization(&mut self) -> Result<(), MasterError> {
         let before = self.instance.log().count();
         let s = self.instance.exit_initialization_mode();
         self.check("fmi2ExitInitializationMode", before, s)

@@ -5,6 +5,7 @@
 //! same bytes).
 
 mod docs;
+pub mod ssp;
 
 use std::io::Write;
 use std::path::{Path, PathBuf};

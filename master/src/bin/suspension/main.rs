@@ -4,6 +4,9 @@
 //! writes or plots; none steps an FMU or spawns a thread itself.
 
 mod build_fmu;
+mod build_ssp;
+mod cosim;
+mod cosim_study;
 mod files;
 mod inspect;
 mod modes;
@@ -61,6 +64,12 @@ enum Command {
     Report(report::Args),
     /// Build fmu/CompressorSuspension.fmu from the FMU library cargo built.
     BuildFmu(build_fmu::Args),
+    /// Build systems/refrigerator.ssp, the SSP package of drive, compressor and shell.
+    BuildSsp(build_ssp::Args),
+    /// Co-simulate an SSP system of FMUs (Jacobi or Gauss-Seidel) and write CSV.
+    Cosim(cosim::Args),
+    /// The refrigerator system's co-simulation error against the exact solution, per scheme and step.
+    CosimStudy(cosim_study::Args),
     /// Model info, capabilities and the variables of an FMI 2.0 FMU.
     Inspect(inspect::Args),
     /// Simulate an FMI 2.0 Co-Simulation FMU and write its outputs as CSV.
@@ -121,6 +130,9 @@ fn main() -> ExitCode {
     let result = match cli.command {
         Command::Report(args) => report::run(&args),
         Command::BuildFmu(args) => build_fmu::run(&args),
+        Command::BuildSsp(args) => build_ssp::run(&args),
+        Command::Cosim(args) => cosim::run(&args),
+        Command::CosimStudy(args) => cosim_study::run(&args),
         Command::Inspect(args) => inspect::run(&args),
         Command::Simulate(args) => simulate::run(&args),
         Command::Sweep(args) => sweep::run(&args),

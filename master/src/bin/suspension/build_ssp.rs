@@ -1,0 +1,36 @@
+//! `suspension build-ssp`: the refrigerator system as an SSP package,
+//! `systems/refrigerator.ssp`, from the current FMUs in `fmu/`.
+
+use std::path::PathBuf;
+
+use suspension_master::package::ssp::REFRIGERATOR;
+
+use crate::files::write_text;
+use crate::CliResult;
+
+/// Options of `suspension build-ssp`.
+#[derive(clap::Args, Debug)]
+pub struct Args {
+    /// Where the FMUs are (`<Model>.fmu`, as `scripts/build` writes them).
+    #[arg(long, default_value = "fmu")]
+    fmu_dir: PathBuf,
+    /// Where to write the package.
+    #[arg(long, short, default_value = "systems/refrigerator.ssp")]
+    output: PathBuf,
+    /// Also write the package's text files (the .ssd and the .ssv files)
+    /// under this folder (the committed copy is `systems/refrigerator/`).
+    #[arg(long, value_name = "DIR")]
+    write_files: Option<PathBuf>,
+}
+
+/// Runs `suspension build-ssp`.
+pub fn run(args: &Args) -> CliResult<()> {
+    let size = REFRIGERATOR.build(&args.fmu_dir, &args.output)?;
+    if let Some(dir) = &args.write_files {
+        for (path, text) in REFRIGERATOR.files()? {
+            write_text(&dir.join(path), &text)?;
+        }
+    }
+    println!("wrote {} ({size} bytes)", args.output.display());
+    Ok(())
+}

@@ -1,0 +1,545 @@
+//! The co-simulation master: every component of an SSP system instantiated
+//! through the importer, its parameter sets applied, stepped at a fixed
+//! communication step by Jacobi or Gauss–Seidel, with optional first-order
+//! input extrapolation (docs/cosim.md).
+//!
+//! At each communication point the inputs are set in signal order
+//! ([`Plan`]), so outputs that depend directly on inputs are consistent.
+//! Over a step a component that interpolates its inputs
+//! (`canInterpolateInputs`) gets each input's slope with
+//! `fmi2SetRealInputDerivatives`:
+//!
+//! * from a component that has already stepped (Gauss–Seidel): the exact
+//!   secant to its output at the step's end (linear interpolation);
+//! * otherwise, with extrapolation on: the source's output derivative when
+//!   it serves one (`maxOutputDerivativeOrder >= 1`), else the secant of its
+//!   last two communication points; with extrapolation off, none (the
+//!   input holds over the step).
+//!
+//! A component that does not interpolate gets, under Gauss–Seidel, the
+//! source's value at the step's end. Any failure stops the run and names the
+//! component with the FMU's own message; every instance is freed when the
+//! master is dropped.
+
+use crate::cosim::package::SspPackage;
+use crate::cosim::plan::Plan;
+use crate::cosim::ssv::ParameterValue;
+use crate::importer::session::{typed_number, typed_value};
+use crate::{Assignment, MasterError, Session};
+
+/// The order components step in.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Algorithm {
+    /// Every component steps from the values at the step's start.
+    Jacobi,
+    /// Components step one after another ([`Plan::step_order`]); later ones
+    /// see the earlier ones' values at the step's end.
+    GaussSeidel,
+}
+
+impl std::str::FromStr for Algorithm {
+    type Err = MasterError;
+
+    fn from_str(text: &str) -> Result<Algorithm, MasterError> {
+        match text {
+            "jacobi" => Ok(Algorithm::Jacobi),
+            "gauss-seidel" => Ok(Algorithm::GaussSeidel),
+            other => Err(MasterError::Experiment(format!(
+                "algorithm '{other}' is not one of jacobi, gauss-seidel"
+            ))),
+        }
+    }
+}
+
+/// How to run a system.
+#[derive(Clone, Debug, PartialEq)]
+pub struct CosimOptions {
+    /// Start time [s].
+    pub start: f64,
+    /// Stop time [s].
+    pub stop: f64,
+    /// Communication step [s]; the run takes `round((stop - start) / step)` steps.
+    pub step: f64,
+    /// The stepping order.
+    pub algorithm: Algorithm,
+    /// First-order extrapolation of the inputs over each step.
+    pub extrapolate: bool,
+    /// What to record at every communication point, as `component.variable`.
+    pub record: Vec<String>,
+}
+
+/// Receives the recorded values and the progress of a run.
+pub trait CosimObserver {
+    /// Before the first point: the recorded names and the number of steps.
+    fn begin(&mut self, _names: &[String], _steps: u64) -> Result<(), MasterError> {
+        Ok(())
+    }
+    /// The recorded values at time `t`, in the order of [`CosimOptions::record`].
+    fn record(&mut self, t: f64, values: &[f64]) -> Result<(), MasterError>;
+    /// After step `done` of `steps`.
+    fn progress(&mut self, _done: u64, _steps: u64) {}
+}
+
+/// One input of a component: where its value comes from.
+#[derive(Clone, Copy, Debug)]
+struct Feed {
+    /// Source component and the slot of its output in that component's `now`.
+    source: usize,
+    slot: usize,
+    factor: f64,
+    offset: f64,
+}
+
+/// The recorded variables of one component and their columns in a row.
+struct Recorded {
+    node: usize,
+    vrs: Vec<u32>,
+    columns: Vec<usize>,
+    values: Vec<f64>,
+}
+
+/// One component while it runs.
+struct Node<'p> {
+    name: String,
+    session: Session<'p>,
+    /// Its connected outputs and their values now, at the last point and
+    /// after this step.
+    output_vrs: Vec<u32>,
+    now: Vec<f64>,
+    last: Vec<f64>,
+    next: Vec<f64>,
+    /// Output derivatives now, when served and extrapolating.
+    slopes: Vec<f64>,
+    serves_derivatives: bool,
+    /// Its connected inputs.
+    input_vrs: Vec<u32>,
+    feeds: Vec<Feed>,
+    values: Vec<f64>,
+    rates: Vec<f64>,
+    interpolates: bool,
+    /// Whether a connected output depends directly on a connected input.
+    feeds_through: bool,
+    stepped: bool,
+}
+
+fn in_component(name: &str) -> impl Fn(MasterError) -> MasterError + '_ {
+    move |source| MasterError::Component {
+        component: name.to_string(),
+        source: Box::new(source),
+    }
+}
+
+impl Node<'_> {
+    fn read_outputs(&mut self) -> Result<(), MasterError> {
+        self.session
+            .get_reals(&self.output_vrs, &mut self.now)
+            .map_err(in_component(&self.name))
+    }
+
+    fn read_slopes(&mut self) -> Result<(), MasterError> {
+        if self.serves_derivatives && !self.output_vrs.is_empty() {
+            self.session
+                .output_derivatives(&self.output_vrs, 1, &mut self.slopes)
+                .map_err(in_component(&self.name))?;
+        }
+        Ok(())
+    }
+}
+
+/// A system ready to run: every component instantiated.
+pub struct CoSimulation<'p> {
+    package: &'p SspPackage,
+    plan: Plan,
+    nodes: Vec<Node<'p>>,
+}
+
+impl<'p> CoSimulation<'p> {
+    /// Checks the wiring of `package` and instantiates every component.
+    pub fn new(package: &'p SspPackage) -> Result<CoSimulation<'p>, MasterError> {
+        let plan = Plan::new(&package.system, &package.fmus)?;
+        let mut nodes: Vec<Node<'p>> = Vec::with_capacity(plan.names.len());
+        for (k, (name, fmu)) in plan.names.iter().zip(&package.fmus).enumerate() {
+            let session = Session::new(fmu, name).map_err(in_component(name))?;
+            let mut outputs: Vec<&str> = Vec::new();
+            for l in plan.links.iter().filter(|l| l.source == k) {
+                if !outputs.contains(&l.output.as_str()) {
+                    outputs.push(&l.output);
+                }
+            }
+            let output_vrs = outputs
+                .iter()
+                .map(|o| fmu.value_reference(o))
+                .collect::<Result<Vec<u32>, _>>()
+                .map_err(in_component(name))?;
+            let inputs: Vec<&str> = plan
+                .links
+                .iter()
+                .filter(|l| l.target == k)
+                .map(|l| l.input.as_str())
+                .collect();
+            let feeds_through = outputs.iter().any(|o| {
+                fmu.info
+                    .direct_inputs(o)
+                    .iter()
+                    .any(|i| inputs.contains(&i.as_str()))
+            });
+            let n = output_vrs.len();
+            nodes.push(Node {
+                name: name.clone(),
+                session,
+                now: vec![0.0; n],
+                last: vec![0.0; n],
+                next: vec![0.0; n],
+                slopes: vec![0.0; n],
+                serves_derivatives: fmu
+                    .info
+                    .capability("maxOutputDerivativeOrder")
+                    .and_then(|v| v.parse::<u32>().ok())
+                    .is_some_and(|order| order >= 1),
+                output_vrs,
+                input_vrs: Vec::new(),
+                feeds: Vec::new(),
+                values: Vec::new(),
+                rates: Vec::new(),
+                interpolates: fmu.info.can("canInterpolateInputs"),
+                feeds_through,
+                stepped: false,
+            });
+        }
+        for l in &plan.links {
+            let slot = nodes[l.source]
+                .output_vrs
+                .iter()
+                .position(|vr| Some(*vr) == package.fmus[l.source].value_reference(&l.output).ok())
+                .unwrap_or(0);
+            let vr = package.fmus[l.target]
+                .value_reference(&l.input)
+                .map_err(in_component(&plan.names[l.target]))?;
+            let node = &mut nodes[l.target];
+            node.input_vrs.push(vr);
+            node.feeds.push(Feed {
+                source: l.source,
+                slot,
+                factor: l.factor,
+                offset: l.offset,
+            });
+            node.values.push(0.0);
+            node.rates.push(0.0);
+        }
+        Ok(CoSimulation {
+            package,
+            plan,
+            nodes,
+        })
+    }
+
+    /// The checked wiring and orders.
+    pub fn plan(&self) -> &Plan {
+        &self.plan
+    }
+
+    /// The start values of component `k` from the package's parameter
+    /// bindings: the system's (names `component.variable`), then its own.
+    fn assignments(&self, k: usize) -> Result<Vec<Assignment>, MasterError> {
+        let system = &self.package.system;
+        let component = &system.components[k];
+        let fmu = &self.package.fmus[k];
+        let mut out = Vec::new();
+        let own = format!("{}.", component.name);
+        let bindings = system
+            .parameter_bindings
+            .iter()
+            .map(|b| (b, own.as_str()))
+            .chain(component.parameter_bindings.iter().map(|b| (b, "")));
+        for (binding, scope) in bindings {
+            let set = self.package.parameter_set(&binding.source)?;
+            for (name, value) in &set.parameters {
+                let Some(name) = name.strip_prefix(binding.prefix.as_str()) else {
+                    continue;
+                };
+                let Some(name) = name.strip_prefix(scope) else {
+                    continue;
+                };
+                let variable = fmu.variable(name).map_err(|e| {
+                    MasterError::Experiment(format!(
+                        "parameter set {}: {}: {e}",
+                        binding.source, component.name
+                    ))
+                })?;
+                let typed = match value {
+                    ParameterValue::Real(x, unit) => {
+                        if let (Some(given), Some(own)) = (unit, &variable.unit) {
+                            if given != own {
+                                return Err(MasterError::Experiment(format!(
+                                    "parameter set {}: {}.{name} is given in {given}, the FMU \
+                                     takes {own}",
+                                    binding.source, component.name
+                                )));
+                            }
+                        }
+                        typed_number(fmu, variable, *x)
+                    }
+                    ParameterValue::Integer(x) => typed_number(fmu, variable, f64::from(*x)),
+                    ParameterValue::Boolean(x) => typed_value(fmu, variable, &x.to_string()),
+                    ParameterValue::Enumeration(text) | ParameterValue::String(text) => {
+                        typed_value(fmu, variable, text)
+                    }
+                }
+                .map_err(in_component(&component.name))?;
+                out.push(Assignment {
+                    name: name.to_string(),
+                    value_reference: variable.value_reference,
+                    value: typed,
+                });
+            }
+        }
+        Ok(out)
+    }
+
+    /// Sets component `k`'s inputs from its sources' values `now`.
+    fn set_inputs(&mut self, k: usize) -> Result<(), MasterError> {
+        let (before, rest) = self.nodes.split_at_mut(k);
+        let (node, after) = rest.split_first_mut().expect("k is a node");
+        if node.input_vrs.is_empty() {
+            return Ok(());
+        }
+        for (value, feed) in node.values.iter_mut().zip(&node.feeds) {
+            let source = if feed.source < k {
+                &before[feed.source]
+            } else {
+                &after[feed.source - k - 1]
+            };
+            *value = feed.factor * source.now[feed.slot] + feed.offset;
+        }
+        node.session
+            .set_reals(&node.input_vrs, &node.values)
+            .map_err(in_component(&node.name))
+    }
+
+    /// Sets every input in signal order, reading the outputs that depend on them.
+    fn make_consistent(&mut self) -> Result<(), MasterError> {
+        for k in 0..self.nodes.len() {
+            self.nodes[k].read_outputs()?;
+        }
+        for i in 0..self.plan.signal_order.len() {
+            let k = self.plan.signal_order[i];
+            self.set_inputs(k)?;
+            if self.nodes[k].feeds_through {
+                self.nodes[k].read_outputs()?;
+            }
+        }
+        Ok(())
+    }
+
+    /// The slopes of component `k`'s inputs over the step of length `h` from
+    /// `t`; `last_h` is the previous step (0 at the first).
+    fn input_rates(&mut self, k: usize, h: f64, last_h: f64, extrapolate: bool) {
+        let (before, rest) = self.nodes.split_at_mut(k);
+        let (node, after) = rest.split_first_mut().expect("k is a node");
+        for (rate, feed) in node.rates.iter_mut().zip(&node.feeds) {
+            let source = if feed.source < k {
+                &before[feed.source]
+            } else {
+                &after[feed.source - k - 1]
+            };
+            let slope = if source.stepped {
+                (source.next[feed.slot] - source.now[feed.slot]) / h
+            } else if !extrapolate {
+                0.0
+            } else if source.serves_derivatives {
+                source.slopes[feed.slot]
+            } else if last_h > 0.0 {
+                (source.now[feed.slot] - source.last[feed.slot]) / last_h
+            } else {
+                0.0
+            };
+            *rate = feed.factor * slope;
+        }
+    }
+
+    /// Steps component `k` from `t` by `h` with its input slopes.
+    fn step_node(
+        &mut self,
+        k: usize,
+        t: f64,
+        h: f64,
+        last_h: f64,
+        extrapolate: bool,
+    ) -> Result<(), MasterError> {
+        self.input_rates(k, h, last_h, extrapolate);
+        let node = &mut self.nodes[k];
+        let name = node.name.clone();
+        if !node.input_vrs.is_empty() {
+            if node.interpolates {
+                node.session
+                    .set_input_derivatives(&node.input_vrs, &node.rates)
+                    .map_err(in_component(&name))?;
+            } else {
+                // Without interpolation the input takes the value the slope leads to.
+                for (value, rate) in node.values.iter_mut().zip(&node.rates) {
+                    *value += rate * h;
+                }
+                node.session
+                    .set_reals(&node.input_vrs, &node.values)
+                    .map_err(in_component(&name))?;
+            }
+        }
+        node.session.step(t, h).map_err(in_component(&name))?;
+        node.session
+            .get_reals(&node.output_vrs, &mut node.next)
+            .map_err(in_component(&name))?;
+        node.stepped = true;
+        Ok(())
+    }
+
+    /// Runs the system as `options` says, reporting to `observer`.
+    pub fn run(
+        &mut self,
+        options: &CosimOptions,
+        observer: &mut dyn CosimObserver,
+    ) -> Result<(), MasterError> {
+        let span = options.stop - options.start;
+        if !(options.step > 0.0 && options.step.is_finite() && span > 0.0 && span.is_finite()) {
+            return Err(MasterError::Experiment(format!(
+                "the run from {} s to {} s by {} s is not a positive span and step",
+                options.start, options.stop, options.step
+            )));
+        }
+        let steps = (span / options.step).round().max(1.0) as u64;
+        let h = span / steps as f64;
+        let mut recorded = self.recorded(&options.record)?;
+        for k in 0..self.nodes.len() {
+            let values = self.assignments(k)?;
+            let node = &mut self.nodes[k];
+            node.session
+                .enter_initialization(options.start, Some(options.stop), &values)
+                .map_err(in_component(&node.name))?;
+        }
+        self.make_consistent()?;
+        for node in &mut self.nodes {
+            node.session
+                .exit_initialization()
+                .map_err(in_component(&node.name))?;
+        }
+        self.make_consistent()?;
+        observer.begin(&options.record, steps)?;
+        let mut row = vec![0.0; options.record.len()];
+        self.record(options.start, &mut recorded, &mut row, observer)?;
+        let mut last_h = 0.0;
+        for n in 0..steps {
+            let t = options.start + n as f64 * h;
+            if options.extrapolate {
+                for node in &mut self.nodes {
+                    node.read_slopes()?;
+                }
+            }
+            match options.algorithm {
+                Algorithm::Jacobi => {
+                    for k in 0..self.nodes.len() {
+                        self.step_node(k, t, h, last_h, options.extrapolate)?;
+                        // Jacobi: nobody sees a value from after the step.
+                        self.nodes[k].stepped = false;
+                    }
+                }
+                Algorithm::GaussSeidel => {
+                    for i in 0..self.plan.step_order.len() {
+                        let k = self.plan.step_order[i];
+                        self.step_node(k, t, h, last_h, options.extrapolate)?;
+                    }
+                }
+            }
+            for node in &mut self.nodes {
+                std::mem::swap(&mut node.last, &mut node.now);
+                node.now.copy_from_slice(&node.next);
+                node.stepped = false;
+            }
+            for i in 0..self.plan.signal_order.len() {
+                let k = self.plan.signal_order[i];
+                self.set_inputs(k)?;
+                if self.nodes[k].feeds_through {
+                    self.nodes[k].read_outputs()?;
+                }
+            }
+            last_h = h;
+            self.record(
+                options.start + (n + 1) as f64 * h,
+                &mut recorded,
+                &mut row,
+                observer,
+            )?;
+            observer.progress(n + 1, steps);
+        }
+        for node in &mut self.nodes {
+            node.session.terminate().map_err(in_component(&node.name))?;
+        }
+        Ok(())
+    }
+
+    /// Per component, the value references to record and their columns.
+    fn recorded(&self, names: &[String]) -> Result<Vec<Recorded>, MasterError> {
+        let each = names
+            .iter()
+            .map(|full| {
+                let (component, variable) = full.split_once('.').ok_or_else(|| {
+                    MasterError::Variable(format!(
+                        "'{full}' is not component.variable (components: {})",
+                        self.plan.names.join(", ")
+                    ))
+                })?;
+                let k = self
+                    .plan
+                    .names
+                    .iter()
+                    .position(|n| n == component)
+                    .ok_or_else(|| {
+                        MasterError::Variable(format!(
+                            "'{full}': the system has no component '{component}' (it has {})",
+                            self.plan.names.join(", ")
+                        ))
+                    })?;
+                let vr = self.package.fmus[k]
+                    .value_reference(variable)
+                    .map_err(in_component(component))?;
+                Ok((k, vr))
+            })
+            .collect::<Result<Vec<(usize, u32)>, MasterError>>()?;
+        let mut groups: Vec<Recorded> = Vec::new();
+        for (column, (k, vr)) in each.into_iter().enumerate() {
+            match groups.iter_mut().find(|g| g.node == k) {
+                Some(g) => {
+                    g.vrs.push(vr);
+                    g.columns.push(column);
+                }
+                None => groups.push(Recorded {
+                    node: k,
+                    vrs: vec![vr],
+                    columns: vec![column],
+                    values: Vec::new(),
+                }),
+            }
+        }
+        for g in &mut groups {
+            g.values = vec![0.0; g.vrs.len()];
+        }
+        Ok(groups)
+    }
+
+    fn record(
+        &mut self,
+        t: f64,
+        recorded: &mut [Recorded],
+        row: &mut [f64],
+        observer: &mut dyn CosimObserver,
+    ) -> Result<(), MasterError> {
+        for g in recorded.iter_mut() {
+            let node = &mut self.nodes[g.node];
+            node.session
+                .get_reals(&g.vrs, &mut g.values)
+                .map_err(in_component(&node.name))?;
+            for (column, value) in g.columns.iter().zip(&g.values) {
+                row[*column] = *value;
+            }
+        }
+        observer.record(t, row)
+    }
+}

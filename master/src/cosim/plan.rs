@@ -1,0 +1,279 @@
+//! The wiring of a system, checked against its FMUs: every connection from
+//! an output to an input of matching type, with the unit conversion and the
+//! declared linear transformation folded into one `factor`, `offset`; and
+//! the two orders the master needs:
+//!
+//! * **signal order**: a component comes after every component whose output
+//!   feeds an input that one of its connected outputs depends on directly
+//!   (`<ModelStructure>`), so that setting the inputs in this order gives
+//!   consistent outputs at a communication point. A cycle is an algebraic
+//!   loop and is refused.
+//! * **Gauss–Seidel step order**: a component steps after every component
+//!   that feeds it through an output that does not depend directly on the
+//!   feeding component's inputs (a state: its value at the step's end is
+//!   known once that component has stepped, and the later one interpolates
+//!   it). Components in a cycle of such connections keep the file order.
+
+use crate::cosim::ssd::{ConnectorKind, ConnectorType, SystemDescription, Unit};
+use crate::importer::description::{Causality, ValueKind};
+use crate::{Fmu, MasterError};
+
+/// One checked connection: `target.input = factor * source.output + offset`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Link {
+    /// Source component (index into the system's components).
+    pub source: usize,
+    /// Source output's name.
+    pub output: String,
+    /// Destination component.
+    pub target: usize,
+    /// Destination input's name.
+    pub input: String,
+    /// Unit conversion and transformation, `end = factor * start + offset`.
+    pub factor: f64,
+    /// See `factor`.
+    pub offset: f64,
+}
+
+/// A system's checked connections and orders.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Plan {
+    /// Component names, in file order.
+    pub names: Vec<String>,
+    /// The connections.
+    pub links: Vec<Link>,
+    /// Components in signal order.
+    pub signal_order: Vec<usize>,
+    /// Components in Gauss–Seidel step order.
+    pub step_order: Vec<usize>,
+}
+
+/// `component.connector` for messages.
+fn end(system: &SystemDescription, component: usize, connector: &str) -> String {
+    format!("{}.{connector}", system.components[component].name)
+}
+
+/// The declared unit of `connector` of component `c`: the .ssd's connector,
+/// else the FMU's variable.
+fn unit_of(system: &SystemDescription, fmu: &Fmu, c: usize, connector: &str) -> Option<String> {
+    let declared = system.components[c]
+        .connectors
+        .iter()
+        .find(|k| k.name == connector)
+        .and_then(|k| match &k.value_type {
+            ConnectorType::Real(unit) => unit.clone(),
+            _ => None,
+        });
+    declared.or_else(|| fmu.info.variable(connector).and_then(|v| v.unit.clone()))
+}
+
+/// `(factor, offset)` from `from` to `to`; an error names what is missing or incompatible.
+fn conversion(system: &SystemDescription, from: &str, to: &str) -> Result<(f64, f64), String> {
+    if from == to {
+        return Ok((1.0, 0.0));
+    }
+    let find = |name: &str| -> Result<&Unit, String> {
+        system
+            .unit(name)
+            .ok_or_else(|| format!("unit '{name}' is not defined in the .ssd's ssd:Units"))
+    };
+    let (a, b) = (find(from)?, find(to)?);
+    if a.exponents != b.exponents {
+        return Err(format!("units '{from}' and '{to}' are incompatible"));
+    }
+    // value_SI = factor * value + offset on both sides.
+    Ok((a.factor / b.factor, (a.offset - b.offset) / b.factor))
+}
+
+impl Plan {
+    /// Checks `system`'s connections against `fmus` (in component order).
+    pub fn new(system: &SystemDescription, fmus: &[Fmu]) -> Result<Plan, MasterError> {
+        let names: Vec<String> = system.components.iter().map(|c| c.name.clone()).collect();
+        let index = |name: &str| -> Result<usize, MasterError> {
+            names.iter().position(|n| n == name).ok_or_else(|| {
+                MasterError::Experiment(format!(
+                    "a connection names the component '{name}', which the system does not have \
+                     (it has {})",
+                    names.join(", ")
+                ))
+            })
+        };
+        let mut links = Vec::with_capacity(system.connections.len());
+        for c in &system.connections {
+            let (source, target) = (index(&c.start_element)?, index(&c.end_element)?);
+            let from = end(system, source, &c.start_connector);
+            let to = end(system, target, &c.end_connector);
+            let refuse =
+                |why: String| MasterError::Experiment(format!("connection {from} -> {to}: {why}"));
+            let output = fmus[source]
+                .variable(&c.start_connector)
+                .map_err(|e| refuse(e.to_string()))?;
+            let input = fmus[target]
+                .variable(&c.end_connector)
+                .map_err(|e| refuse(e.to_string()))?;
+            if output.causality != Causality::Output {
+                return Err(refuse(format!("{from} is not an output")));
+            }
+            if input.causality != Causality::Input {
+                return Err(refuse(format!("{to} is not an input")));
+            }
+            for (name, declared, kind) in [
+                (
+                    &from,
+                    system.components[source]
+                        .connectors
+                        .iter()
+                        .find(|k| k.name == c.start_connector),
+                    ConnectorKind::Output,
+                ),
+                (
+                    &to,
+                    system.components[target]
+                        .connectors
+                        .iter()
+                        .find(|k| k.name == c.end_connector),
+                    ConnectorKind::Input,
+                ),
+            ] {
+                if let Some(k) = declared.filter(|k| k.kind != kind) {
+                    return Err(refuse(format!(
+                        "the .ssd declares {name} as {:?}, the FMU as {kind:?}",
+                        k.kind
+                    )));
+                }
+            }
+            if output.kind != ValueKind::Real || input.kind != ValueKind::Real {
+                return Err(refuse(format!(
+                    "{from} is {} and {to} is {}: only Real connections are supported",
+                    output.kind.as_str(),
+                    input.kind.as_str()
+                )));
+            }
+            let units = (
+                unit_of(system, &fmus[source], source, &c.start_connector),
+                unit_of(system, &fmus[target], target, &c.end_connector),
+            );
+            let (mut factor, mut offset) = match &units {
+                (Some(a), Some(b)) => conversion(system, a, b)
+                    .map_err(|why| refuse(format!("{from} is in {a} and {to} in {b}: {why}")))?,
+                _ => (1.0, 0.0),
+            };
+            if let Some(t) = c.transformation {
+                // The transformation maps the start value; the unit conversion follows.
+                offset += factor * t.offset;
+                factor *= t.factor;
+            }
+            links.push(Link {
+                source,
+                output: c.start_connector.clone(),
+                target,
+                input: c.end_connector.clone(),
+                factor,
+                offset,
+            });
+        }
+        let mut inputs_fed = vec![Vec::new(); names.len()];
+        for l in &links {
+            if inputs_fed[l.target].contains(&l.input) {
+                return Err(MasterError::Experiment(format!(
+                    "{} is the end of two connections",
+                    end(system, l.target, &l.input)
+                )));
+            }
+            inputs_fed[l.target].push(l.input.clone());
+        }
+        // Signal order: A before B when B's connected outputs depend on an input A feeds.
+        let feeds_through = |l: &Link| {
+            links.iter().filter(|o| o.source == l.target).any(|o| {
+                fmus[l.target]
+                    .info
+                    .direct_inputs(&o.output)
+                    .contains(&l.input)
+            })
+        };
+        let signal_edges: Vec<(usize, usize)> = links
+            .iter()
+            .filter(|l| feeds_through(l))
+            .map(|l| (l.source, l.target))
+            .collect();
+        let signal_order = topological(names.len(), &signal_edges).map_err(|cycle| {
+            MasterError::Experiment(format!(
+                "algebraic loop: {} feed each other through outputs that depend directly on \
+                 their inputs; the master cannot order them",
+                cycle
+                    .iter()
+                    .map(|c| names[*c].as_str())
+                    .collect::<Vec<_>>()
+                    .join(" -> ")
+            ))
+        })?;
+        // Step order: A before B when A feeds B through a state output.
+        let step_edges: Vec<(usize, usize)> = links
+            .iter()
+            .filter(|l| {
+                let fed = &inputs_fed[l.source];
+                !fmus[l.source]
+                    .info
+                    .direct_inputs(&l.output)
+                    .iter()
+                    .any(|i| fed.contains(i))
+            })
+            .map(|l| (l.source, l.target))
+            .collect();
+        let step_order = ordered_breaking_cycles(names.len(), &step_edges);
+        Ok(Plan {
+            names,
+            links,
+            signal_order,
+            step_order,
+        })
+    }
+}
+
+/// A topological order of `0..n` under `edges` (a before b), ties in index
+/// order; or the nodes of a cycle.
+fn topological(n: usize, edges: &[(usize, usize)]) -> Result<Vec<usize>, Vec<usize>> {
+    let mut order = Vec::with_capacity(n);
+    let mut placed = vec![false; n];
+    while order.len() < n {
+        let next = (0..n)
+            .find(|&b| !placed[b] && edges.iter().all(|&(a, t)| t != b || a == b || placed[a]));
+        match next {
+            Some(b) => {
+                placed[b] = true;
+                order.push(b);
+            }
+            None => return Err((0..n).filter(|&b| !placed[b]).collect()),
+        }
+    }
+    Ok(order)
+}
+
+/// As [`topological`], but a cycle is broken at its first node in index order.
+fn ordered_breaking_cycles(n: usize, edges: &[(usize, usize)]) -> Vec<usize> {
+    let mut order = Vec::with_capacity(n);
+    let mut placed = vec![false; n];
+    while order.len() < n {
+        let ready = (0..n)
+            .find(|&b| !placed[b] && edges.iter().all(|&(a, t)| t != b || a == b || placed[a]));
+        let b = ready.unwrap_or_else(|| (0..n).find(|&b| !placed[b]).unwrap_or(0));
+        placed[b] = true;
+        order.push(b);
+    }
+    order
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn topological_orders_and_finds_cycles() {
+        assert_eq!(topological(3, &[(2, 0), (0, 1)]), Ok(vec![2, 0, 1]));
+        assert_eq!(topological(3, &[(0, 1), (1, 0)]), Err(vec![0, 1]));
+        assert_eq!(
+            ordered_breaking_cycles(3, &[(0, 1), (1, 0), (2, 0)]),
+            vec![2, 0, 1]
+        );
+    }
+}

@@ -1,0 +1,278 @@
+//! The co-simulation master on the refrigerator system (docs/cosim.md):
+//! the committed package files are the generated ones, the plan orders the
+//! components as the model structures demand, the schemes converge to the
+//! exact coupled solution at the order the convergence study shows, and bad
+//! systems are refused with one line naming both ends.
+
+#[path = "../../tests/common/mod.rs"]
+mod common;
+
+use std::path::{Path, PathBuf};
+use std::sync::OnceLock;
+
+use compressor_suspension::model::{presets, DriveCycle};
+use suspension_master::cosim::study::{self, reference, reference_at, run_scheme, Scheme};
+use suspension_master::cosim::{Algorithm, CoSimulation, CosimOptions, SeriesObserver, SspPackage};
+use suspension_master::package::ssp::REFRIGERATOR;
+use suspension_master::MasterError;
+
+/// The refrigerator package built from this test binary's FMUs.
+fn package_path() -> &'static Path {
+    static PATH: OnceLock<PathBuf> = OnceLock::new();
+    PATH.get_or_init(|| {
+        common::models();
+        let dir = Path::new(env!("CARGO_TARGET_TMPDIR"));
+        let path = dir.join("refrigerator.ssp");
+        REFRIGERATOR.build(dir, &path).expect("the package builds");
+        path
+    })
+}
+
+fn committed() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../systems/refrigerator")
+}
+
+#[test]
+fn committed_package_files_are_the_generated_ones() {
+    for (path, text) in REFRIGERATOR.files().unwrap() {
+        let file = committed().join(&path);
+        let on_disk = std::fs::read_to_string(&file).unwrap_or_default();
+        assert!(
+            on_disk == text,
+            "{} is missing or stale: run `scripts/build` then \
+             `target/release/suspension build-ssp --write-files systems/refrigerator`",
+            file.display()
+        );
+    }
+}
+
+#[test]
+fn the_plan_steps_the_state_outputs_first_and_sets_the_shell_before_the_compressor() {
+    let package = SspPackage::open(package_path()).unwrap();
+    let master = CoSimulation::new(&package).unwrap();
+    let plan = master.plan();
+    let index = |name: &str| plan.names.iter().position(|n| n == name).unwrap();
+    let (drive, compressor, shell) = (index("drive"), index("compressor"), index("shell"));
+    let position = |order: &[usize], k: usize| order.iter().position(|x| *x == k).unwrap();
+    // base.* depends directly on shell.*: the shell's motion must be set first.
+    assert!(position(&plan.signal_order, shell) < position(&plan.signal_order, compressor));
+    // The drive's speed and the shell's motion are states: they step first.
+    assert!(position(&plan.step_order, drive) < position(&plan.step_order, compressor));
+    assert!(position(&plan.step_order, shell) < position(&plan.step_order, compressor));
+    assert_eq!(plan.links.len(), 1 + 6 + 12);
+    assert!(plan
+        .links
+        .iter()
+        .all(|l| l.factor == 1.0 && l.offset == 0.0));
+}
+
+/// Errors (cabinet RMS, shell peak) of `scheme` at the steps `hs`.
+fn errors(scheme: Scheme, hs: &[f64]) -> Vec<(f64, f64)> {
+    let package = SspPackage::open(package_path()).unwrap();
+    let params = presets::paper();
+    let windows = study::windows(&DriveCycle::new(&params));
+    let stop = windows[2].2;
+    let finest = hs.iter().copied().fold(f64::INFINITY, f64::min);
+    let exact = reference(&params, stop, finest).unwrap();
+    hs.iter()
+        .map(|h| {
+            run_scheme(&package, scheme, *h, stop, &windows)
+                .unwrap()
+                .errors(&reference_at(&exact, finest, *h, &windows))
+        })
+        .collect()
+}
+
+#[test]
+fn extrapolating_schemes_converge_at_second_order_as_the_study_predicts() {
+    // The study (docs/cosim.md) finds order 2 from 1 ms down: the error at
+    // 1 ms is then four times that at 0.5 ms. Predicted from the two finer
+    // steps' observed order, it must hold to 25 %.
+    let hs = [1e-3, 5e-4, 2.5e-4];
+    for algorithm in [Algorithm::Jacobi, Algorithm::GaussSeidel] {
+        let scheme = Scheme {
+            algorithm,
+            extrapolate: true,
+        };
+        let e = errors(scheme, &hs);
+        for pick in [|e: &(f64, f64)| e.0, |e: &(f64, f64)| e.1] {
+            let (e1, e2, e3) = (pick(&e[0]), pick(&e[1]), pick(&e[2]));
+            let order = (e2 / e3).log2();
+            assert!(
+                (1.7..2.3).contains(&order),
+                "{}: order {order}",
+                scheme.name()
+            );
+            let predicted = e2 * 2f64.powf(order);
+            assert!(
+                (e1 - predicted).abs() <= 0.25 * predicted,
+                "{}: {e1} at 1 ms, predicted {predicted}",
+                scheme.name()
+            );
+            // And small: below 10 % at 1 ms, 0.5 % at 0.25 ms.
+            assert!(e1 < 0.1 && e3 < 5e-3, "{}: {e:?}", scheme.name());
+        }
+    }
+}
+
+#[test]
+fn holding_the_crank_speed_loses_the_crank_acceleration_force() {
+    // Jacobi without extrapolation holds crank.speed over each step, so the
+    // compressor sees no crank acceleration, at any step: the start's
+    // cabinet force RMS does not converge to the reference (docs/cosim.md),
+    // while the shell's peak acceleration converges at first order.
+    let e = errors(
+        Scheme {
+            algorithm: Algorithm::Jacobi,
+            extrapolate: false,
+        },
+        &[1e-3, 5e-4, 2.5e-4],
+    );
+    for (cabinet, _) in &e {
+        assert!(*cabinet > 0.1, "{e:?}");
+    }
+    let order = (e[1].1 / e[2].1).log2();
+    assert!((0.7..1.3).contains(&order), "{e:?}");
+}
+
+/// A copy of the package's files in a folder, with `edit` applied to its `.ssd`.
+fn edited_system(name: &str, edit: impl Fn(&str) -> String) -> PathBuf {
+    edited_files(name, |path, text| {
+        if path.ends_with(".ssd") {
+            edit(text)
+        } else {
+            text.to_string()
+        }
+    })
+}
+
+/// A copy of the package's files in a folder, each `(path, text)` through `edit`.
+fn edited_files(name: &str, edit: impl Fn(&str, &str) -> String) -> PathBuf {
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join(name);
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(dir.join("resources")).unwrap();
+    for (path, text) in REFRIGERATOR.files().unwrap() {
+        std::fs::write(dir.join(&path), edit(&path, &text)).unwrap();
+    }
+    for c in REFRIGERATOR.components {
+        let fmu = common::model(c.model).path();
+        std::fs::copy(fmu, dir.join(format!("resources/{}.fmu", c.model))).unwrap();
+    }
+    dir
+}
+
+fn refusal(dir: &Path) -> String {
+    match SspPackage::open(dir).and_then(|p| CoSimulation::new(&p).map(|_| ())) {
+        Ok(()) => panic!("{} was accepted", dir.display()),
+        Err(e) => e.to_string(),
+    }
+}
+
+#[test]
+fn units_convert_and_incompatible_ones_are_refused_naming_both_ends() {
+    fn with_unit(unit: &'static str, definition: &'static str) -> impl Fn(&str) -> String {
+        move |ssd: &str| {
+            ssd.replacen(
+                r#"<ssd:Connector name="crank.speed" kind="input">
+            <ssc:Real unit="Hz"/>"#,
+                &format!(
+                    r#"<ssd:Connector name="crank.speed" kind="input">
+            <ssc:Real unit="{unit}"/>"#
+                ),
+                1,
+            )
+            .replacen("<ssd:Units>", &format!("<ssd:Units>{definition}"), 1)
+        }
+    }
+    let rpm = with_unit;
+    let converted = edited_system(
+        "ssp-rpm",
+        rpm(
+            "rpm",
+            r#"<ssc:Unit name="rpm"><ssc:BaseUnit s="-1" factor="0.016666666666666666"/></ssc:Unit>"#,
+        ),
+    );
+    let package = SspPackage::open(&converted).unwrap();
+    let master = CoSimulation::new(&package).unwrap();
+    let speed = master
+        .plan()
+        .links
+        .iter()
+        .find(|l| l.input == "crank.speed")
+        .unwrap();
+    // Hz to rpm: one rotation per second is 60 per minute.
+    assert!((speed.factor - 60.0).abs() < 1e-12, "{}", speed.factor);
+    let wrong = edited_system("ssp-metre", rpm("m", ""));
+    let message = refusal(&wrong);
+    assert!(
+        message.contains("connection drive.crank.speed -> compressor.crank.speed")
+            && message.contains("units 'Hz' and 'm' are incompatible"),
+        "{message}"
+    );
+    let undefined = edited_system("ssp-undefined", rpm("furlong", ""));
+    assert!(refusal(&undefined).contains("unit 'furlong' is not defined"));
+}
+
+#[test]
+fn bad_connections_are_refused_with_both_ends() {
+    let cases: [(&str, &str, &str, &str); 3] = [
+        (
+            "ssp-unknown-variable",
+            r#"endConnector="load.Fx""#,
+            r#"endConnector="load.Fq""#,
+            "unknown variable 'load.Fq', did you mean 'load.Fx'?",
+        ),
+        (
+            "ssp-output-to-output",
+            r#"startElement="drive" startConnector="crank.speed" endElement="compressor" endConnector="crank.speed""#,
+            r#"startElement="drive" startConnector="crank.speed" endElement="compressor" endConnector="sensor.ax""#,
+            "compressor.sensor.ax is not an input",
+        ),
+        (
+            "ssp-unknown-component",
+            r#"startElement="drive""#,
+            r#"startElement="motor""#,
+            "the component 'motor', which the system does not have",
+        ),
+    ];
+    for (name, from, to, expected) in cases {
+        let dir = edited_system(name, |ssd| ssd.replacen(from, to, 1));
+        let message = refusal(&dir);
+        assert!(message.contains(expected), "{name}: {message}");
+        assert!(!message.contains('\n'), "{message}");
+    }
+}
+
+#[test]
+fn a_component_that_fails_stops_the_run_with_its_name_and_message() {
+    // A crank radius beyond the rod's length: each value is in its range,
+    // the compressor refuses the combination when initialisation ends.
+    let dir = edited_files("ssp-bad-crank", |path, text| {
+        if path.ends_with("compressor.ssv") {
+            let radius = text.find(r#"name="crank.radius""#).unwrap();
+            let value = radius + text[radius..].find("value=").unwrap();
+            let end = value + text[value + 7..].find('"').unwrap() + 8;
+            format!("{}value=\"0.05\"{}", &text[..value], &text[end..])
+        } else {
+            text.to_string()
+        }
+    });
+    let package = SspPackage::open(&dir).unwrap();
+    let mut master = CoSimulation::new(&package).unwrap();
+    let options = CosimOptions {
+        start: 0.0,
+        stop: 0.01,
+        step: 1e-3,
+        algorithm: Algorithm::GaussSeidel,
+        extrapolate: false,
+        record: vec!["shell.cabinet.Fz".to_string()],
+    };
+    let err = master
+        .run(&options, &mut SeriesObserver::default())
+        .unwrap_err();
+    let MasterError::Component { component, .. } = &err else {
+        panic!("{err}");
+    };
+    assert_eq!(component, "compressor", "{err}");
+    assert!(err.to_string().contains("crank"), "{err}");
+}

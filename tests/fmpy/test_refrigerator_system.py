@@ -1,0 +1,235 @@
+"""The refrigerator system package (systems/refrigerator.ssp) in the engines
+a system-simulation engineer uses, judged against the exact coupled
+solution (docs/cosim.md):
+
+* its .ssd and .ssv files are valid against the SSP 1.0 schemas (the copies
+  FMPy ships, identical to modelica/ssp-standard's);
+* libcosim (libcosimpy) and FMPy's simulate_ssp run the package unchanged.
+  Both step Jacobi and hold the inputs over each step, the Rust master's
+  `--algorithm jacobi` without extrapolation: the three agree to rounding,
+  and their error against the reference is the one that scheme's
+  convergence shows (first order in the shell's peak acceleration; the
+  start's cabinet force does not converge, as holding crank.speed loses the
+  crank acceleration's force).
+
+FMPy does not apply the package's parameter bindings (it ignores them
+silently): the test passes the same values as its `parameter_set`, as
+docs/cosim.md tells FMPy users to."""
+
+import csv
+import math
+import os
+import subprocess
+import zipfile
+
+import fmpy.ssp
+import numpy as np
+import pytest
+from lxml import etree
+
+from conftest import ROOT
+
+SSP = os.path.join(ROOT, "systems", "refrigerator.ssp")
+FILES = os.path.join(ROOT, "systems", "refrigerator")
+RECORDED = ["shell.cabinet.Fx", "shell.cabinet.Fy", "shell.cabinet.Fz",
+            "shell.shellSensor.ax", "shell.shellSensor.ay", "shell.shellSensor.az"]
+H = 1e-3
+#: The study's windows for the paper preset's cycle (docs/cosim.md): start, steady, coast-down.
+WINDOWS = [(0.0, 1.0), (4.0, 6.0), (6.0, 7.5)]
+STOP = 7.5
+#: The steps each engine runs at: 1 ms, and three finer ones for its own convergence.
+ENGINE_STEPS = (1e-3, 5e-4, 2.5e-4, 1.25e-4)
+#: The reference's sampling: the finest step the tests run.
+REF_STEP = 1.25e-4
+
+
+def package():
+    assert os.path.isfile(SSP), f"{SSP} is missing: run scripts/test, which builds it (scripts/build)"
+    return SSP
+
+
+def schema(name):
+    return etree.XMLSchema(etree.parse(os.path.join(os.path.dirname(fmpy.ssp.__file__), "schema", name)))
+
+
+def test_the_package_files_are_valid_against_the_ssp_schemas():
+    ssd = schema("SystemStructureDescription.xsd")
+    ssv = schema("SystemStructureParameterValues.xsd")
+    with zipfile.ZipFile(package()) as z:
+        names = z.namelist()
+        assert "SystemStructure.ssd" in names
+        documents = {n: z.read(n) for n in names if n.endswith((".ssd", ".ssv"))}
+    assert len(documents) == 4, names
+    for name, text in documents.items():
+        doc = etree.fromstring(text)
+        checker = ssd if name.endswith(".ssd") else ssv
+        assert checker.validate(doc), (name, checker.error_log)
+        # The committed copy is the packaged one.
+        with open(os.path.join(FILES, name), "rb") as f:
+            assert f.read() == text, name
+    # A broken document is refused: the check can fail.
+    bad = documents["SystemStructure.ssd"].replace(b'kind="input"', b'kind="bogus"', 1)
+    assert not ssd.validate(etree.fromstring(bad))
+
+
+def metrics(time, rows):
+    """Per window: RMS of |F_cab| and peak |a_S| over the points in it."""
+    out = []
+    for start, end in WINDOWS:
+        inside = [(t, r) for t, r in zip(time, rows) if start - 1e-9 <= t < end - 1e-9]
+        rms = math.sqrt(sum(r[0] ** 2 + r[1] ** 2 + r[2] ** 2 for _, r in inside) / len(inside))
+        peak = max(math.sqrt(r[3] ** 2 + r[4] ** 2 + r[5] ** 2) for _, r in inside)
+        out.append((rms, peak))
+    return out
+
+
+def errors(got, reference):
+    """Largest relative errors over the windows: (cabinet RMS, shell peak)."""
+    return tuple(max(abs(g[k] - r[k]) / r[k] for g, r in zip(got, reference)) for k in (0, 1))
+
+
+def read_csv(path):
+    with open(path) as f:
+        rows = list(csv.reader(f))
+    header, body = rows[0], np.array(rows[1:], dtype=float)
+    return body[:, 0], body[:, [header.index(n) for n in RECORDED]]
+
+
+@pytest.fixture(scope="module")
+def runs(suspension, tmp_path_factory):
+    tmp = tmp_path_factory.mktemp("refrigerator")
+    subprocess.run([suspension, "cosim-study", "--reference-csv", str(tmp / "reference.csv"), "--step", str(REF_STEP)],
+                   check=True, capture_output=True)
+    reference = read_csv(tmp / "reference.csv")
+    jacobi = {}
+    for h in (H,):
+        out = tmp / f"jacobi-{h}.csv"
+        subprocess.run([suspension, "cosim", package(), "--algorithm", "jacobi", "--stop", str(STOP), "--step", str(h),
+                        "--record", ",".join(RECORDED), "-o", str(out)], check=True, capture_output=True)
+        jacobi[h] = read_csv(out)
+    return reference, jacobi
+
+
+def reference_metrics(reference, h):
+    time, rows = reference
+    every = round(h / REF_STEP)
+    return metrics(time[::every], rows[::every])
+
+
+def libcosim_run(h):
+    from libcosimpy.CosimExecution import CosimExecution
+    from libcosimpy.CosimObserver import CosimObserver
+    from libcosimpy.CosimEnums import CosimVariableType
+    from libcosimpy.CosimLogging import log_output_level, CosimLogLevel
+
+    log_output_level(CosimLogLevel.ERROR)
+    ns = 1_000_000_000
+    # The package's own step (its OSP annotation) at 1 ms; others given.
+    execution = (CosimExecution.from_ssp_file(package()) if h == H
+                 else CosimExecution.from_ssp_file(package(), step_size=int(round(h * ns))))
+    index = {s.name.decode(): s.index for s in execution.slave_infos()}
+    steps = round(STOP / h)
+    series = CosimObserver.create_time_series(buffer_size=steps + 1)
+    execution.add_observer(series)
+    refs = []
+    for full in RECORDED:
+        component, name = full.split(".", 1)
+        vr = next(v.reference for v in execution.slave_variables(index[component]) if v.name.decode() == name)
+        refs.append((index[component], vr))
+        series.start_time_series(index[component], vr, CosimVariableType.REAL)
+    assert execution.simulate_until(int(round(STOP * ns)))
+    columns = []
+    for slave, vr in refs:
+        # from_step=1: libcosimpy drops the last sample when asked from step 0.
+        times, _, values = series.time_series_real_samples(slave, vr, from_step=1, sample_count=steps)
+        assert len(values) == steps
+        columns.append(values)
+    time = np.array(times) / ns
+    return np.concatenate([[0.0], time]), np.vstack([np.zeros(len(RECORDED)), np.array(columns).T])
+
+
+def parameter_set():
+    """The package's .ssv sets as one FMPy `parameter_set`, each name
+    prefixed with its component (what FMPy's simulate_ssp expects), and each
+    boolean as a Python bool: FMPy 0.3.32 sets a boolean to `value != 0.0`,
+    so the literal 'false' it reads from an .ssv would become true."""
+    from fmpy.ssp.ssd import Parameter, ParameterSet, read_ssv
+
+    def literal(p):
+        return p.value == "true" if p.type == "Boolean" else p.value
+
+    parameters = []
+    for component in ("drive", "compressor", "shell"):
+        ssv = read_ssv(package(), resource=f"resources/{component}.ssv")
+        parameters += [Parameter(name=f"{component}.{p.name}", type=p.type, value=literal(p)) for p in ssv.parameters]
+    assert len(parameters) > 60
+    return ParameterSet(name="paper", parameters=parameters)
+
+
+def fmpy_run(h):
+    from fmpy.ssp.simulation import simulate_ssp
+
+    result = simulate_ssp(package(), stop_time=STOP, step_size=h, parameter_set=parameter_set())
+    # simulate_ssp labels each row with the step's start but holds the values
+    # at its end; its first step starts from every connector at 0 (the rest
+    # state here).
+    time = np.concatenate([[0.0], result["time"] + h])
+    rows = np.vstack([np.zeros(len(RECORDED)), np.column_stack([result[n] for n in RECORDED])])
+    return time, rows
+
+
+ENGINES = {"libcosim": libcosim_run, "fmpy": fmpy_run}
+CABINET = slice(0, 3)
+
+
+@pytest.fixture(scope="module")
+def engine_runs():
+    return {name: {h: run(h) for h in ENGINE_STEPS} for name, run in ENGINES.items()}
+
+
+def close(a, b, what):
+    """Equal to 1e-9 of each column's largest magnitude (a zero column exactly)."""
+    scale = np.maximum(np.abs(b).max(axis=0), 1e-300)
+    assert (np.abs(a - b) <= 1e-9 * scale).all(), (what, np.abs(a - b).max(axis=0) / scale)
+
+
+@pytest.mark.parametrize("engine", list(ENGINES))
+def test_each_engine_runs_the_package_and_has_the_error_its_scheme_predicts(engine, runs, engine_runs):
+    reference, jacobi = runs
+    mine = engine_runs[engine]
+    time, rows = mine[H]
+    rust_time, rust_rows = jacobi[H]
+    assert len(time) == len(rust_time) and np.allclose(time, rust_time, rtol=0, atol=1e-9)
+    # Same algorithm, so the same cabinet force (a state of the shell) to
+    # rounding. The shell sensor acceleration depends directly on the load:
+    # these engines read it after the step, before the new load is set, the
+    # Rust master after (consistent at the point), so it differs by that lag.
+    close(rows[:, CABINET], rust_rows[:, CABINET], engine)
+    got = {h: errors(metrics(*mine[h]), reference_metrics(reference, h)) for h in mine}
+    rust_got = errors(metrics(rust_time, rust_rows), reference_metrics(reference, H))
+    # The cabinet force RMS error is then the Rust Jacobi's (the study's
+    # table: about 19 %, not converging, as holding crank.speed drops the
+    # crank acceleration's force) ...
+    assert abs(got[H][0] - rust_got[0]) <= 1e-6 * rust_got[0], (got[H], rust_got)
+    assert all(e[0] > 0.1 for e in got.values()), got
+    # ... and the shell's peak converges at first order once the step is
+    # fine enough (at 1 ms the load's lag still shapes it): the 0.5 ms error
+    # is what the two finer steps' observed order predicts, to 15 %.
+    e05, e025, e0125 = (got[h][1] for h in (5e-4, 2.5e-4, 1.25e-4))
+    order = math.log2(e025 / e0125)
+    assert 0.8 <= order <= 1.3, got
+    predicted = e025 * 2**order
+    assert abs(e05 - predicted) <= 0.15 * predicted, (got, predicted)
+    print(f"{engine}: errors (cabinet RMS, shell peak) {got}")
+
+
+def test_libcosim_and_fmpy_agree_with_each_other(engine_runs):
+    for h in ENGINE_STEPS:
+        (ta, a), (tb, b) = engine_runs["libcosim"][h], engine_runs["fmpy"][h]
+        # FMPy steps while its summed time is below the stop time: rounding
+        # can add one step past it.
+        n = min(len(ta), len(tb))
+        assert abs(len(ta) - len(tb)) <= 1 and n >= round(STOP / h)
+        (ta, a), (tb, b) = (ta[:n], a[:n]), (tb[:n], b[:n])
+        assert np.allclose(ta, tb, rtol=0, atol=1e-9)
+        close(a, b, f"libcosim and FMPy at {h} s")
