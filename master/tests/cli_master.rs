@@ -502,7 +502,21 @@ fn spectrum_labels_the_drive_and_modes_lists_six() {
 #[test]
 fn paper_reproduces_the_tables_and_writes_the_report() {
     let out = tmp("paper");
-    let text = ok(&["paper", "--fmu", &fmu(), "--out", p(&out)]);
+    // The refrigerator system from this test binary's FMUs.
+    common::models();
+    let system = tmp("paper-refrigerator.ssp");
+    suspension_master::package::ssp::REFRIGERATOR
+        .build(Path::new(env!("CARGO_TARGET_TMPDIR")), &system)
+        .unwrap();
+    let text = ok(&[
+        "paper",
+        "--fmu",
+        &fmu(),
+        "--out",
+        p(&out),
+        "--system",
+        p(&system),
+    ]);
     let row = |label: &str| {
         text.lines()
             .find(|l| l.starts_with(label))
@@ -519,7 +533,39 @@ fn paper_reproduces_the_tables_and_writes_the_report() {
         "table2-spectra.svg",
         "fig11-initial.svg",
         "fig11-optimum.svg",
+        "system-cabinet.svg",
+        "system-cabinet-spectrum.svg",
+        "system-transients.svg",
     ] {
         assert!(out.join(plot).exists(), "{plot}");
     }
+    // The system's steady cabinet force RMS is the exact coupled solution's
+    // to the co-simulation error of Gauss-Seidel with extrapolation at 1 ms
+    // (docs/cosim.md: 4.1 % in the worst phase; the report's window, 1 s to
+    // switch-off, holds part of the start's transient).
+    let line = report
+        .lines()
+        .find(|l| l.starts_with("| cabinet force RMS, steady phase"))
+        .expect("the system section");
+    let reported: f64 = line
+        .trim_end_matches(" |")
+        .rsplit("| ")
+        .next()
+        .unwrap()
+        .parse()
+        .unwrap();
+    let (time, rows) =
+        suspension_master::cosim::study::reference(&presets::paper(), 6.0, 1e-3).unwrap();
+    let steady: Vec<f64> = time
+        .iter()
+        .zip(&rows)
+        .filter(|(t, _)| **t >= 1.0 - 1e-9 && **t < 6.0 - 1e-9)
+        .map(|(_, r)| r[0] * r[0] + r[1] * r[1] + r[2] * r[2])
+        .collect();
+    let exact = (steady.iter().sum::<f64>() / steady.len() as f64).sqrt();
+    assert!(
+        (reported - exact).abs() <= 0.05 * exact,
+        "{reported} against {exact}"
+    );
+    assert!(report.contains("| observed order |"));
 }

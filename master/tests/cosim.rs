@@ -215,7 +215,15 @@ fn units_convert_and_incompatible_ones_are_refused_naming_both_ends() {
 
 #[test]
 fn bad_connections_are_refused_with_both_ends() {
-    let cases: [(&str, &str, &str, &str); 3] = [
+    let cases: [(&str, &str, &str, &str); 4] = [
+        (
+            "ssp-integer-connector",
+            r#"<ssd:Connector name="load.Fx" kind="input">
+            <ssc:Real unit="N"/>"#,
+            r#"<ssd:Connector name="load.Fx" kind="input">
+            <ssc:Integer/>"#,
+            "connection compressor.base.Fx -> shell.load.Fx: the .ssd declares shell.load.Fx as Integer, the FMU as Real",
+        ),
         (
             "ssp-unknown-variable",
             r#"endConnector="load.Fx""#,

@@ -9,8 +9,8 @@ use quick_xml::Writer;
 
 use crate::fmi2::fingerprint::{guid_of, GUID_PLACEHOLDER};
 use crate::fmi2::table::{
-    dependency_references, Causality, Interface, UnitDefinition, ValueType, Variable,
-    LOG_CATEGORIES,
+    base_unit_attributes, dependency_references, Causality, Interface, UnitDefinition, ValueType,
+    Variable, LOG_CATEGORIES,
 };
 use crate::model::params::Enumeration;
 
@@ -112,15 +112,14 @@ fn write_with_guid<S: PartialEq + 'static>(
 fn write_units(w: &mut Writer<Vec<u8>>, units: &[UnitDefinition]) -> io::Result<()> {
     w.create_element("UnitDefinitions")
         .write_inner_content(|w| {
-            for (name, [kg, m, s, rad], displays) in units {
+            for unit in units {
+                let (name, _, displays) = unit;
                 w.create_element("Unit")
                     .with_attribute(("name", *name))
                     .write_inner_content(|w| {
                         let mut base = w.create_element("BaseUnit");
-                        for (key, exponent) in [("kg", kg), ("m", m), ("s", s), ("rad", rad)] {
-                            if *exponent != 0 {
-                                base = base.with_attribute((key, exponent.to_string().as_str()));
-                            }
+                        for (key, exponent) in base_unit_attributes(unit) {
+                            base = base.with_attribute((key, exponent.as_str()));
                         }
                         base.write_empty()?;
                         for (display, factor) in *displays {

@@ -172,6 +172,17 @@ impl<S: 'static> Variable<S> {
 /// A unit: name, SI base-unit exponents (kg, m, s, rad), display units (name, factor).
 pub type UnitDefinition = (&'static str, [i32; 4], &'static [(&'static str, f64)]);
 
+/// The non-zero base-unit exponents of `unit` as `BaseUnit` attributes
+/// (`kg`, `m`, `s`, `rad`): what FMI's and SSP's unit elements write.
+pub fn base_unit_attributes(unit: &UnitDefinition) -> Vec<(&'static str, String)> {
+    ["kg", "m", "s", "rad"]
+        .into_iter()
+        .zip(unit.1)
+        .filter(|(_, exponent)| *exponent != 0)
+        .map(|(key, exponent)| (key, exponent.to_string()))
+        .collect()
+}
+
 /// Everything a model's `modelDescription.xml` is written from.
 pub struct Interface<S: 'static> {
     /// Model identifier: the library's and the archive's name.

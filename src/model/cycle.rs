@@ -5,7 +5,9 @@
 //! The state advances exactly for a crank speed that is linear over each
 //! fine step; the speed is the drive's at the fine steps' ends (its secant),
 //! so the only approximation is that of the coast-down's exponential by
-//! chords of length `h_f`: a speed error below `h_f^2 f_n / (8 tau^2)`.
+//! chords of length `h_f`: a relative speed error below `h_f^2 / (8 tau^2)`,
+//! which the crank angle integrates into a phase error below
+//! `2 pi f_n tau h_f^2 / (8 tau^2)`.
 
 use crate::model::coupled::Coupled;
 use crate::model::coupled_integrate::{CoupledIntegrator, CoupledOutputs, CoupledState};
@@ -52,4 +54,57 @@ pub fn coupled_through_cycle(
         out.push((t, integrator.outputs(&state, omega_at(t), alpha_from(t))));
     }
     Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::presets;
+
+    #[test]
+    fn the_reference_does_not_depend_on_its_fine_step() {
+        // The run-up, the steady phase's start: 8 or 64 exact steps per
+        // millisecond agree to rounding (the chord error is the coast-down's).
+        let params = presets::paper();
+        let coarse = coupled_through_cycle(&params, 1e-3, 1500, 8).unwrap();
+        let fine = coupled_through_cycle(&params, 1e-3, 1500, 64).unwrap();
+        let scale = coarse
+            .iter()
+            .map(|(_, o)| o.shell.cabinet.norm())
+            .fold(0.0, f64::max);
+        let worst = coarse
+            .iter()
+            .zip(&fine)
+            .map(|((_, a), (_, b))| (a.shell.cabinet - b.shell.cabinet).norm())
+            .fold(0.0, f64::max);
+        assert!(scale > 0.1 && worst <= 1e-9 * scale, "{worst} of {scale}");
+    }
+
+    #[test]
+    fn the_coast_down_chords_err_below_their_bound() {
+        // Over the coast-down the speed is linear over each fine step: its
+        // chords err by h^2 f_n / (8 tau^2) relative, which the crank angle
+        // integrates over the coast-down (about tau) into a phase error of
+        // 2 pi f_n tau times that. Between 8 and 16 steps per millisecond the
+        // response moves by less than that phase error.
+        let mut params = presets::paper();
+        params.set(crate::model::Param::DriveOnTime, 0.5).unwrap();
+        let a = coupled_through_cycle(&params, 1e-3, 1200, 8).unwrap();
+        let b = coupled_through_cycle(&params, 1e-3, 1200, 16).unwrap();
+        let scale = a
+            .iter()
+            .map(|(_, o)| o.shell.cabinet.norm())
+            .fold(0.0, f64::max);
+        let worst = a
+            .iter()
+            .zip(&b)
+            .map(|((_, x), (_, y))| (x.shell.cabinet - y.shell.cabinet).norm())
+            .fold(0.0, f64::max);
+        let h: f64 = 1.25e-4;
+        let phase = std::f64::consts::TAU * 50.0 * 0.1 * h * h / (8.0 * 0.1 * 0.1);
+        assert!(
+            worst <= phase * scale,
+            "{worst} of {scale}, phase bound {phase}"
+        );
+    }
 }

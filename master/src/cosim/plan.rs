@@ -142,6 +142,27 @@ impl Plan {
                     )));
                 }
             }
+            for (name, c, variable) in [(&from, source, output), (&to, target, input)] {
+                let declared = system.components[c]
+                    .connectors
+                    .iter()
+                    .find(|k| format!("{}.{}", system.components[c].name, k.name) == *name);
+                let matches = |kind: ValueKind| match declared.map(|k| &k.value_type) {
+                    None | Some(ConnectorType::Unspecified) => true,
+                    Some(ConnectorType::Real(_)) => kind == ValueKind::Real,
+                    Some(ConnectorType::Integer) => kind == ValueKind::Integer,
+                    Some(ConnectorType::Boolean) => kind == ValueKind::Boolean,
+                    Some(ConnectorType::String) => kind == ValueKind::String,
+                    Some(ConnectorType::Enumeration) => kind == ValueKind::Enumeration,
+                };
+                if !matches(variable.kind) {
+                    let declared = declared.map_or("", |k| k.value_type.name());
+                    return Err(refuse(format!(
+                        "the .ssd declares {name} as {declared}, the FMU as {}",
+                        variable.kind.as_str()
+                    )));
+                }
+            }
             if output.kind != ValueKind::Real || input.kind != ValueKind::Real {
                 return Err(refuse(format!(
                     "{from} is {} and {to} is {}: only Real connections are supported",

@@ -5,8 +5,10 @@
 //! (nested systems, system-level connectors, non-FMU components) is refused
 //! with the element's name.
 
-use quick_xml::events::{BytesStart, Event};
+use quick_xml::events::Event;
 use quick_xml::Reader;
+
+use crate::importer::description::{attributes, get};
 
 /// The kind of a connector (`ssd:Connector kind`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -154,24 +156,6 @@ impl SystemDescription {
     pub fn unit(&self, name: &str) -> Option<&Unit> {
         self.units.iter().find(|u| u.name == name)
     }
-}
-
-fn attributes(e: &BytesStart) -> Result<Vec<(String, String)>, String> {
-    e.attributes()
-        .map(|a| {
-            let a = a.map_err(|e| format!("malformed attribute: {e}"))?;
-            let key = String::from_utf8_lossy(a.key.local_name().as_ref()).to_string();
-            let value = a
-                .normalized_value(quick_xml::XmlVersion::Implicit1_0)
-                .map_err(|e| format!("malformed attribute value: {e}"))?
-                .to_string();
-            Ok((key, value))
-        })
-        .collect()
-}
-
-fn get(attrs: &[(String, String)], key: &str) -> Option<String> {
-    attrs.iter().find(|(k, _)| k == key).map(|(_, v)| v.clone())
 }
 
 fn require(attrs: &[(String, String)], key: &str, element: &str) -> Result<String, String> {

@@ -3,6 +3,8 @@
 use quick_xml::events::Event;
 use quick_xml::Reader;
 
+use crate::importer::description::{attributes, get};
+
 /// One value of a parameter set.
 #[derive(Clone, Debug, PartialEq)]
 pub enum ParameterValue {
@@ -47,18 +49,8 @@ impl ParameterSet {
                 Event::Eof => break,
                 _ => continue,
             };
-            let attr = |key: &str| -> Result<Option<String>, String> {
-                for a in e.attributes() {
-                    let a = a.map_err(|e| format!("malformed attribute: {e}"))?;
-                    if a.key.local_name().as_ref() == key.as_bytes() {
-                        let value = a
-                            .normalized_value(quick_xml::XmlVersion::Implicit1_0)
-                            .map_err(|e| format!("malformed attribute value: {e}"))?;
-                        return Ok(Some(value.to_string()));
-                    }
-                }
-                Ok(None)
-            };
+            let attrs = attributes(&e)?;
+            let attr = |key: &str| -> Result<Option<String>, String> { Ok(get(&attrs, key)) };
             match e.local_name().as_ref() {
                 b"ParameterSet" => {
                     seen_root = true;

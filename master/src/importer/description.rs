@@ -172,11 +172,12 @@ pub struct ModelInfo {
     pub output_dependencies: Vec<(usize, Option<Vec<usize>>)>,
 }
 
-fn attributes(e: &BytesStart) -> Result<Vec<(String, String)>, String> {
+/// An element's attributes by local name (a namespace prefix dropped), values unescaped.
+pub(crate) fn attributes(e: &BytesStart) -> Result<Vec<(String, String)>, String> {
     e.attributes()
         .map(|a| {
             let a = a.map_err(|e| format!("malformed attribute: {e}"))?;
-            let key = String::from_utf8_lossy(a.key.as_ref()).to_string();
+            let key = String::from_utf8_lossy(a.key.local_name().as_ref()).to_string();
             let value = a
                 .normalized_value(quick_xml::XmlVersion::Implicit1_0)
                 .map_err(|e| format!("malformed attribute value: {e}"))?
@@ -186,7 +187,8 @@ fn attributes(e: &BytesStart) -> Result<Vec<(String, String)>, String> {
         .collect()
 }
 
-fn get(attrs: &[(String, String)], key: &str) -> Option<String> {
+/// The value of attribute `key`.
+pub(crate) fn get(attrs: &[(String, String)], key: &str) -> Option<String> {
     attrs.iter().find(|(k, _)| k == key).map(|(_, v)| v.clone())
 }
 

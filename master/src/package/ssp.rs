@@ -18,7 +18,9 @@ use std::path::Path;
 
 use compressor_suspension::fmi2::models::rows::{SPEED_RATE_UNIT, UNITS};
 use compressor_suspension::fmi2::models::{self, Entry};
-use compressor_suspension::fmi2::table::{Causality, UnitDefinition, ValueType, Variable};
+use compressor_suspension::fmi2::table::{
+    base_unit_attributes, Causality, UnitDefinition, ValueType, Variable,
+};
 use quick_xml::events::{BytesDecl, Event};
 use quick_xml::Writer;
 use zip::write::SimpleFileOptions;
@@ -477,17 +479,15 @@ fn write_units(w: &mut Xml, element: &str, names: &[&str]) -> std::io::Result<()
     let all: Vec<UnitDefinition> = UNITS.iter().copied().chain([SPEED_RATE_UNIT]).collect();
     w.create_element(element).write_inner_content(|w| {
         for name in names {
-            let Some((_, [kg, m, s, rad], _)) = all.iter().find(|u| u.0 == *name) else {
+            let Some(unit) = all.iter().find(|u| u.0 == *name) else {
                 continue;
             };
             w.create_element("ssc:Unit")
                 .with_attribute(("name", *name))
                 .write_inner_content(|w| {
                     let mut base = w.create_element("ssc:BaseUnit");
-                    for (key, exponent) in [("kg", kg), ("m", m), ("s", s), ("rad", rad)] {
-                        if *exponent != 0 {
-                            base = base.with_attribute((key, exponent.to_string().as_str()));
-                        }
+                    for (key, exponent) in base_unit_attributes(unit) {
+                        base = base.with_attribute((key, exponent.as_str()));
                     }
                     base.write_empty()?;
                     Ok(())

@@ -2,12 +2,11 @@
 //! co-simulation (Jacobi or Gauss–Seidel, optional input extrapolation),
 //! streamed as CSV and plotted.
 
-use std::io::Write;
 use std::path::PathBuf;
 
 use suspension_master::cosim::{CoSimulation, CosimOptions, CsvObserver, SspPackage};
 
-use crate::plot::{charts, Chart, Curve};
+use crate::plot::{charts, time_panels};
 use crate::progress::bar;
 use crate::simulate::PLOT_POINTS;
 use crate::CliResult;
@@ -83,19 +82,7 @@ pub fn run(args: &Args) -> CliResult<()> {
     if let Some(path) = &args.output {
         crate::files::refuse_input_overwrite(path, &[&args.system])?;
     }
-    let writer: Box<dyn Write> = match &args.output {
-        Some(path) => {
-            if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
-                std::fs::create_dir_all(dir)
-                    .map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
-            }
-            Box::new(std::io::BufWriter::new(
-                std::fs::File::create(path)
-                    .map_err(|e| format!("cannot write {}: {e}", path.display()))?,
-            ))
-        }
-        None => Box::new(std::io::BufWriter::new(std::io::stdout().lock())),
-    };
+    let writer = crate::files::output_writer(args.output.as_deref())?;
     let mut observer = CsvObserver::new(writer, PLOT_POINTS);
     let steps = ((options.stop - options.start) / options.step)
         .round()
@@ -121,24 +108,7 @@ pub fn run(args: &Args) -> CliResult<()> {
     }
     let (_, series) = finished?;
     if let Some(path) = &args.plot {
-        let panels: Vec<Chart> = series
-            .names
-            .iter()
-            .zip(&series.columns)
-            .take(12)
-            .map(|(n, c)| Chart {
-                title: n.clone(),
-                x_label: "time [s]".to_string(),
-                y_label: n.clone(),
-                curves: vec![Curve {
-                    label: n.clone(),
-                    x: &series.time,
-                    y: c,
-                }],
-                log_y: false,
-                notes: Vec::new(),
-            })
-            .collect();
+        let panels = time_panels(&series, |_| String::new());
         charts(path, &panels)?;
     }
     Ok(())

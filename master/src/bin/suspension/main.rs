@@ -12,6 +12,7 @@ mod inspect;
 mod modes;
 mod optimize;
 mod paper;
+mod paper_system;
 mod plot;
 mod progress;
 mod report;

@@ -66,6 +66,39 @@ pub struct Chart<'a> {
     pub notes: Vec<Note>,
 }
 
+/// One panel per recorded column of `series` over time (at most 12), each
+/// labelled with its name and the unit `unit` gives it (empty: none).
+pub fn time_panels<'a>(
+    series: &'a suspension_master::Series,
+    unit: impl Fn(&str) -> String,
+) -> Vec<Chart<'a>> {
+    series
+        .names
+        .iter()
+        .zip(&series.columns)
+        .take(12)
+        .map(|(n, c)| {
+            let unit = unit(n);
+            Chart {
+                title: n.clone(),
+                x_label: "time [s]".to_string(),
+                y_label: if unit.is_empty() {
+                    n.clone()
+                } else {
+                    format!("{n} [{unit}]")
+                },
+                curves: vec![Curve {
+                    label: n.clone(),
+                    x: &series.time,
+                    y: c,
+                }],
+                log_y: false,
+                notes: Vec::new(),
+            }
+        })
+        .collect()
+}
+
 fn bounds(values: impl Iterator<Item = f64>) -> (f64, f64) {
     let (lo, hi) = values
         .filter(|v| v.is_finite())

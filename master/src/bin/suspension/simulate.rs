@@ -1,13 +1,12 @@
 //! `suspension simulate`: one run of an FMU, streamed as CSV and plotted.
 
-use std::io::Write;
 use std::path::PathBuf;
 
 use suspension_master::experiment::{CsvRecorder, Outputs};
 use suspension_master::importer::session::assignment;
 use suspension_master::{run as run_experiment, Experiment, Fmu, InputSeries, Session};
 
-use crate::plot::{charts, Chart, Curve};
+use crate::plot::{charts, time_panels};
 use crate::progress::Progress;
 use crate::CliResult;
 
@@ -124,19 +123,7 @@ pub fn run(args: &Args) -> CliResult<()> {
         crate::files::refuse_input_overwrite(path, &[&args.run.fmu])?;
     }
     let keep = args.plot.as_ref().map(|_| PLOT_POINTS);
-    let writer: Box<dyn Write> = match &args.output {
-        Some(path) => {
-            if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
-                std::fs::create_dir_all(dir)
-                    .map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
-            }
-            Box::new(std::io::BufWriter::new(
-                std::fs::File::create(path)
-                    .map_err(|e| format!("cannot write {}: {e}", path.display()))?,
-            ))
-        }
-        None => Box::new(std::io::BufWriter::new(std::io::stdout().lock())),
-    };
+    let writer = crate::files::output_writer(args.output.as_deref())?;
     let mut recorder = CsvRecorder::new(outputs, writer, keep);
     let mut session = Session::new(&fmu, "simulate")?;
     let outcome = run_experiment(&mut session, &experiment, &mut Progress::new(&mut recorder));
@@ -151,35 +138,12 @@ pub fn run(args: &Args) -> CliResult<()> {
     let (_, series) = finished.map_err(|e| format!("cannot write the results: {e}"))?;
     if let Some(path) = &args.plot {
         // One panel per output (at most 12), each in its own unit.
-        let panels: Vec<Chart> = series
-            .names
-            .iter()
-            .zip(&series.columns)
-            .take(12)
-            .map(|(n, c)| {
-                let unit = fmu
-                    .info
-                    .variable(n)
-                    .and_then(|v| v.unit.clone())
-                    .unwrap_or_default();
-                Chart {
-                    title: n.clone(),
-                    x_label: "time [s]".to_string(),
-                    y_label: if unit.is_empty() {
-                        n.clone()
-                    } else {
-                        format!("{n} [{unit}]")
-                    },
-                    curves: vec![Curve {
-                        label: n.clone(),
-                        x: &series.time,
-                        y: c,
-                    }],
-                    log_y: false,
-                    notes: Vec::new(),
-                }
-            })
-            .collect();
+        let panels = time_panels(&series, |n| {
+            fmu.info
+                .variable(n)
+                .and_then(|v| v.unit.clone())
+                .unwrap_or_default()
+        });
         charts(path, &panels)?;
     }
     Ok(())
