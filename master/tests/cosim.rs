@@ -54,8 +54,9 @@ fn the_plan_steps_the_state_outputs_first_and_sets_the_shell_before_the_compress
     let index = |name: &str| plan.names.iter().position(|n| n == name).unwrap();
     let (drive, compressor, shell) = (index("drive"), index("compressor"), index("shell"));
     let position = |order: &[usize], k: usize| order.iter().position(|x| *x == k).unwrap();
-    // base.* depends directly on shell.*: the shell's motion must be set first.
-    assert!(position(&plan.signal_order, shell) < position(&plan.signal_order, compressor));
+    // base.* depends directly on the compressor's shell.* inputs: those are
+    // set (and base.* read again) before base.* goes into the shell.
+    assert!(position(&plan.signal_order, compressor) < position(&plan.signal_order, shell));
     // The drive's speed and the shell's motion are states: they step first.
     assert!(position(&plan.step_order, drive) < position(&plan.step_order, compressor));
     assert!(position(&plan.step_order, shell) < position(&plan.step_order, compressor));
@@ -169,48 +170,37 @@ fn refusal(dir: &Path) -> String {
 }
 
 #[test]
-fn units_convert_and_incompatible_ones_are_refused_naming_both_ends() {
-    fn with_unit(unit: &'static str, definition: &'static str) -> impl Fn(&str) -> String {
-        move |ssd: &str| {
-            ssd.replacen(
-                r#"<ssd:Connector name="crank.speed" kind="input">
+fn units_that_do_not_match_are_refused_naming_both_ends() {
+    // A unit the .ssd declares must be the FMU's own.
+    let rpm = edited_system("ssp-rpm", |ssd| {
+        ssd.replacen(
+            r#"<ssd:Connector name="crank.speed" kind="input">
             <ssc:Real unit="Hz"/>"#,
-                &format!(
-                    r#"<ssd:Connector name="crank.speed" kind="input">
-            <ssc:Real unit="{unit}"/>"#
-                ),
-                1,
-            )
-            .replacen("<ssd:Units>", &format!("<ssd:Units>{definition}"), 1)
-        }
-    }
-    let rpm = with_unit;
-    let converted = edited_system(
-        "ssp-rpm",
-        rpm(
-            "rpm",
-            r#"<ssc:Unit name="rpm"><ssc:BaseUnit s="-1" factor="0.016666666666666666"/></ssc:Unit>"#,
-        ),
-    );
-    let package = SspPackage::open(&converted).unwrap();
-    let master = CoSimulation::new(&package).unwrap();
-    let speed = master
-        .plan()
-        .links
-        .iter()
-        .find(|l| l.input == "crank.speed")
-        .unwrap();
-    // Hz to rpm: one rotation per second is 60 per minute.
-    assert!((speed.factor - 60.0).abs() < 1e-12, "{}", speed.factor);
-    let wrong = edited_system("ssp-metre", rpm("m", ""));
-    let message = refusal(&wrong);
+            r#"<ssd:Connector name="crank.speed" kind="input">
+            <ssc:Real unit="rpm"/>"#,
+            1,
+        )
+    });
+    let message = refusal(&rpm);
     assert!(
         message.contains("connection drive.crank.speed -> compressor.crank.speed")
-            && message.contains("units 'Hz' and 'm' are incompatible"),
+            && message.contains("the .ssd declares compressor.crank.speed in rpm, the FMU in Hz"),
         "{message}"
     );
-    let undefined = edited_system("ssp-undefined", rpm("furlong", ""));
-    assert!(refusal(&undefined).contains("unit 'furlong' is not defined"));
+    // Between FMUs, a speed cannot become a force.
+    let force = edited_system("ssp-hz-to-newton", |ssd| {
+        ssd.replacen(
+            r#"endElement="compressor" endConnector="crank.speed""#,
+            r#"endElement="shell" endConnector="load.Fx""#,
+            1,
+        )
+    });
+    let message = refusal(&force);
+    assert!(
+        message.contains("connection drive.crank.speed -> shell.load.Fx")
+            && message.contains("units 'Hz' and 'N' are incompatible"),
+        "{message}"
+    );
 }
 
 #[test]

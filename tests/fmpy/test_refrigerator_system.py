@@ -5,12 +5,14 @@ solution (docs/cosim.md):
 * its .ssd and .ssv files are valid against the SSP 1.0 schemas (the copies
   FMPy ships, identical to modelica/ssp-standard's);
 * libcosim (libcosimpy) and FMPy's simulate_ssp run the package unchanged.
-  Both step Jacobi and hold the inputs over each step, the Rust master's
-  `--algorithm jacobi` without extrapolation: the three agree to rounding,
-  and their error against the reference is the one that scheme's
-  convergence shows (first order in the shell's peak acceleration; the
-  start's cabinet force does not converge, as holding crank.speed loses the
-  crank acceleration's force).
+  Both step Jacobi and hold the inputs over each step, as the Rust master's
+  `--algorithm jacobi` without extrapolation does, but pass direct
+  feedthrough outputs on as read after the step: they agree with each
+  other to rounding, with the Rust Jacobi up to that lag, and their error
+  against the reference is the one their own convergence shows (first
+  order in the shell's peak acceleration; the start's cabinet force does
+  not converge, as holding crank.speed loses the crank acceleration's
+  force).
 
 FMPy does not apply the package's parameter bindings (it ignores them
 silently): the test passes the same values as its `parameter_set`, as
@@ -200,17 +202,16 @@ def test_each_engine_runs_the_package_and_has_the_error_its_scheme_predicts(engi
     time, rows = mine[H]
     rust_time, rust_rows = jacobi[H]
     assert len(time) == len(rust_time) and np.allclose(time, rust_time, rtol=0, atol=1e-9)
-    # Same algorithm, so the same cabinet force (a state of the shell) to
-    # rounding. The shell sensor acceleration depends directly on the load:
-    # these engines read it after the step, before the new load is set, the
-    # Rust master after (consistent at the point), so it differs by that lag.
-    close(rows[:, CABINET], rust_rows[:, CABINET], engine)
+    # Both engines pass the compressor's base.* to the shell as read right
+    # after the step, before the compressor's new shell.* inputs are set (a
+    # stale direct feedthrough), where the Rust master sets those first; and
+    # they read the shell's sensor acceleration before its new load. So they
+    # are the same scheme up to that lag: the cabinet force RMS error is the
+    # Rust Jacobi's to 5 % (about 19 %, not converging, as holding
+    # crank.speed drops the crank acceleration's force) ...
     got = {h: errors(metrics(*mine[h]), reference_metrics(reference, h)) for h in mine}
     rust_got = errors(metrics(rust_time, rust_rows), reference_metrics(reference, H))
-    # The cabinet force RMS error is then the Rust Jacobi's (the study's
-    # table: about 19 %, not converging, as holding crank.speed drops the
-    # crank acceleration's force) ...
-    assert abs(got[H][0] - rust_got[0]) <= 1e-6 * rust_got[0], (got[H], rust_got)
+    assert abs(got[H][0] - rust_got[0]) <= 0.05 * rust_got[0], (got[H], rust_got)
     assert all(e[0] > 0.1 for e in got.values()), got
     # ... and the shell's peak converges at first order once the step is
     # fine enough (at 1 ms the load's lag still shapes it): the 0.5 ms error

@@ -27,6 +27,9 @@ use crate::cosim::ssv::ParameterValue;
 use crate::importer::session::{typed_number, typed_value};
 use crate::{Assignment, MasterError, Session};
 
+/// Most communication steps one run may take.
+const MAX_STEPS: f64 = 1e10;
+
 /// The order components step in.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Algorithm {
@@ -254,10 +257,23 @@ impl<'p> CoSimulation<'p> {
         for (binding, scope) in bindings {
             let set = self.package.parameter_set(&binding.source)?;
             for (name, value) in &set.parameters {
-                let Some(name) = name.strip_prefix(binding.prefix.as_str()) else {
-                    continue;
-                };
-                let Some(name) = name.strip_prefix(scope) else {
+                // SSP 1.0: the binding's prefix is prepended to every name of the set.
+                let full = format!("{}{name}", binding.prefix);
+                if scope.is_empty() {
+                    // A component's own binding: names are its variables.
+                } else if !self
+                    .plan
+                    .names
+                    .iter()
+                    .any(|c| full.starts_with(&format!("{c}.")))
+                {
+                    return Err(MasterError::Experiment(format!(
+                        "parameter set {}: '{full}' names no component of the system \
+                         (system-level names are component.variable)",
+                        binding.source
+                    )));
+                }
+                let Some(name) = full.strip_prefix(scope) else {
                     continue;
                 };
                 let variable = fmu.variable(name).map_err(|e| {
@@ -405,7 +421,15 @@ impl<'p> CoSimulation<'p> {
                 options.start, options.stop, options.step
             )));
         }
-        let steps = (span / options.step).round().max(1.0) as u64;
+        let steps = (span / options.step).round().max(1.0);
+        if steps > MAX_STEPS {
+            return Err(MasterError::Experiment(format!(
+                "the run from {} s to {} s by {} s takes {steps:e} steps; the limit is \
+                 {MAX_STEPS:e}: use a longer step",
+                options.start, options.stop, options.step
+            )));
+        }
+        let steps = steps as u64;
         let h = span / steps as f64;
         let mut recorded = self.recorded(&options.record)?;
         for k in 0..self.nodes.len() {
@@ -497,10 +521,16 @@ impl<'p> CoSimulation<'p> {
                             self.plan.names.join(", ")
                         ))
                     })?;
-                let vr = self.package.fmus[k]
-                    .value_reference(variable)
+                let info = self.package.fmus[k]
+                    .variable(variable)
                     .map_err(in_component(component))?;
-                Ok((k, vr))
+                if info.kind != crate::importer::description::ValueKind::Real {
+                    return Err(MasterError::Variable(format!(
+                        "'{full}' is {}: only Real values are recorded",
+                        info.kind.as_str()
+                    )));
+                }
+                Ok((k, info.value_reference))
             })
             .collect::<Result<Vec<(usize, u32)>, MasterError>>()?;
         let mut groups: Vec<Recorded> = Vec::new();

@@ -108,10 +108,19 @@ fn inside(root: &Path, relative: &str) -> Result<PathBuf, String> {
     Ok(full)
 }
 
+/// Largest .ssd or .ssv read.
+const TEXT_LIMIT: u64 = 16 << 20;
+
 fn read_text(path: &Path) -> Result<String, String> {
     let mut text = String::new();
     std::fs::File::open(path)
-        .and_then(|f| f.take(16 << 20).read_to_string(&mut text))
+        .and_then(|f| f.take(TEXT_LIMIT + 1).read_to_string(&mut text))
         .map_err(|e| format!("cannot read {}: {e}", path.display()))?;
+    if text.len() as u64 > TEXT_LIMIT {
+        return Err(format!(
+            "{} is larger than the limit of {TEXT_LIMIT} bytes",
+            path.display()
+        ));
+    }
     Ok(text)
 }

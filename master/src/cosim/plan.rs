@@ -3,11 +3,11 @@
 //! declared linear transformation folded into one `factor`, `offset`; and
 //! the two orders the master needs:
 //!
-//! * **signal order**: a component comes after every component whose output
-//!   feeds an input that one of its connected outputs depends on directly
-//!   (`<ModelStructure>`), so that setting the inputs in this order gives
-//!   consistent outputs at a communication point. A cycle is an algebraic
-//!   loop and is refused.
+//! * **signal order**: a component comes after every component that feeds
+//!   it through an output that depends directly (`<ModelStructure>`) on a
+//!   connected input of the feeding component, so that setting the inputs in
+//!   this order gives consistent outputs at a communication point. A cycle
+//!   (a component included) is an algebraic loop and is refused.
 //! * **Gauss–Seidel step order**: a component steps after every component
 //!   that feeds it through an output that does not depend directly on the
 //!   feeding component's inputs (a state: its value at the step's end is
@@ -53,9 +53,16 @@ fn end(system: &SystemDescription, component: usize, connector: &str) -> String 
     format!("{}.{connector}", system.components[component].name)
 }
 
-/// The declared unit of `connector` of component `c`: the .ssd's connector,
-/// else the FMU's variable.
-fn unit_of(system: &SystemDescription, fmu: &Fmu, c: usize, connector: &str) -> Option<String> {
+/// The unit of `connector` of component `c`: its FMU variable's. A unit the
+/// .ssd declares for the connector must be the same (the FMU's values are in
+/// its own unit; the master converts between the FMUs).
+fn unit_of(
+    system: &SystemDescription,
+    fmu: &Fmu,
+    c: usize,
+    connector: &str,
+) -> Result<Option<String>, String> {
+    let own = fmu.info.variable(connector).and_then(|v| v.unit.clone());
     let declared = system.components[c]
         .connectors
         .iter()
@@ -64,7 +71,14 @@ fn unit_of(system: &SystemDescription, fmu: &Fmu, c: usize, connector: &str) -> 
             ConnectorType::Real(unit) => unit.clone(),
             _ => None,
         });
-    declared.or_else(|| fmu.info.variable(connector).and_then(|v| v.unit.clone()))
+    match (&declared, &own) {
+        (Some(d), own) if Some(d) != own.as_ref() => Err(format!(
+            "the .ssd declares {}.{connector} in {d}, the FMU in {}",
+            system.components[c].name,
+            own.as_deref().unwrap_or("no unit")
+        )),
+        _ => Ok(own),
+    }
 }
 
 /// `(factor, offset)` from `from` to `to`; an error names what is missing or incompatible.
@@ -89,6 +103,19 @@ impl Plan {
     /// Checks `system`'s connections against `fmus` (in component order).
     pub fn new(system: &SystemDescription, fmus: &[Fmu]) -> Result<Plan, MasterError> {
         let names: Vec<String> = system.components.iter().map(|c| c.name.clone()).collect();
+        for (k, name) in names.iter().enumerate() {
+            if names[..k].contains(name) {
+                return Err(MasterError::Experiment(format!(
+                    "two components are named '{name}'"
+                )));
+            }
+            if name.contains('.') || name.is_empty() {
+                return Err(MasterError::Experiment(format!(
+                    "component name '{name}' must be non-empty and without '.' \
+                     (recorded values are named component.variable)"
+                )));
+            }
+        }
         let index = |name: &str| -> Result<usize, MasterError> {
             names.iter().position(|n| n == name).ok_or_else(|| {
                 MasterError::Experiment(format!(
@@ -171,8 +198,8 @@ impl Plan {
                 )));
             }
             let units = (
-                unit_of(system, &fmus[source], source, &c.start_connector),
-                unit_of(system, &fmus[target], target, &c.end_connector),
+                unit_of(system, &fmus[source], source, &c.start_connector).map_err(refuse)?,
+                unit_of(system, &fmus[target], target, &c.end_connector).map_err(refuse)?,
             );
             let (mut factor, mut offset) = match &units {
                 (Some(a), Some(b)) => conversion(system, a, b)
@@ -180,8 +207,9 @@ impl Plan {
                 _ => (1.0, 0.0),
             };
             if let Some(t) = c.transformation {
-                // The transformation maps the start value; the unit conversion follows.
-                offset += factor * t.offset;
+                // SSP 1.0 §4.5.2.1: the unit conversion first, then the
+                // transformation: end = tf (fc start + oc) + to.
+                offset = t.factor * offset + t.offset;
                 factor *= t.factor;
             }
             links.push(Link {
@@ -203,18 +231,20 @@ impl Plan {
             }
             inputs_fed[l.target].push(l.input.clone());
         }
-        // Signal order: A before B when B's connected outputs depend on an input A feeds.
-        let feeds_through = |l: &Link| {
-            links.iter().filter(|o| o.source == l.target).any(|o| {
-                fmus[l.target]
-                    .info
-                    .direct_inputs(&o.output)
-                    .contains(&l.input)
-            })
+        // An output that depends directly on a connected input of its component.
+        let direct = |l: &Link| {
+            let fed = &inputs_fed[l.source];
+            fmus[l.source]
+                .info
+                .direct_inputs(&l.output)
+                .iter()
+                .any(|i| fed.contains(i))
         };
+        // Signal order: A before B when A feeds B through an output that
+        // depends directly on A's inputs (A's must be set first).
         let signal_edges: Vec<(usize, usize)> = links
             .iter()
-            .filter(|l| feeds_through(l))
+            .filter(|l| direct(l))
             .map(|l| (l.source, l.target))
             .collect();
         let signal_order = topological(names.len(), &signal_edges).map_err(|cycle| {
@@ -231,14 +261,7 @@ impl Plan {
         // Step order: A before B when A feeds B through a state output.
         let step_edges: Vec<(usize, usize)> = links
             .iter()
-            .filter(|l| {
-                let fed = &inputs_fed[l.source];
-                !fmus[l.source]
-                    .info
-                    .direct_inputs(&l.output)
-                    .iter()
-                    .any(|i| fed.contains(i))
-            })
+            .filter(|l| !direct(l))
             .map(|l| (l.source, l.target))
             .collect();
         let step_order = ordered_breaking_cycles(names.len(), &step_edges);
@@ -254,11 +277,13 @@ impl Plan {
 /// A topological order of `0..n` under `edges` (a before b), ties in index
 /// order; or the nodes of a cycle.
 fn topological(n: usize, edges: &[(usize, usize)]) -> Result<Vec<usize>, Vec<usize>> {
+    if let Some((a, _)) = edges.iter().find(|(a, b)| a == b) {
+        return Err(vec![*a, *a]);
+    }
     let mut order = Vec::with_capacity(n);
     let mut placed = vec![false; n];
     while order.len() < n {
-        let next = (0..n)
-            .find(|&b| !placed[b] && edges.iter().all(|&(a, t)| t != b || a == b || placed[a]));
+        let next = (0..n).find(|&b| !placed[b] && edges.iter().all(|&(a, t)| t != b || placed[a]));
         match next {
             Some(b) => {
                 placed[b] = true;
@@ -289,9 +314,36 @@ mod tests {
     use super::*;
 
     #[test]
+    fn units_convert_through_si_and_transformations_follow() {
+        let system = SystemDescription::parse(
+            r#"<ssd:SystemStructureDescription xmlns:ssd="x" xmlns:ssc="y" version="1.0">
+              <ssd:System name="s"/>
+              <ssd:Units>
+                <ssc:Unit name="Hz"><ssc:BaseUnit s="-1"/></ssc:Unit>
+                <ssc:Unit name="rpm"><ssc:BaseUnit s="-1" factor="0.016666666666666666"/></ssc:Unit>
+                <ssc:Unit name="degC"><ssc:BaseUnit K="1" offset="273.15"/></ssc:Unit>
+                <ssc:Unit name="K"><ssc:BaseUnit K="1"/></ssc:Unit>
+              </ssd:Units>
+            </ssd:SystemStructureDescription>"#,
+        )
+        .unwrap();
+        let (f, o) = conversion(&system, "Hz", "rpm").unwrap();
+        assert!((f - 60.0).abs() < 1e-12 && o == 0.0);
+        let (f, o) = conversion(&system, "degC", "K").unwrap();
+        assert!(f == 1.0 && (o - 273.15).abs() < 1e-12);
+        assert!(conversion(&system, "Hz", "K")
+            .unwrap_err()
+            .contains("incompatible"));
+        assert!(conversion(&system, "Hz", "furlong")
+            .unwrap_err()
+            .contains("not defined"));
+    }
+
+    #[test]
     fn topological_orders_and_finds_cycles() {
         assert_eq!(topological(3, &[(2, 0), (0, 1)]), Ok(vec![2, 0, 1]));
         assert_eq!(topological(3, &[(0, 1), (1, 0)]), Err(vec![0, 1]));
+        assert_eq!(topological(2, &[(1, 1)]), Err(vec![1, 1]));
         assert_eq!(
             ordered_breaking_cycles(3, &[(0, 1), (1, 0), (2, 0)]),
             vec![2, 0, 1]

@@ -191,6 +191,9 @@ impl SystemDescription {
         let mut scopes = vec![Scope::Root];
         let mut systems = 0;
         let mut seen_root = false;
+        // Depth inside ssc:Annotation: vendor content, of which only the OSP
+        // step is read.
+        let mut annotation = 0usize;
         loop {
             let event = reader
                 .read_event()
@@ -198,6 +201,11 @@ impl SystemDescription {
             let (e, empty) = match &event {
                 Event::Start(e) => (e.clone(), false),
                 Event::Empty(e) => (e.clone(), true),
+                Event::End(e) if e.local_name().as_ref() == b"Annotation" => {
+                    annotation = annotation.saturating_sub(1);
+                    continue;
+                }
+                Event::End(_) if annotation > 0 => continue,
                 Event::End(e) => {
                     let closes = matches!(
                         e.local_name().as_ref(),
@@ -214,6 +222,17 @@ impl SystemDescription {
             let attrs = attributes(&e)?;
             let scope = *scopes.last().unwrap_or(&Scope::Root);
             let name = e.local_name();
+            if name.as_ref() == b"Annotation" && !empty {
+                annotation += 1;
+                continue;
+            }
+            if annotation > 0 {
+                if name.as_ref() == b"FixedStepAlgorithm" {
+                    system.default_step = Some(number(&attrs, "baseStepSize", f64::NAN)?)
+                        .filter(|h| h.is_finite() && *h > 0.0);
+                }
+                continue;
+            }
             let mut opened = None;
             match (name.as_ref(), scope) {
                 (b"SystemStructureDescription", _) => {
@@ -298,6 +317,12 @@ impl SystemDescription {
                     }
                 }
                 (b"ParameterBinding", Scope::System | Scope::Component) => {
+                    if let Some(base) = get(&attrs, "sourceBase").filter(|b| b != "SSD") {
+                        return Err(format!(
+                            "an ssd:ParameterBinding with sourceBase=\"{base}\" is not supported \
+                             (only paths relative to the package)"
+                        ));
+                    }
                     let source = get(&attrs, "source").ok_or_else(|| {
                         "an ssd:ParameterBinding without a source (inline ssd:ParameterValues) \
                          is not supported: put the values in an .ssv file"
@@ -311,6 +336,12 @@ impl SystemDescription {
                         (Scope::Component, Some(c)) => c.parameter_bindings.push(binding),
                         _ => system.parameter_bindings.push(binding),
                     }
+                }
+                (b"ParameterMapping", _) => {
+                    return Err(
+                        "ssd:ParameterMapping is not supported: name the values as the FMUs do"
+                            .to_string(),
+                    )
                 }
                 (b"Connection", Scope::System) => {
                     let element = |key: &str| -> Result<String, String> {
@@ -375,10 +406,6 @@ impl SystemDescription {
                         u.offset = number(&attrs, "offset", 0.0)?;
                     }
                 }
-                (b"FixedStepAlgorithm", _) => {
-                    system.default_step = Some(number(&attrs, "baseStepSize", f64::NAN)?)
-                        .filter(|h| h.is_finite() && *h > 0.0);
-                }
                 (b"DefaultExperiment", _) => {
                     let time = |key: &str| -> Result<Option<f64>, String> {
                         get(&attrs, key)
@@ -401,7 +428,9 @@ impl SystemDescription {
             return Err("the .ssd has no ssd:SystemStructureDescription element".to_string());
         }
         if systems != 1 {
-            return Err("the .ssd has no ssd:System".to_string());
+            return Err(format!(
+                "the .ssd has {systems} ssd:System elements, not one"
+            ));
         }
         Ok(system)
     }

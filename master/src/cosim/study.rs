@@ -138,7 +138,14 @@ impl Metrics {
             a.iter()
                 .zip(b)
                 .map(|(x, r)| ((x - r) / r).abs())
-                .fold(0.0, f64::max)
+                // A NaN (a failed metric or a zero reference) stays visible.
+                .fold(0.0, |m: f64, e| {
+                    if m.is_nan() || e.is_nan() {
+                        f64::NAN
+                    } else {
+                        m.max(e)
+                    }
+                })
         };
         (
             worst(&self.cabinet_rms, &reference.cabinet_rms),
