@@ -204,6 +204,25 @@ fn units_that_do_not_match_are_refused_naming_both_ends() {
 }
 
 #[test]
+fn a_connection_written_from_the_input_is_read_from_the_output() {
+    // SSP 1.0: start and end do not give the data's direction.
+    let dir = edited_system("ssp-reversed", |ssd| {
+        ssd.replacen(
+            r#"startElement="drive" startConnector="crank.speed" endElement="compressor" endConnector="crank.speed""#,
+            r#"startElement="compressor" startConnector="crank.speed" endElement="drive" endConnector="crank.speed""#,
+            1,
+        )
+    });
+    let reversed = SspPackage::open(&dir).unwrap();
+    let original = SspPackage::open(package_path()).unwrap();
+    let links = |p: &SspPackage| CoSimulation::new(p).unwrap().plan().links.clone();
+    let (mut a, mut b) = (links(&reversed), links(&original));
+    a.sort_by(|x, y| (&x.input, x.target).cmp(&(&y.input, y.target)));
+    b.sort_by(|x, y| (&x.input, x.target).cmp(&(&y.input, y.target)));
+    assert_eq!(a, b);
+}
+
+#[test]
 fn bad_connections_are_refused_with_both_ends() {
     let cases: [(&str, &str, &str, &str); 4] = [
         (

@@ -14,7 +14,7 @@
 //!   known once that component has stepped, and the later one interpolates
 //!   it). Components in a cycle of such connections keep the file order.
 
-use crate::cosim::ssd::{ConnectorKind, ConnectorType, SystemDescription, Unit};
+use crate::cosim::ssd::{Connection, ConnectorKind, ConnectorType, SystemDescription, Unit};
 use crate::importer::description::{Causality, ValueKind};
 use crate::{Fmu, MasterError};
 
@@ -126,7 +126,43 @@ impl Plan {
             })
         };
         let mut links = Vec::with_capacity(system.connections.len());
-        for c in &system.connections {
+        for written in &system.connections {
+            // SSP 1.0: start and end do not say which way the data flows; a
+            // connection written from an input to an output is read the other way.
+            let causality =
+                |element: &str, connector: &str| -> Result<Option<Causality>, MasterError> {
+                    Ok(fmus[index(element)?]
+                        .info
+                        .variable(connector)
+                        .map(|v| v.causality))
+                };
+            let reversed = causality(&written.start_element, &written.start_connector)?
+                == Some(Causality::Input)
+                && causality(&written.end_element, &written.end_connector)?
+                    == Some(Causality::Output);
+            if reversed && written.transformation.is_some() {
+                return Err(MasterError::Experiment(format!(
+                    "connection {}.{} -> {}.{}: a linear transformation on a connection written \
+                     from the input to the output is ambiguous; write it from the output",
+                    written.start_element,
+                    written.start_connector,
+                    written.end_element,
+                    written.end_connector
+                )));
+            }
+            let turned;
+            let c = if reversed {
+                turned = Connection {
+                    start_element: written.end_element.clone(),
+                    start_connector: written.end_connector.clone(),
+                    end_element: written.start_element.clone(),
+                    end_connector: written.start_connector.clone(),
+                    transformation: None,
+                };
+                &turned
+            } else {
+                written
+            };
             let (source, target) = (index(&c.start_element)?, index(&c.end_element)?);
             let from = end(system, source, &c.start_connector);
             let to = end(system, target, &c.end_connector);
