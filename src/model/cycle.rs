@@ -61,6 +61,24 @@ mod tests {
     use super::*;
     use crate::model::presets;
 
+    /// The largest difference of the cabinet load between two runs, and the
+    /// largest load of the first.
+    fn largest_cabinet_difference(
+        a: &[(f64, CoupledOutputs)],
+        b: &[(f64, CoupledOutputs)],
+    ) -> (f64, f64) {
+        let scale = a
+            .iter()
+            .map(|(_, o)| o.shell.cabinet.norm())
+            .fold(0.0, f64::max);
+        let worst = a
+            .iter()
+            .zip(b)
+            .map(|((_, x), (_, y))| (x.shell.cabinet - y.shell.cabinet).norm())
+            .fold(0.0, f64::max);
+        (worst, scale)
+    }
+
     #[test]
     fn the_reference_does_not_depend_on_its_fine_step() {
         // The run-up, the steady phase's start: 8 or 64 exact steps per
@@ -68,15 +86,7 @@ mod tests {
         let params = presets::paper();
         let coarse = coupled_through_cycle(&params, 1e-3, 1500, 8).unwrap();
         let fine = coupled_through_cycle(&params, 1e-3, 1500, 64).unwrap();
-        let scale = coarse
-            .iter()
-            .map(|(_, o)| o.shell.cabinet.norm())
-            .fold(0.0, f64::max);
-        let worst = coarse
-            .iter()
-            .zip(&fine)
-            .map(|((_, a), (_, b))| (a.shell.cabinet - b.shell.cabinet).norm())
-            .fold(0.0, f64::max);
+        let (worst, scale) = largest_cabinet_difference(&coarse, &fine);
         assert!(scale > 0.1 && worst <= 1e-9 * scale, "{worst} of {scale}");
     }
 
@@ -91,15 +101,7 @@ mod tests {
         params.set(crate::model::Param::DriveOnTime, 0.5).unwrap();
         let a = coupled_through_cycle(&params, 1e-3, 1200, 8).unwrap();
         let b = coupled_through_cycle(&params, 1e-3, 1200, 16).unwrap();
-        let scale = a
-            .iter()
-            .map(|(_, o)| o.shell.cabinet.norm())
-            .fold(0.0, f64::max);
-        let worst = a
-            .iter()
-            .zip(&b)
-            .map(|((_, x), (_, y))| (x.shell.cabinet - y.shell.cabinet).norm())
-            .fold(0.0, f64::max);
+        let (worst, scale) = largest_cabinet_difference(&a, &b);
         let h: f64 = 1.25e-4;
         let phase = std::f64::consts::TAU * 50.0 * 0.1 * h * h / (8.0 * 0.1 * 0.1);
         assert!(

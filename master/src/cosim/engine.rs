@@ -23,7 +23,7 @@
 
 use crate::cosim::package::SspPackage;
 use crate::cosim::plan::Plan;
-use crate::cosim::ssv::ParameterValue;
+use crate::cosim::ssv::{ParameterSet, ParameterValue};
 use crate::importer::session::{typed_number, typed_value};
 use crate::{Assignment, MasterError, Session};
 
@@ -149,6 +149,33 @@ impl Node<'_> {
     }
 }
 
+/// The components other than one, by their index in the system.
+struct Sources<'a, 'p> {
+    before: &'a [Node<'p>],
+    after: &'a [Node<'p>],
+    k: usize,
+}
+
+impl<'a, 'p> Sources<'a, 'p> {
+    fn get(&self, i: usize) -> &'a Node<'p> {
+        if i < self.k {
+            &self.before[i]
+        } else {
+            &self.after[i - self.k - 1]
+        }
+    }
+}
+
+/// Component `k`, to change, and the others, to read.
+fn with_sources<'a, 'p>(
+    nodes: &'a mut [Node<'p>],
+    k: usize,
+) -> (&'a mut Node<'p>, Sources<'a, 'p>) {
+    let (before, rest) = nodes.split_at_mut(k);
+    let (node, after) = rest.split_first_mut().expect("k is a node");
+    (node, Sources { before, after, k })
+}
+
 /// A system ready to run: every component instantiated.
 pub struct CoSimulation<'p> {
     package: &'p SspPackage,
@@ -174,18 +201,6 @@ impl<'p> CoSimulation<'p> {
                 .map(|o| fmu.value_reference(o))
                 .collect::<Result<Vec<u32>, _>>()
                 .map_err(in_component(name))?;
-            let inputs: Vec<&str> = plan
-                .links
-                .iter()
-                .filter(|l| l.target == k)
-                .map(|l| l.input.as_str())
-                .collect();
-            let feeds_through = outputs.iter().any(|o| {
-                fmu.info
-                    .direct_inputs(o)
-                    .iter()
-                    .any(|i| inputs.contains(&i.as_str()))
-            });
             let n = output_vrs.len();
             nodes.push(Node {
                 name: name.clone(),
@@ -205,7 +220,7 @@ impl<'p> CoSimulation<'p> {
                 values: Vec::new(),
                 rates: Vec::new(),
                 interpolates: fmu.info.can("canInterpolateInputs"),
-                feeds_through,
+                feeds_through: plan.feeds_through[k],
                 stepped: false,
             });
         }
@@ -243,7 +258,11 @@ impl<'p> CoSimulation<'p> {
 
     /// The start values of component `k` from the package's parameter
     /// bindings: the system's (names `component.variable`), then its own.
-    fn assignments(&self, k: usize) -> Result<Vec<Assignment>, MasterError> {
+    fn assignments(
+        &self,
+        k: usize,
+        sets: &[(String, ParameterSet)],
+    ) -> Result<Vec<Assignment>, MasterError> {
         let system = &self.package.system;
         let component = &system.components[k];
         let fmu = &self.package.fmus[k];
@@ -255,7 +274,9 @@ impl<'p> CoSimulation<'p> {
             .map(|b| (b, own.as_str()))
             .chain(component.parameter_bindings.iter().map(|b| (b, "")));
         for (binding, scope) in bindings {
-            let set = self.package.parameter_set(&binding.source)?;
+            let Some((_, set)) = sets.iter().find(|(source, _)| *source == binding.source) else {
+                unreachable!("parameter_sets reads every binding's set");
+            };
             for (name, value) in &set.parameters {
                 // SSP 1.0: the binding's prefix is prepended to every name of the set.
                 let full = format!("{}{name}", binding.prefix);
@@ -312,20 +333,31 @@ impl<'p> CoSimulation<'p> {
         Ok(out)
     }
 
+    /// Every parameter set a binding of the system names, each read once.
+    fn parameter_sets(&self) -> Result<Vec<(String, ParameterSet)>, MasterError> {
+        let system = &self.package.system;
+        let bindings = system
+            .parameter_bindings
+            .iter()
+            .chain(system.components.iter().flat_map(|c| &c.parameter_bindings));
+        let mut sets: Vec<(String, ParameterSet)> = Vec::new();
+        for binding in bindings {
+            if !sets.iter().any(|(source, _)| *source == binding.source) {
+                let set = self.package.parameter_set(&binding.source)?;
+                sets.push((binding.source.clone(), set));
+            }
+        }
+        Ok(sets)
+    }
+
     /// Sets component `k`'s inputs from its sources' values `now`.
     fn set_inputs(&mut self, k: usize) -> Result<(), MasterError> {
-        let (before, rest) = self.nodes.split_at_mut(k);
-        let (node, after) = rest.split_first_mut().expect("k is a node");
+        let (node, sources) = with_sources(&mut self.nodes, k);
         if node.input_vrs.is_empty() {
             return Ok(());
         }
         for (value, feed) in node.values.iter_mut().zip(&node.feeds) {
-            let source = if feed.source < k {
-                &before[feed.source]
-            } else {
-                &after[feed.source - k - 1]
-            };
-            *value = feed.factor * source.now[feed.slot] + feed.offset;
+            *value = feed.factor * sources.get(feed.source).now[feed.slot] + feed.offset;
         }
         node.session
             .set_reals(&node.input_vrs, &node.values)
@@ -350,14 +382,9 @@ impl<'p> CoSimulation<'p> {
     /// The slopes of component `k`'s inputs over the step of length `h` from
     /// `t`; `last_h` is the previous step (0 at the first).
     fn input_rates(&mut self, k: usize, h: f64, last_h: f64, extrapolate: bool) {
-        let (before, rest) = self.nodes.split_at_mut(k);
-        let (node, after) = rest.split_first_mut().expect("k is a node");
+        let (node, sources) = with_sources(&mut self.nodes, k);
         for (rate, feed) in node.rates.iter_mut().zip(&node.feeds) {
-            let source = if feed.source < k {
-                &before[feed.source]
-            } else {
-                &after[feed.source - k - 1]
-            };
+            let source = sources.get(feed.source);
             let slope = if source.stepped {
                 (source.next[feed.slot] - source.now[feed.slot]) / h
             } else if !extrapolate {
@@ -384,12 +411,11 @@ impl<'p> CoSimulation<'p> {
     ) -> Result<(), MasterError> {
         self.input_rates(k, h, last_h, extrapolate);
         let node = &mut self.nodes[k];
-        let name = node.name.clone();
         if !node.input_vrs.is_empty() {
             if node.interpolates {
                 node.session
                     .set_input_derivatives(&node.input_vrs, &node.rates)
-                    .map_err(in_component(&name))?;
+                    .map_err(in_component(&node.name))?;
             } else {
                 // Without interpolation the input takes the value the slope leads to.
                 for (value, rate) in node.values.iter_mut().zip(&node.rates) {
@@ -397,13 +423,13 @@ impl<'p> CoSimulation<'p> {
                 }
                 node.session
                     .set_reals(&node.input_vrs, &node.values)
-                    .map_err(in_component(&name))?;
+                    .map_err(in_component(&node.name))?;
             }
         }
-        node.session.step(t, h).map_err(in_component(&name))?;
+        node.session.step(t, h).map_err(in_component(&node.name))?;
         node.session
             .get_reals(&node.output_vrs, &mut node.next)
-            .map_err(in_component(&name))?;
+            .map_err(in_component(&node.name))?;
         node.stepped = true;
         Ok(())
     }
@@ -432,8 +458,9 @@ impl<'p> CoSimulation<'p> {
         let steps = steps as u64;
         let h = span / steps as f64;
         let mut recorded = self.recorded(&options.record)?;
+        let sets = self.parameter_sets()?;
         for k in 0..self.nodes.len() {
-            let values = self.assignments(k)?;
+            let values = self.assignments(k, &sets)?;
             let node = &mut self.nodes[k];
             node.session
                 .enter_initialization(options.start, Some(options.stop), &values)

@@ -46,6 +46,9 @@ pub struct Plan {
     pub signal_order: Vec<usize>,
     /// Components in Gauss–Seidel step order.
     pub step_order: Vec<usize>,
+    /// Per component: whether a connected output depends directly on a
+    /// connected input (its outputs must be read again once its inputs are set).
+    pub feeds_through: Vec<bool>,
 }
 
 /// `component.connector` for messages.
@@ -301,11 +304,15 @@ impl Plan {
             .map(|l| (l.source, l.target))
             .collect();
         let step_order = ordered_breaking_cycles(names.len(), &step_edges);
+        let feeds_through = (0..names.len())
+            .map(|k| links.iter().any(|l| l.source == k && direct(l)))
+            .collect();
         Ok(Plan {
             names,
             links,
             signal_order,
             step_order,
+            feeds_through,
         })
     }
 }

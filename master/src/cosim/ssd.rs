@@ -147,11 +147,6 @@ pub struct SystemDescription {
 }
 
 impl SystemDescription {
-    /// The component named `name`.
-    pub fn component(&self, name: &str) -> Option<&Component> {
-        self.components.iter().find(|c| c.name == name)
-    }
-
     /// The unit named `name`.
     pub fn unit(&self, name: &str) -> Option<&Unit> {
         self.units.iter().find(|u| u.name == name)

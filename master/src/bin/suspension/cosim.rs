@@ -84,18 +84,20 @@ pub fn run(args: &Args) -> CliResult<()> {
     }
     let writer = crate::files::output_writer(args.output.as_deref())?;
     let mut observer = CsvObserver::new(writer, PLOT_POINTS);
-    let steps = ((options.stop - options.start) / options.step)
-        .round()
-        .max(1.0) as u64;
-    if steps >= 20_000 {
-        let progress = bar(steps, "{bar:40} {percent:>3}% {elapsed} (eta {eta})");
-        observer.progress = Some(Box::new(move |done, total| {
-            progress.set_position(done);
-            if done == total {
-                progress.finish_and_clear();
-            }
-        }));
-    }
+    // A bar for runs of 20000 steps or more, made at the first step the
+    // master reports (it knows the number of steps).
+    let mut progress = None;
+    observer.progress = Some(Box::new(move |done, total| {
+        if total < 20_000 {
+            return;
+        }
+        let bar = progress
+            .get_or_insert_with(|| bar(total, "{bar:40} {percent:>3}% {elapsed} (eta {eta})"));
+        bar.set_position(done);
+        if done == total {
+            bar.finish_and_clear();
+        }
+    }));
     let mut master = CoSimulation::new(&package)?;
     let outcome = master.run(&options, &mut observer);
     let finished = observer.finish();

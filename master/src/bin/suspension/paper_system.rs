@@ -71,14 +71,16 @@ pub fn section(system: &Path, out: &Path) -> CliResult<String> {
     let clearance = Limits::default().clearance;
 
     // Cabinet force over the cycle, with the crank speed.
-    let force: Vec<f64> = (0..run.time.len())
-        .map(|i| {
-            ["shell.cabinet.Fx", "shell.cabinet.Fy", "shell.cabinet.Fz"]
-                .iter()
-                .map(|n| run.column(n).map_or(0.0, |c| c[i].powi(2)))
-                .sum::<f64>()
-                .sqrt()
-        })
+    let (fx, fy, fz) = (
+        column(&run, "shell.cabinet.Fx")?,
+        column(&run, "shell.cabinet.Fy")?,
+        column(&run, "shell.cabinet.Fz")?,
+    );
+    let force: Vec<f64> = fx
+        .iter()
+        .zip(fy)
+        .zip(fz)
+        .map(|((x, y), z)| (x * x + y * y + z * z).sqrt())
         .collect();
     let speed = column(&run, "drive.crank.speed")?;
     charts(
@@ -162,13 +164,15 @@ pub fn section(system: &Path, out: &Path) -> CliResult<String> {
     )?;
 
     let table = markdown(&study(&package, &params)?);
-    let steady_rms = column(&steady, "shell.cabinet.Fx")?
+    // |F_cab| over the points of the steady window.
+    let in_steady: Vec<f64> = run
+        .time
         .iter()
-        .zip(column(&steady, "shell.cabinet.Fy")?)
-        .zip(column(&steady, "shell.cabinet.Fz")?)
-        .map(|((x, y), z)| x * x + y * y + z * z)
-        .sum::<f64>()
-        / steady.time.len().max(1) as f64;
+        .zip(&force)
+        .filter(|(t, _)| **t >= 1.0 && **t < cycle.on_time)
+        .map(|(_, f)| f * f)
+        .collect();
+    let steady_rms = in_steady.iter().sum::<f64>() / in_steady.len().max(1) as f64;
     let mut md = String::new();
     let _ = writeln!(
         md,
