@@ -26,27 +26,6 @@ mod fmi2_shell_variables;
 mod fmi2_sources;
 #[path = "src/fmi2/table.rs"]
 mod fmi2_table;
-#[path = "src/model/choices.rs"]
-mod model_choices;
-#[path = "src/model/error.rs"]
-mod model_error;
-#[path = "src/model/params.rs"]
-mod model_params;
-#[path = "src/model/presets.rs"]
-mod model_presets;
-#[path = "src/model/range.rs"]
-mod model_range;
-#[path = "src/names.rs"]
-mod names;
-
-/// The library's module paths, so the included files resolve `crate::model::...`.
-mod model {
-    pub(crate) use crate::model_choices as choices;
-    pub(crate) use crate::model_error as error;
-    pub(crate) use crate::model_params as params;
-    pub(crate) use crate::model_presets as presets;
-    pub(crate) use crate::model_range as range;
-}
 
 mod fmi2 {
     pub(crate) use crate::fmi2_description as description;
@@ -62,14 +41,6 @@ use std::path::PathBuf;
 
 fn main() {
     for path in [
-        "src/model/choices.rs",
-        "src/model/error.rs",
-        "src/model/params.rs",
-        "src/model/presets.rs",
-        "src/model/presets/paper.toml",
-        "src/model/presets/paper-design.toml",
-        "src/model/range.rs",
-        "src/names.rs",
         "src/fmi2/description.rs",
         "src/fmi2/fingerprint.rs",
         "src/fmi2/table.rs",

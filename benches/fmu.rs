@@ -24,15 +24,16 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::time::Instant;
 
+use compressor_physics::model::{
+    Compressor, Coupled, CoupledIntegrator, CoupledState, Integrator, Parameters, ShellMotion,
+    State,
+};
 use compressor_suspension::fmi2::binding::Binding;
 use compressor_suspension::fmi2::instance::{Fmu, Instance, LogSink};
-use compressor_suspension::fmi2::models::compressor::Compressor;
+use compressor_suspension::fmi2::models::compressor::Compressor as CompressorBinding;
 use compressor_suspension::fmi2::models::coupled::CompressorInShell;
 use compressor_suspension::fmi2::models::sources::{Source, SHELL_MOTION};
 use compressor_suspension::fmi2::table::{value_reference_in, CallKind};
-use compressor_suspension::model::{
-    Coupled, CoupledIntegrator, CoupledState, Integrator, Model, Parameters, ShellMotion, State,
-};
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common};
 use nalgebra::Vector6;
@@ -213,7 +214,7 @@ fn per_step(start: Instant) -> f64 {
 /// step with the RMS integral and the sensor acceleration alone (what the
 /// bench's FMU cycle calls).
 fn library_step(rows: &[[f64; 12]]) -> [f64; 6] {
-    let model = Model::new(&Parameters::default()).unwrap();
+    let model = Compressor::new(&Parameters::default()).unwrap();
     let omega = model.omega;
     let mut integrator = Integrator::new(&model).unwrap();
     let mut state = State::periodic(&model, omega, 0.0).unwrap();
@@ -347,8 +348,8 @@ fn main() {
         }
     };
     let rows = shell_rows();
-    let sensor = references::<Compressor>(&SENSOR);
-    let shell = shell_input_references::<Compressor>();
+    let sensor = references::<CompressorBinding>(&SENSOR);
+    let shell = shell_input_references::<CompressorBinding>();
     let coupled_sensor = references::<CompressorInShell>(&SENSOR);
     // Alternate the FMUs so that all see the same machine load; best of 3.
     let mut best = [f64::INFINITY; 4];
@@ -382,8 +383,8 @@ fn main() {
         best[3]
     );
     let layer = [
-        best_of_3(|| in_process::<Compressor>(None)),
-        best_of_3(|| in_process::<Compressor>(Some(&rows))),
+        best_of_3(|| in_process::<CompressorBinding>(None)),
+        best_of_3(|| in_process::<CompressorBinding>(Some(&rows))),
         best_of_3(|| in_process::<CompressorInShell>(None)),
     ];
     println!(

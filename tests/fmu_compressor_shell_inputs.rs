@@ -14,8 +14,8 @@ use std::path::{Path, PathBuf};
 
 use common::importer::{initialized, read, refs};
 use common::names::SHELL_MOTION;
-use compressor_suspension::model::{
-    presets, Integrator, Model as Physics, Outputs, ShellMotion, State,
+use compressor_physics::model::{
+    presets, Compressor as Physics, Integrator, Outputs, ShellMotion, State,
 };
 use nalgebra::Vector6;
 use suspension_master::Fmu;

@@ -9,10 +9,10 @@ mod common;
 use std::f64::consts::TAU;
 
 use common::{get, import, messages_of, models, started, vr, Model};
-use compressor_suspension::fmi2::table::{Causality, ValueType, Variability};
-use compressor_suspension::model::{
-    presets, steady_rms, Integrator, Model as Physics, Param, PeriodicSolution, State,
+use compressor_physics::model::{
+    presets, steady_rms, Compressor as Physics, Integrator, Param, PeriodicSolution, State,
 };
+use compressor_suspension::fmi2::table::{Causality, ValueType, Variability};
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
 use fmi::traits::{FmiImport, FmiStatus};

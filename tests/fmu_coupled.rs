@@ -6,7 +6,7 @@ mod common;
 
 use common::model;
 use common::names::{CABINET, SENSOR, SHELL_MOTION, SHELL_SENSOR};
-use compressor_suspension::model::{
+use compressor_physics::model::{
     presets, Coupled, CoupledIntegrator, CoupledOutputs, CoupledState, CoupledSteady, Param,
 };
 use fmi::fmi2::instance::{CoSimulation, Common};

@@ -8,7 +8,7 @@ mod common;
 
 use common::importer::{initialized, refs};
 use common::model;
-use compressor_suspension::model::{presets, DriveCycle, Param};
+use compressor_physics::model::{presets, DriveCycle, Param};
 use fmi::fmi2::instance::{CoSimulation, Common};
 use suspension_master::Fmu;
 

@@ -7,8 +7,8 @@
 mod common;
 
 use common::{messages_of, model, models, Model};
+use compressor_physics::model::{presets, steady_rms, Compressor as Physics};
 use compressor_suspension::fmi2::table::{Causality, ValueType};
-use compressor_suspension::model::{presets, steady_rms, Model as Physics};
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
 use fmi::traits::FmiStatus;

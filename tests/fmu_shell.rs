@@ -6,7 +6,7 @@ mod common;
 
 use common::model;
 use common::names::{CABINET, LOAD, SHELL_MOTION as MOTION, SHELL_SENSOR as SENSOR};
-use compressor_suspension::model::{presets, Shell, ShellIntegrator, ShellLoad, ShellState};
+use compressor_physics::model::{presets, Shell, ShellIntegrator, ShellLoad, ShellState};
 use fmi::fmi2::instance::{CoSimulation, Common};
 use nalgebra::Vector6;
 

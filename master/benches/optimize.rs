@@ -8,8 +8,8 @@
 use std::path::PathBuf;
 use std::time::Instant;
 
-use compressor_suspension::model::presets;
-use compressor_suspension::optimize::spring::{
+use compressor_physics::model::presets;
+use compressor_physics::optimize::spring::{
     default_variables, paper_settings, Limits, Objective, Problem,
 };
 use suspension_master::optimize::{Evaluator, Optimisation};

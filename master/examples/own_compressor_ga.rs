@@ -4,8 +4,8 @@
 //!
 //! `cargo run --release -p suspension-master --example own_compressor_ga`
 
-use compressor_suspension::model::{presets, Param};
-use compressor_suspension::optimize::spring::{
+use compressor_physics::model::{presets, Param};
+use compressor_physics::optimize::spring::{
     default_variables, paper_settings, Constraint, Limits, Objective, Problem,
 };
 use suspension_master::optimize::{Evaluator, Optimisation};
@@ -59,7 +59,7 @@ fn example() -> Result<(), MasterError> {
         println!(
             "  {:<18} {}",
             v.param.name(),
-            compressor_suspension::model::params::format_value(v.param, *x)
+            compressor_physics::model::params::format_value(v.param, *x)
         );
     }
     Ok(())

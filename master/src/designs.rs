@@ -335,7 +335,7 @@ impl DesignSet {
     pub fn from_csv(fmu: &Fmu, path: &Path) -> Result<DesignSet, MasterError> {
         let bad = |reason: String| MasterError::input(path, reason);
         let bytes = std::fs::read(path).map_err(|e| bad(format!("cannot read: {e}")))?;
-        let identity = format!("csv {}", crate::sweep::digest(&bytes));
+        let identity = format!("csv {}", digest(&bytes));
         let mut reader = csv::Reader::from_reader(bytes.as_slice());
         let names: Vec<String> = reader
             .headers()
@@ -487,6 +487,15 @@ impl std::fmt::Display for Chunk {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         write!(f, "{}/{}", self.index, self.count)
     }
+}
+
+/// A short hex digest (SHA-256, first 8 bytes) of `bytes`.
+pub fn digest(bytes: &[u8]) -> String {
+    use sha2::Digest;
+    sha2::Sha256::digest(bytes)[..8]
+        .iter()
+        .map(|b| format!("{b:02x}"))
+        .collect()
 }
 
 #[cfg(test)]

@@ -63,10 +63,10 @@ pub enum MasterError {
     },
     /// The physics library refused a parameter set.
     #[error(transparent)]
-    Model(#[from] compressor_suspension::model::ModelError),
+    Model(#[from] compressor_physics::model::ModelError),
     /// The optimisation problem is ill-posed.
     #[error(transparent)]
-    Problem(#[from] compressor_suspension::optimize::spring::ProblemError),
+    Problem(#[from] compressor_physics::optimize::spring::ProblemError),
 }
 
 impl MasterError {

@@ -3,10 +3,10 @@
 //! crank period from the periodic start; the run-up excursion through the
 //! FMU too).
 
-use compressor_suspension::model::Param;
-use compressor_suspension::optimize::ga::{self, BatchEvaluator, Generation, Outcome, Settings};
-use compressor_suspension::optimize::spring::{Problem, SpringEvaluation, SpringValues};
-use compressor_suspension::optimize::Kind;
+use compressor_physics::model::Param;
+use compressor_physics::optimize::ga::{self, BatchEvaluator, Generation, Outcome, Settings};
+use compressor_physics::optimize::spring::{Problem, SpringEvaluation, SpringValues};
+use compressor_physics::optimize::Kind;
 
 use crate::experiment::{run, Experiment, InputSeries, Recorder};
 use crate::importer::session::assignment;

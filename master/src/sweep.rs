@@ -6,7 +6,7 @@ use std::io::Write;
 use std::ops::Range;
 use std::path::{Path, PathBuf};
 
-use crate::designs::{Chunk, DesignSet};
+use crate::designs::{digest, Chunk, DesignSet};
 use crate::experiment::{run, Experiment, Recorder};
 use crate::importer::{Assignment, Fmu, Session, Value};
 use crate::pool;
@@ -215,15 +215,6 @@ impl Sweep<'_> {
         );
         Ok(())
     }
-}
-
-/// A short hex digest (SHA-256, first 8 bytes) of `bytes`.
-pub fn digest(bytes: &[u8]) -> String {
-    use sha2::Digest;
-    sha2::Sha256::digest(bytes)[..8]
-        .iter()
-        .map(|b| format!("{b:02x}"))
-        .collect()
 }
 
 impl Sweep<'_> {

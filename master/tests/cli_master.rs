@@ -9,7 +9,7 @@ use cli::{fails, ok, p, suspension, tmp};
 use std::io::Write;
 use std::path::Path;
 
-use compressor_suspension::model::{presets, steady_rms, Model, Param};
+use compressor_physics::model::{presets, steady_rms, Compressor, Param};
 
 fn fmu() -> String {
     common::fmu().to_str().unwrap().to_string()
@@ -68,7 +68,7 @@ fn simulate_writes_csv_with_the_exact_steady_state() {
     assert_eq!(lines.len(), 1 + 1001);
     let last: Vec<f64> = lines[1001].split(',').map(|c| c.parse().unwrap()).collect();
     assert_eq!(last[0], 1.0);
-    let exact = steady_rms(&Model::new(&presets::paper()).unwrap())
+    let exact = steady_rms(&Compressor::new(&presets::paper()).unwrap())
         .unwrap()
         .objective;
     assert!(
@@ -325,7 +325,7 @@ fn sweep_is_in_input_order_whatever_the_thread_count_and_matches_the_library() {
     params.set(Param::SpringMode, 1.0).unwrap();
     params.set(Param::SpringCoilDiameter, 0.014).unwrap();
     params.set(Param::SpringMaterial, 4.0).unwrap();
-    let exact = steady_rms(&Model::new(&params).unwrap()).unwrap();
+    let exact = steady_rms(&Compressor::new(&params).unwrap()).unwrap();
     let objective: f64 = row[6].parse().unwrap();
     assert!(
         (objective - exact.objective).abs() < 1e-6 * exact.objective,

@@ -152,7 +152,7 @@ fn compressor_is_the_default_system() {
 
 #[test]
 fn coupled_report_shows_the_twelve_modes_and_the_cabinet_force() {
-    use compressor_suspension::model::{presets, Coupled, CoupledSteady};
+    use compressor_physics::model::{presets, Coupled, CoupledSteady};
     let v = json(&["report", "--system", "coupled", "--json"]);
     assert_eq!(v["system"], "coupled");
     let modes = v["modes"].as_array().unwrap();

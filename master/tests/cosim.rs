@@ -10,7 +10,7 @@ mod common;
 use std::path::{Path, PathBuf};
 use std::sync::OnceLock;
 
-use compressor_suspension::model::{presets, DriveCycle};
+use compressor_physics::model::{presets, DriveCycle};
 use suspension_master::cosim::study::{self, reference, reference_at, run_scheme, Scheme};
 use suspension_master::cosim::{Algorithm, CoSimulation, CosimOptions, SeriesObserver, SspPackage};
 use suspension_master::package::ssp::REFRIGERATOR;

@@ -4,12 +4,12 @@
 #[path = "../../tests/common/mod.rs"]
 mod common;
 
-use compressor_suspension::model::paper::table5;
-use compressor_suspension::model::{presets, steady_rms, Model, Param};
-use compressor_suspension::optimize::spring::{
+use compressor_physics::model::paper::table5;
+use compressor_physics::model::{presets, steady_rms, Compressor, Param};
+use compressor_physics::optimize::spring::{
     default_variables, paper_settings, Constraint, Limits, Objective, Problem,
 };
-use compressor_suspension::optimize::{Outcome, Settings};
+use compressor_physics::optimize::{Outcome, Settings};
 use suspension_master::optimize::{Evaluator, Optimisation};
 use suspension_master::Fmu;
 
@@ -60,7 +60,7 @@ const SPRING: [Constraint; 4] = [
 fn found(problem: &Problem, genes: &[f64]) -> (f64, i64, String, String) {
     let p = problem.parameters(genes).unwrap();
     (
-        steady_rms(&Model::new(&p).unwrap()).unwrap().objective,
+        steady_rms(&Compressor::new(&p).unwrap()).unwrap().objective,
         genes[2] as i64,
         p.display(Param::SpringMaterial),
         p.display(Param::MountArrangement),
@@ -90,7 +90,7 @@ fn exhaustive() -> Vec<(f64, i64, String, String)> {
                 p.set(Param::SpringMaterial, f64::from(material)).unwrap();
                 p.set(Param::MountArrangement, f64::from(arrangement))
                     .unwrap();
-                let model = Model::new(&p).unwrap();
+                let model = Compressor::new(&p).unwrap();
                 let d = model.spring.design.unwrap();
                 let feasible = (4.0..=12.0).contains(&d.index)
                     && d.buckling_margin >= 0.0
@@ -177,7 +177,7 @@ fn the_reported_optimum_is_feasible_and_an_impossible_problem_says_so() {
     );
     let genes = outcome.best.expect("a feasible design").genes;
     // The constraints checked independently of the optimiser, on the model.
-    let model = Model::new(&full.parameters(&genes).unwrap()).unwrap();
+    let model = Compressor::new(&full.parameters(&genes).unwrap()).unwrap();
     let d = model.spring.design.unwrap();
     assert!((4.0..=12.0).contains(&d.index), "index {}", d.index);
     assert!(d.buckling_margin >= 0.0);
@@ -243,7 +243,7 @@ fn pareto_front_is_feasible_and_non_dominated() {
 
 #[test]
 fn the_run_up_excursion_constraint_keeps_the_optimum_inside_the_clearance() {
-    use compressor_suspension::model::{simulate, SpeedProfile, StartMode};
+    use compressor_physics::model::{simulate, SpeedProfile, StartMode};
     let clearance = 0.15e-3;
     let limits = Limits {
         clearance,
@@ -261,7 +261,7 @@ fn the_run_up_excursion_constraint_keeps_the_optimum_inside_the_clearance() {
         .expect("a feasible design")
         .genes;
     let p = excursion.parameters(&genes).unwrap();
-    let model = Model::new(&p).unwrap();
+    let model = Compressor::new(&p).unwrap();
     let run = simulate(
         &model,
         SpeedProfile::run_up(50.0, 1.0),

@@ -12,7 +12,7 @@ use crate::fmi2::table::{
     base_unit_attributes, dependency_references, Causality, Interface, UnitDefinition, ValueType,
     Variable, LOG_CATEGORIES,
 };
-use crate::model::params::Enumeration;
+use compressor_physics::model::params::Enumeration;
 
 /// The model description of `interface` and its GUID.
 pub fn model_description<S: PartialEq + 'static>(

@@ -5,7 +5,7 @@
 //! Also compiled into `build.rs`, so it uses nothing but the parameter
 //! table's enumeration type.
 
-use crate::model::params::Enumeration;
+use compressor_physics::model::params::Enumeration;
 
 /// FMI causality.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

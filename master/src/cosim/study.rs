@@ -4,8 +4,8 @@
 //! acceleration over a start, a steady phase and a coast-down, and the
 //! observed order of convergence.
 
-use compressor_suspension::model::cycle::coupled_through_cycle;
-use compressor_suspension::model::{DriveCycle, Parameters};
+use compressor_physics::model::cycle::coupled_through_cycle;
+use compressor_physics::model::{DriveCycle, Parameters};
 
 use crate::cosim::engine::{Algorithm, CoSimulation, CosimOptions};
 use crate::cosim::observe::SeriesObserver;

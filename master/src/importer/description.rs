@@ -349,7 +349,7 @@ impl ModelInfo {
     /// The variable named `name`, or an error with the closest name.
     pub fn require(&self, name: &str) -> Result<&VariableInfo, MasterError> {
         self.variable(name).ok_or_else(|| {
-            let best = compressor_suspension::names::closest(
+            let best = compressor_physics::names::closest(
                 name,
                 self.variables.iter().map(|v| v.name.as_str()),
             );

@@ -12,8 +12,8 @@ use crate::fmi2::clock::{Clock, BEFORE_INITIALISATION};
 use crate::fmi2::models::rows::Variable;
 use crate::fmi2::models::rows::INPUT_LIMIT;
 use crate::fmi2::models::sources::{Derived, Setting, Source};
-use crate::model::params::{check_value, Param};
-use crate::model::{Model, ModelError, Parameters, StartMode};
+use compressor_physics::model::params::{check_value, Param};
+use compressor_physics::model::{Compressor, ModelError, Parameters, StartMode};
 
 /// Largest |rms.startTime| [s], as its declared range.
 pub const RMS_START_LIMIT: f64 = 1e9;
@@ -386,7 +386,7 @@ pub fn check_speed_rates(rates: [f64; 2]) -> Result<(), String> {
 }
 
 /// A spring value of `model` (`Derived::NaturalFrequency` is the caller's).
-pub fn spring_value(model: &Model, which: Derived) -> f64 {
+pub fn spring_value(model: &Compressor, which: Derived) -> f64 {
     let spring = &model.spring;
     let design = spring.design;
     match which {

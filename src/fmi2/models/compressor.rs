@@ -19,8 +19,10 @@ use crate::fmi2::models::compressor_variables::{
     self as variables, Derived, Input, Setting, Signal, Source,
 };
 use crate::fmi2::table::Variable;
-use crate::model::params::{check_value, Param};
-use crate::model::{Integrator, Model, ModelError, Outputs, ShellMotion, StartMode, State};
+use compressor_physics::model::params::{check_value, Param};
+use compressor_physics::model::{
+    Compressor as Physics, Integrator, ModelError, Outputs, ShellMotion, StartMode, State,
+};
 
 /// The compressor model of one instance.
 pub struct Compressor {
@@ -80,7 +82,7 @@ impl Compressor {
     fn integrator(&mut self) -> Result<&mut Integrator, ModelError> {
         let params = &self.state.params;
         common::built(&mut self.integrator, || {
-            Integrator::new(&Model::new(params)?)
+            Integrator::new(&Physics::new(params)?)
         })
     }
 
@@ -159,7 +161,7 @@ impl Compressor {
         if let Derived::NaturalFrequency(k) = which {
             let model = self.integrator()?.model().clone();
             return common::frequency(&mut self.frequencies, k, || {
-                Ok(crate::model::modes(&model)
+                Ok(compressor_physics::model::modes(&model)
                     .iter()
                     .map(|m| m.frequency)
                     .collect())
@@ -309,7 +311,7 @@ impl Binding for Compressor {
     }
 
     fn check_combination(&self, changes: &[(Source, f64)]) -> Result<(), String> {
-        common::check_parameter_changes(&self.state.params, changes, Model::new)
+        common::check_parameter_changes(&self.state.params, changes, Physics::new)
     }
 
     fn write(&mut self, source: Source, value: f64) -> Result<(), String> {
@@ -456,8 +458,8 @@ impl Binding for Compressor {
             return Ok(model);
         }
         let refused = |e: ModelError| format!("the saved parameters are refused: {e}");
-        let integrator =
-            Integrator::new(&Model::new(&model.state.params).map_err(refused)?).map_err(refused)?;
+        let integrator = Integrator::new(&Physics::new(&model.state.params).map_err(refused)?)
+            .map_err(refused)?;
         let state = model.state.motion.state(clock.time);
         let outputs = integrator.outputs_with_shell(
             &state,
@@ -602,7 +604,7 @@ mod tests {
         let before = i.model().state().motion.state(0.0);
         i.do_step(0.0, 1e-3).unwrap();
         // The library's step with the same linear speed law.
-        let model = Model::new(&i.model().state().params).unwrap();
+        let model = Physics::new(&i.model().state().params).unwrap();
         let mut reference = Integrator::new(&model).unwrap();
         let mut state = before;
         reference
@@ -628,14 +630,14 @@ mod tests {
     #[test]
     fn shell_inputs_step_as_the_library_and_read_their_ramp_end() {
         use crate::fmi2::models::testing::{reals, set_derivatives, set_reals};
-        use crate::model::ShellMotion;
+        use compressor_physics::model::ShellMotion;
         use nalgebra::Vector6;
         let mut i = started();
         let before = i.model().state().motion.state(0.0);
         set_reals(&mut i, &[("shell.z", 1e-4), ("shell.vx", -2e-3)]);
         set_derivatives(&mut i, &[("shell.z", 0.05), ("shell.omegaY", 0.3)]);
         i.do_step(0.0, 1e-3).unwrap();
-        let model = Model::new(&i.model().state().params).unwrap();
+        let model = Physics::new(&i.model().state().params).unwrap();
         let mut reference = Integrator::new(&model).unwrap();
         let mut shell = ShellMotion::at_rest();
         shell.q[2] = 1e-4;

@@ -5,7 +5,7 @@ use nalgebra::Vector6;
 
 use crate::fmi2::clock::Clock;
 use crate::fmi2::models::common::{self, RampedInputs, RunningSquares};
-use crate::model::{Parameters, ShellMotion, StartMode, State};
+use compressor_physics::model::{Parameters, ShellMotion, StartMode, State};
 
 /// Number of shell-motion inputs: displacement and velocity at B.
 pub const SHELL_INPUTS: usize = 12;

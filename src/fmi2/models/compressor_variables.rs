@@ -16,9 +16,9 @@ pub use crate::fmi2::models::sources::{Derived, Input, Setting, Signal, Source};
 use crate::fmi2::models::sources::{CRANK_SPEED_AND_SHELL_MOTION, SHELL_MOTION};
 use crate::fmi2::table::{self, Capabilities, Interface};
 pub use crate::fmi2::table::{Causality, UnitDefinition, ValueType, Variability};
-use crate::model::choices::ENUMERATIONS;
-use crate::model::params::{Param, ParamGroup, Parameters};
-use crate::model::presets;
+use compressor_physics::model::choices::ENUMERATIONS;
+use compressor_physics::model::params::{Param, ParamGroup, Parameters};
+use compressor_physics::model::presets;
 
 /// The FMU's model identifier (library and archive name).
 pub const MODEL_IDENTIFIER: &str = "CompressorSuspension";

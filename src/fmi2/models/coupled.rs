@@ -19,8 +19,8 @@ use crate::fmi2::models::common::{
 use crate::fmi2::models::coupled_variables as variables;
 use crate::fmi2::models::sources::{Derived, Setting, Signal, Source};
 use crate::fmi2::table::Variable;
-use crate::model::params::{check_value, Param};
-use crate::model::{
+use compressor_physics::model::params::{check_value, Param};
+use compressor_physics::model::{
     modes, Coupled, CoupledIntegrator, CoupledState, ModelError, Parameters, StartMode,
 };
 

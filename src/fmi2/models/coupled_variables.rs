@@ -10,8 +10,8 @@ use std::sync::LazyLock;
 use crate::fmi2::models::rows::{self, Variable, UNITS};
 use crate::fmi2::models::sources::{Source, CRANK_SPEED};
 use crate::fmi2::table::{self, Capabilities, Interface};
-use crate::model::choices::ENUMERATIONS;
-use crate::model::params::ParamGroup;
+use compressor_physics::model::choices::ENUMERATIONS;
+use compressor_physics::model::params::ParamGroup;
 
 /// The FMU's model identifier (library and archive name).
 pub const MODEL_IDENTIFIER: &str = "CompressorInShell";

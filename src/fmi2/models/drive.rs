@@ -12,7 +12,7 @@ use crate::fmi2::models::common;
 use crate::fmi2::models::drive_variables as variables;
 use crate::fmi2::models::sources::{Signal, Source};
 use crate::fmi2::table::Variable;
-use crate::model::{DriveCycle, ModelError, Parameters};
+use compressor_physics::model::{DriveCycle, ModelError, Parameters};
 
 /// The drive's values that `fmi2Reset` restores and an FMU state saves.
 #[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]

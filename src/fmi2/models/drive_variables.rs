@@ -8,8 +8,8 @@ use std::sync::LazyLock;
 
 use crate::fmi2::models::rows::{self, Variable};
 use crate::fmi2::table::{self, Capabilities, Interface, UnitDefinition};
-use crate::model::params::{Param, ParamGroup, Parameters};
-use crate::model::presets;
+use compressor_physics::model::params::{Param, ParamGroup, Parameters};
+use compressor_physics::model::presets;
 
 /// The FMU's model identifier (library and archive name).
 pub const MODEL_IDENTIFIER: &str = "CompressorDrive";

@@ -7,8 +7,8 @@
 
 use crate::fmi2::models::sources::{Derived, Input, Setting, Signal, Source};
 use crate::fmi2::table::{self, Causality, UnitDefinition, ValueType, Variability};
-use crate::model::choices::StartMode;
-use crate::model::params::{Kind, Param, Parameters};
+use compressor_physics::model::choices::StartMode;
+use compressor_physics::model::params::{Kind, Param, Parameters};
 
 /// One row of a table; its value reference is its index.
 pub type Variable = table::Variable<Source>;
@@ -135,7 +135,7 @@ pub fn parameter(param: Param, defaults: &Parameters) -> Variable {
 /// The variables of the parameters that `keep`, in table order, starting at
 /// their values in the `paper` preset.
 pub fn parameters(keep: impl Fn(Param) -> bool) -> Vec<Variable> {
-    let defaults = crate::model::presets::paper();
+    let defaults = compressor_physics::model::presets::paper();
     Param::ALL
         .iter()
         .filter(|p| keep(**p))
@@ -487,7 +487,7 @@ pub fn lookup_in(variables: &[Variable], name: &str) -> Result<u32, String> {
     table::value_reference_in(variables, name).ok_or_else(|| {
         format!(
             "unknown variable '{name}'{}",
-            crate::names::hint(name, variables.iter().map(|v| v.name))
+            compressor_physics::names::hint(name, variables.iter().map(|v| v.name))
         )
     })
 }

@@ -16,7 +16,9 @@ use crate::fmi2::models::common::{self, bounded, RampedInputs, RunningSquares};
 use crate::fmi2::models::shell_variables as variables;
 use crate::fmi2::models::sources::{Derived, Input, Setting, Signal, Source};
 use crate::fmi2::table::Variable;
-use crate::model::{ModelError, Parameters, Shell, ShellIntegrator, ShellLoad, ShellState};
+use compressor_physics::model::{
+    ModelError, Parameters, Shell, ShellIntegrator, ShellLoad, ShellState,
+};
 
 /// Number of load inputs: force and moment at B.
 const LOADS: usize = 6;

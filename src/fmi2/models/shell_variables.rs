@@ -10,7 +10,7 @@ use std::sync::LazyLock;
 use crate::fmi2::models::rows::{self, Variable, UNITS};
 use crate::fmi2::models::sources::{Source, LOAD};
 use crate::fmi2::table::{self, Capabilities, Interface};
-use crate::model::params::Param;
+use compressor_physics::model::params::Param;
 
 /// The FMU's model identifier (library and archive name).
 pub const MODEL_IDENTIFIER: &str = "CompressorShell";

@@ -4,7 +4,7 @@
 //! every model that has it. Each binding serves the sources its own table
 //! lists. Also compiled into `build.rs`.
 
-use crate::model::params::Param;
+use compressor_physics::model::params::Param;
 
 /// FMU settings that are not model parameters.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -4,7 +4,7 @@
 
 use std::path::PathBuf;
 
-use compressor_suspension::model::presets;
+use compressor_physics::model::presets;
 use suspension_master::cosim::study::{markdown, reference, study, windows, RECORDED, STEPS};
 use suspension_master::cosim::SspPackage;
 use suspension_master::experiment::{csv_header, csv_row};
@@ -88,7 +88,7 @@ pub fn run(args: &Args) -> CliResult<()> {
 /// The reference at the points of step `h` through the study's stop time, as CSV.
 fn write_reference(path: &std::path::Path, h: f64) -> CliResult<()> {
     let params = presets::paper();
-    let windows = windows(&compressor_suspension::model::DriveCycle::new(&params));
+    let windows = windows(&compressor_physics::model::DriveCycle::new(&params));
     // Computed at the study's finest step (its exact fine steps), sampled at h.
     let finest = STEPS[STEPS.len() - 1];
     let every = (h / finest).round();

@@ -114,8 +114,8 @@ impl From<suspension_master::MasterError> for Failure {
     }
 }
 
-impl From<compressor_suspension::model::ModelError> for Failure {
-    fn from(e: compressor_suspension::model::ModelError) -> Self {
+impl From<compressor_physics::model::ModelError> for Failure {
+    fn from(e: compressor_physics::model::ModelError) -> Self {
         Failure(e.to_string())
     }
 }

@@ -1,6 +1,6 @@
 //! `suspension modes`: natural frequencies and mode labels for a parameter set.
 
-use compressor_suspension::model::{modes, Coupled, Model, Param, Parameters};
+use compressor_physics::model::{modes, Compressor, Coupled, Param, Parameters};
 use serde::Serialize;
 
 use crate::settings::ParameterArgs;
@@ -73,7 +73,7 @@ pub fn run(args: &Args) -> crate::CliResult<()> {
         let coupled = Coupled::new(&params).map_err(|e| e.to_string())?;
         return run_coupled(&coupled, args.json);
     }
-    let model = Model::new(&params).map_err(|e| e.to_string())?;
+    let model = Compressor::new(&params).map_err(|e| e.to_string())?;
     let found = modes(&model);
     if args.json {
         let rows: Vec<Row> = found
@@ -126,7 +126,7 @@ fn print_json(rows: &impl Serialize) -> crate::CliResult<()> {
 
 /// The coupled modes as a table: frequency, dominant coordinate, the
 /// kinetic-energy share of each body and of each direction of each body.
-pub fn coupled_table(found: &[compressor_suspension::model::Mode<12>]) -> String {
+pub fn coupled_table(found: &[compressor_physics::model::Mode<12>]) -> String {
     let mut out = String::from(
         "  f [Hz]  dominant          body share         kinetic-energy share by coordinate\n\
          \x20                           compr. shell    X     Y     Z     phi   theta psi   (compressor | shell)\n",

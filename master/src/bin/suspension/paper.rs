@@ -4,9 +4,9 @@
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
-use compressor_suspension::model::paper::table3::Table3;
-use compressor_suspension::model::paper::{table2, table5, table6, table9};
-use compressor_suspension::model::spectrum::{Peak, Window};
+use compressor_physics::model::paper::table3::Table3;
+use compressor_physics::model::paper::{table2, table5, table6, table9};
+use compressor_physics::model::spectrum::{Peak, Window};
 
 use suspension_master::experiment::SeriesRecorder;
 use suspension_master::{package, run as run_experiment, Experiment, Fmu, Series, Session};

@@ -7,9 +7,9 @@
 use std::fmt::Write as _;
 use std::path::Path;
 
-use compressor_suspension::model::spectrum::{Peak, Window};
-use compressor_suspension::model::{presets, DriveCycle};
-use compressor_suspension::optimize::spring::Limits;
+use compressor_physics::model::spectrum::{Peak, Window};
+use compressor_physics::model::{presets, DriveCycle};
+use compressor_physics::optimize::spring::Limits;
 use suspension_master::cosim::study::{markdown, study};
 use suspension_master::cosim::{Algorithm, CoSimulation, CosimOptions, SeriesObserver, SspPackage};
 use suspension_master::Series;

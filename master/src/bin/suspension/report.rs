@@ -1,9 +1,9 @@
 //! `suspension report`: what the model says about one parameter set.
 
-use compressor_suspension::model::params::ParamGroup;
-use compressor_suspension::model::steady::Amplitude;
-use compressor_suspension::model::{
-    modes, simulate, Coupled, CoupledSteady, Model, Param, Parameters, PeriodicSolution,
+use compressor_physics::model::params::ParamGroup;
+use compressor_physics::model::steady::Amplitude;
+use compressor_physics::model::{
+    modes, simulate, Compressor, Coupled, CoupledSteady, Param, Parameters, PeriodicSolution,
     SpeedProfile, StartMode,
 };
 use serde::Serialize;
@@ -77,7 +77,7 @@ struct Report {
     transmitted_force_rms: Axes,
     transmitted_moment_rms: Axes,
     sensor_harmonics: Vec<SensorHarmonic>,
-    spring: compressor_suspension::model::spring::SpringSummary,
+    spring: compressor_physics::model::spring::SpringSummary,
     run_up: RunUp,
     parameters: serde_json::Map<String, serde_json::Value>,
 }
@@ -160,7 +160,7 @@ pub fn run(args: &Args) -> crate::CliResult<()> {
     if !(run_up_duration > 0.0 && run_up_duration.is_finite() && run_up_duration <= 600.0) {
         return Err(format!("--run-up {run_up_duration} must be in (0, 600] s").into());
     }
-    let model = Model::new(&params).map_err(|e| e.to_string())?;
+    let model = Compressor::new(&params).map_err(|e| e.to_string())?;
     let found = modes(&model);
     let periodic = PeriodicSolution::solve(&model, model.omega).map_err(|e| e.to_string())?;
     let steady = periodic.rms(&model);
@@ -227,7 +227,7 @@ fn parameter_map(
         })
         .map(|p| {
             let value = match p.spec().kind {
-                compressor_suspension::model::params::Kind::Real => {
+                compressor_physics::model::params::Kind::Real => {
                     serde_json::json!(params[*p])
                 }
                 _ => serde_json::json!(params.display(*p)),
@@ -295,7 +295,7 @@ fn run_coupled(args: &Args, params: &Parameters) -> crate::CliResult<()> {
 
 fn render_coupled(
     r: &CoupledReport,
-    found: &[compressor_suspension::model::Mode<12>],
+    found: &[compressor_physics::model::Mode<12>],
     p: &Parameters,
 ) -> String {
     let mut out = format!(
@@ -357,7 +357,7 @@ fn load_lines(force: &Axes, moment: &Axes, about: &str) -> String {
     )
 }
 
-fn render(r: &Report, model: &Model) -> String {
+fn render(r: &Report, model: &Compressor) -> String {
     let mut out = String::new();
     let p = &model.params;
     out += &format!(

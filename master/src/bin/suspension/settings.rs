@@ -1,6 +1,6 @@
 //! Parameter sets from the command line: a preset, then `--set NAME=VALUE`.
 
-use compressor_suspension::model::{presets, ModelError, Param, Parameters};
+use compressor_physics::model::{presets, ModelError, Param, Parameters};
 
 /// Options shared by every command that takes a parameter set.
 #[derive(clap::Args, Debug, Clone)]

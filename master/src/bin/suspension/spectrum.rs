@@ -3,7 +3,7 @@
 
 use std::path::PathBuf;
 
-use compressor_suspension::model::spectrum::{power_spectrum, Peak, Spectrum, Window};
+use compressor_physics::model::spectrum::{power_spectrum, Peak, Spectrum, Window};
 
 use suspension_master::experiment::SeriesRecorder;
 use suspension_master::{run as run_experiment, Fmu, Series, Session};

@@ -6,14 +6,14 @@ use std::path::PathBuf;
 use std::time::Instant;
 
 use clap::ValueEnum;
-use compressor_suspension::model::paper::{self, table5};
-use compressor_suspension::model::params::{format_value, parse_value};
-use compressor_suspension::model::{modes, steady_rms, Model};
-use compressor_suspension::optimize::ga::{Individual, Outcome, Settings};
-use compressor_suspension::optimize::spring::{
+use compressor_physics::model::paper::{self, table5};
+use compressor_physics::model::params::{format_value, parse_value};
+use compressor_physics::model::{modes, steady_rms, Compressor};
+use compressor_physics::optimize::ga::{Individual, Outcome, Settings};
+use compressor_physics::optimize::spring::{
     default_variables, Constraint, DesignVariable, Limits, Objective, Problem,
 };
-use compressor_suspension::optimize::Kind;
+use compressor_physics::optimize::Kind;
 use serde::Serialize;
 use suspension_master::optimize::{Evaluator, Optimisation};
 use suspension_master::{pool, Fmu};
@@ -204,7 +204,7 @@ pub fn problem(args: &Args) -> CliResult<Problem> {
         let k = find(name.trim(), &variables)?;
         let v = &mut variables[k];
         let x = parse_value(v.param, text).map_err(|e| format!("--fix {item}: {e}"))?;
-        compressor_suspension::model::params::check_value(v.param, x)
+        compressor_physics::model::params::check_value(v.param, x)
             .map_err(|e| format!("--fix {item}: {e}"))?;
         v.gene.lo = x;
         v.gene.hi = x;
@@ -330,7 +330,7 @@ struct DesignReport {
     objective: f64,
     rms: [f64; 3],
     force_rms: [f64; 3],
-    spring: compressor_suspension::model::spring::SpringSummary,
+    spring: compressor_physics::model::spring::SpringSummary,
     modes_hz: Vec<f64>,
     feasible: bool,
 }
@@ -365,7 +365,7 @@ impl Args {
 
 fn design_report(problem: &Problem, genes: &[f64]) -> CliResult<DesignReport> {
     let params = problem.parameters(genes)?;
-    let model = Model::new(&params)?;
+    let model = Compressor::new(&params)?;
     let rms = steady_rms(&model)?;
     let variables = problem
         .variables

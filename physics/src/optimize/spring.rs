@@ -6,7 +6,7 @@
 use crate::model::choices::SpringMode;
 use crate::model::paper;
 use crate::model::{
-    simulate, steady_rms, Model, ModelError, Param, Parameters, SpeedProfile, StartMode,
+    simulate, steady_rms, Compressor, ModelError, Param, Parameters, SpeedProfile, StartMode,
 };
 use crate::optimize::ga::{self, Kind, Settings};
 
@@ -250,7 +250,7 @@ impl Problem {
             }
         }
         base.set_spring_mode(SpringMode::Design);
-        let model = Model::new(&base)?;
+        let model = Compressor::new(&base)?;
         let rms = steady_rms(&model)?;
         let force = rms.base_force.iter().map(|f| f * f).sum::<f64>().sqrt();
         Ok(Problem {
@@ -345,7 +345,7 @@ impl Problem {
 
     /// Peak spring-top excursion of the library's run-up [m].
     pub fn run_up_excursion(&self, params: &Parameters) -> Result<f64, ModelError> {
-        let model = Model::new(params)?;
+        let model = Compressor::new(params)?;
         let (profile, duration) = self.run_up();
         let run = simulate(&model, profile, StartMode::Rest, 1e-3, duration)?;
         Ok(run.peak_mount_excursion(&model))
@@ -360,7 +360,7 @@ impl Problem {
     pub fn evaluate(&self, genes: &[f64]) -> SpringEvaluation {
         let outcome = (|| -> Result<SpringEvaluation, ModelError> {
             let params = self.parameters(genes)?;
-            let model = Model::new(&params)?;
+            let model = Compressor::new(&params)?;
             let rms = steady_rms(&model)?;
             // The costly run-up only for designs whose springs pass.
             let mut violation = self.spring_violation(&SpringValues::of(&model));
@@ -392,7 +392,7 @@ pub struct SpringValues {
 
 impl SpringValues {
     /// From a design-mode model.
-    pub fn of(model: &Model) -> SpringValues {
+    pub fn of(model: &Compressor) -> SpringValues {
         let d = model.spring.design;
         SpringValues {
             index: d.map_or(f64::NAN, |d| d.index),

@@ -10,8 +10,8 @@ use std::f64::consts::TAU;
 use std::hint::black_box;
 use std::time::Instant;
 
-use compressor_suspension::model::{
-    presets, steady_rms, Coupled, CoupledIntegrator, CoupledState, Integrator, Model, Param,
+use compressor_physics::model::{
+    presets, steady_rms, Compressor, Coupled, CoupledIntegrator, CoupledState, Integrator, Param,
     PeriodicSolution, Shell, ShellIntegrator, ShellLoad, ShellMotion, ShellState, State,
 };
 use nalgebra::Vector6;
@@ -40,7 +40,7 @@ fn ns_per_step(steps: usize, mut f: impl FnMut()) -> f64 {
         * 1e9
 }
 
-fn constant_speed(model: &Model) {
+fn constant_speed(model: &Compressor) {
     let omega = model.omega;
     let steps = 1_000_000;
     let mut integrator = Integrator::new(model).unwrap();
@@ -198,7 +198,7 @@ fn with_shell() {
     );
 }
 
-fn run_up(model: &Model) {
+fn run_up(model: &Compressor) {
     // Standstill to 50 Hz in 1 s, as the library drives it (linear speed per step).
     let steps = 200_000;
     let alpha = TAU * 50.0;
@@ -234,14 +234,14 @@ fn run_up(model: &Model) {
     );
 }
 
-fn objective(params: &compressor_suspension::model::Parameters) {
+fn objective(params: &compressor_physics::model::Parameters) {
     let evaluations = 200_000;
     let mut p = params.clone();
     let seconds = best_of(3, || {
         for n in 0..evaluations {
             p.set(Param::SpringCoilDiameter, 8e-3 + 1e-8 * (n % 1000) as f64)
                 .unwrap();
-            let model = Model::new(black_box(&p)).unwrap();
+            let model = Compressor::new(black_box(&p)).unwrap();
             black_box(steady_rms(&model).unwrap().objective);
         }
     });
@@ -259,7 +259,7 @@ fn main() {
         .find(|a| !a.starts_with("--"))
         .unwrap_or_default();
     let paper = presets::load("paper").unwrap();
-    let model = Model::new(&paper).unwrap();
+    let model = Compressor::new(&paper).unwrap();
     let sections: [(&str, &dyn Fn()); 4] = [
         ("constant", &|| constant_speed(&model)),
         ("shell coupled", &with_shell),

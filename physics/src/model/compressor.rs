@@ -4,7 +4,7 @@
 use nalgebra::{Matrix6, SMatrix, Vector3, Vector6};
 
 use crate::model::choices;
-use crate::model::conditioning;
+use crate::model::conditioning::{self, Wording};
 use crate::model::error::ModelError;
 use crate::model::excitation::Excitation;
 use crate::model::geometry::{point_map, Layout, PointMap};
@@ -18,7 +18,7 @@ pub const DOF_NAMES: [&str; 6] = ["X", "Y", "Z", "phi", "theta", "psi"];
 
 /// The assembled linear model, ready for the solvers.
 #[derive(Clone, Debug)]
-pub struct Model {
+pub struct Compressor {
     /// The parameters it was built from.
     pub params: Parameters,
     /// Mount distances.
@@ -62,10 +62,10 @@ pub struct Model {
     pub shell_damping: Matrix6<f64>,
 }
 
-impl Model {
+impl Compressor {
     /// Checks the parameters together, assembles the matrices and checks the
-    /// assembled model as a whole ([`conditioning::check`]).
-    pub fn new(params: &Parameters) -> Result<Model, ModelError> {
+    /// assembled model as a whole ([`conditioning::check_matrices`]).
+    pub fn new(params: &Parameters) -> Result<Compressor, ModelError> {
         use Param::*;
         let p = params;
         let body = Body {
@@ -158,7 +158,7 @@ impl Model {
             .into_owned();
         let sensor_map = point_map(&Vector3::new(p[SensorX], p[SensorY], p[SensorZ]));
 
-        let model = Model {
+        let model = Compressor {
             params: p.clone(),
             layout,
             spring,
@@ -178,7 +178,7 @@ impl Model {
             shell_stiffness,
             shell_damping: shell_stiffness * beta,
         };
-        conditioning::check(&model)?;
+        check_assembly(&model)?;
         Ok(model)
     }
 
@@ -207,15 +207,15 @@ impl Model {
     }
 
     /// The same model with another crank speed [rad/s] (no re-assembly).
-    pub fn with_omega(&self, omega: f64) -> Model {
-        Model {
+    pub fn with_omega(&self, omega: f64) -> Compressor {
+        Compressor {
             omega,
             ..self.clone()
         }
     }
 }
 
-impl SecondOrder<6> for Model {
+impl SecondOrder<6> for Compressor {
     fn mass(&self) -> &Matrix6<f64> {
         &self.mass
     }
@@ -270,4 +270,87 @@ fn spring_summary(p: &Parameters) -> Result<SpringSummary, ModelError> {
             Ok(spring::rates_summary(axial, lateral, Some(length), load))
         }
     }
+}
+
+/// The whole-model checks of the compressor on its springs.
+fn check_assembly(model: &Compressor) -> Result<(), ModelError> {
+    check_finite(model)?;
+    let wording = Wording {
+        mounts: "springs",
+        body: "body",
+        assembly: "suspension",
+        damping: format!(
+            "damping.alpha = {}, damping.beta = {} s",
+            model.params[Param::DampingAlpha],
+            model.params[Param::DampingBeta]
+        ),
+    };
+    conditioning::check_matrices(
+        &model.mass,
+        &model.stiffness,
+        &model.damping,
+        &wording,
+        |why| refusal(model, why),
+    )
+}
+
+fn check_finite(model: &Compressor) -> Result<(), ModelError> {
+    let s = &model.spring;
+    let d = s.design.as_ref();
+    let derived = [
+        ("derived.spring.K", s.axial_rate),
+        ("derived.spring.kLateral", s.lateral_rate),
+        ("derived.spring.sag", s.static_sag),
+        ("derived.spring.hs", s.loaded_length.unwrap_or(0.0)),
+        ("derived.spring.L0", d.map_or(0.0, |d| d.free_length)),
+        ("derived.spring.C", d.map_or(0.0, |d| d.index)),
+        (
+            "derived.spring.safetyFactor",
+            d.map_or(0.0, |d| d.safety_factor),
+        ),
+        (
+            "derived.spring.bucklingMargin",
+            d.map_or(0.0, |d| d.buckling_margin),
+        ),
+    ];
+    if let Some((name, value)) = derived.iter().find(|(_, v)| !v.is_finite()) {
+        return Err(refusal(model, &format!("{name} = {value} is not finite")));
+    }
+    let matrices = [
+        ("mass", &model.mass),
+        ("stiffness", &model.stiffness),
+        ("damping", &model.damping),
+        ("base load", &model.base_stiffness),
+    ];
+    let maps_finite = model.force_map.iter().all(|x| x.is_finite())
+        && model.sensor_map.iter().all(|x| x.is_finite());
+    conditioning::check_all_finite(&matrices, maps_finite, |why| refusal(model, why))
+}
+
+/// The refusal, naming the values that set masses and stiffnesses.
+pub(crate) fn refusal(model: &Compressor, why: &str) -> ModelError {
+    let p = &model.params;
+    let inertia = [
+        Param::BodyIxx,
+        Param::BodyIxy,
+        Param::BodyIxz,
+        Param::BodyIyy,
+        Param::BodyIyz,
+        Param::BodyIzz,
+    ]
+    .map(|q| p[q]);
+    let l = &model.layout;
+    ModelError::Inconsistent(format!(
+        "{why}; from body.mass = {} kg, body.Ixx, body.Ixy, body.Ixz, body.Iyy, body.Iyz, body.Izz = \
+         {:?} kg.m2, spring rates K = {} N/m and k' = {} N/m (derived.spring.K, derived.spring.kLateral), \
+         mount a, b, L = {}, {}, {} m, body.cgHeight = {} m",
+        p[Param::BodyMass],
+        inertia,
+        model.spring.axial_rate,
+        model.spring.lateral_rate,
+        l.a,
+        l.b,
+        l.l,
+        l.d
+    ))
 }

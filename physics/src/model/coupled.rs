@@ -8,14 +8,14 @@
 
 use nalgebra::{Matrix6, SMatrix, SVector};
 
-use crate::model::conditioning;
+use crate::model::compressor::{self, Compressor};
+use crate::model::conditioning::{self, Wording};
 use crate::model::error::ModelError;
 use crate::model::excitation::Excitation;
 use crate::model::geometry::PointMap;
-use crate::model::params::Parameters;
+use crate::model::params::{Param, Parameters};
 use crate::model::second_order::SecondOrder;
-use crate::model::shell::{Shell, SHELL_DOF_NAMES};
-use crate::model::system::Model;
+use crate::model::shell::{self, Shell, SHELL_DOF_NAMES};
 
 /// Number of coupled coordinates.
 pub const COUPLED_DOF: usize = 12;
@@ -53,7 +53,7 @@ const fn join(first: [&'static str; 6], second: [&'static str; 6]) -> [&'static 
 #[derive(Clone, Debug)]
 pub struct Coupled {
     /// The compressor on its springs (rigid-shell matrices M, C, K, maps).
-    pub compressor: Model,
+    pub compressor: Compressor,
     /// The shell on its grommets (M_s, K_g, C_g, maps).
     pub shell: Shell,
     /// `K_cs = sum_i T(r_i)^T k_i T(rho_i)` (docs/model.md §11.2).
@@ -88,18 +88,18 @@ pub struct Coupled {
 }
 
 impl Coupled {
-    /// Builds the compressor ([`Model::new`]) and the shell ([`Shell::new`])
+    /// Builds the compressor ([`Compressor::new`]) and the shell ([`Shell::new`])
     /// from one parameter set, assembles the coupled matrices and checks them
-    /// as a whole ([`conditioning::check_coupled`]).
+    /// as a whole ([`conditioning::check_matrices`]).
     pub fn new(params: &Parameters) -> Result<Coupled, ModelError> {
-        let compressor = Model::new(params)?;
+        let compressor = Compressor::new(params)?;
         let shell = Shell::new(params)?;
         let coupled = Coupled::assemble(compressor, shell);
-        conditioning::check_coupled(&coupled)?;
+        check_assembly(&coupled)?;
         Ok(coupled)
     }
 
-    fn assemble(compressor: Model, shell: Shell) -> Coupled {
+    fn assemble(compressor: Compressor, shell: Shell) -> Coupled {
         let m = &compressor;
         let blocks = |a: &Matrix6<f64>, b: &Matrix6<f64>, d: &Matrix6<f64>| {
             let mut x = Matrix12::zeros();
@@ -191,4 +191,31 @@ impl SecondOrder<COUPLED_DOF> for Coupled {
     fn coordinate_names(&self) -> &'static [&'static str; COUPLED_DOF] {
         &COUPLED_DOF_NAMES
     }
+}
+
+/// The whole-model checks of the coupled 12-DoF system (docs/model.md
+/// §11.4); its two bodies have passed their own.
+fn check_assembly(coupled: &Coupled) -> Result<(), ModelError> {
+    let p = &coupled.compressor.params;
+    let wording = Wording {
+        mounts: "springs and grommets",
+        body: "compressor and shell",
+        assembly: "compressor in its shell",
+        damping: format!(
+            "damping.alpha = {}, damping.beta = {} s, grommet.beta = {} s",
+            p[Param::DampingAlpha],
+            p[Param::DampingBeta],
+            p[Param::GrommetBeta]
+        ),
+    };
+    conditioning::check_matrices(
+        &coupled.mass,
+        &coupled.stiffness,
+        &coupled.damping,
+        &wording,
+        |why| {
+            let compressor = compressor::refusal(&coupled.compressor, why);
+            ModelError::Inconsistent(format!("{compressor}, {}", shell::shell_values(p)))
+        },
+    )
 }

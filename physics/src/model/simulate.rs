@@ -3,9 +3,9 @@
 
 use std::f64::consts::TAU;
 
+use crate::model::compressor::Compressor;
 use crate::model::error::ModelError;
 use crate::model::integrate::{Integrator, Outputs, State};
-use crate::model::system::Model;
 
 pub use crate::model::choices::StartMode;
 
@@ -100,7 +100,7 @@ pub struct Run {
 
 /// Simulates `model` from t = 0 to `duration` with communication step `step`.
 pub fn simulate(
-    model: &Model,
+    model: &Compressor,
     profile: SpeedProfile,
     start: StartMode,
     step: f64,
@@ -173,7 +173,7 @@ impl Run {
     }
 
     /// Largest displacement of any spring top from equilibrium [m].
-    pub fn peak_mount_excursion(&self, model: &Model) -> f64 {
+    pub fn peak_mount_excursion(&self, model: &Compressor) -> f64 {
         self.outputs
             .iter()
             .map(|o| model.mount_excursion(&o.q))

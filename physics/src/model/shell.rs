@@ -5,7 +5,7 @@
 
 use nalgebra::{Matrix6, Vector3, Vector6};
 
-use crate::model::conditioning;
+use crate::model::conditioning::{self, Wording};
 use crate::model::error::ModelError;
 use crate::model::geometry::{point_map, PointMap};
 use crate::model::mass::Body;
@@ -50,7 +50,7 @@ pub struct Shell {
 impl Shell {
     /// Assembles the shell from the `shell.*`, `grommet.*` and `shellSensor.*`
     /// parameters; refuses an inertia tensor that is not positive definite and
-    /// a shell the solvers cannot handle ([`conditioning::check_shell`]).
+    /// a shell the solvers cannot handle ([`conditioning::check_matrices`]).
     pub fn new(params: &Parameters) -> Result<Shell, ModelError> {
         use Param::*;
         let p = params;
@@ -101,7 +101,7 @@ impl Shell {
             cg,
             beta,
         };
-        conditioning::check_shell(&shell, p)?;
+        check_assembly(&shell, p)?;
         Ok(shell)
     }
 
@@ -116,4 +116,49 @@ impl Shell {
     pub fn cabinet_load(&self, q: &Vector6<f64>, v: &Vector6<f64>) -> Vector6<f64> {
         self.stiffness * q + self.damping * v
     }
+}
+
+/// The whole-model checks of the shell on its grommets alone (docs/model.md §11.3).
+fn check_assembly(shell: &Shell, params: &Parameters) -> Result<(), ModelError> {
+    let matrices = [
+        ("shell mass", &shell.mass),
+        ("grommet stiffness", &shell.stiffness),
+        ("grommet damping", &shell.damping),
+    ];
+    let finite = shell.sensor_map.iter().all(|x| x.is_finite());
+    let refuse = |why: &str| shell_refusal(params, why);
+    conditioning::check_all_finite(&matrices, finite, refuse)?;
+    let wording = Wording {
+        mounts: "grommets",
+        body: "shell",
+        assembly: "shell on its grommets",
+        damping: format!("grommet.beta = {} s", params[Param::GrommetBeta]),
+    };
+    conditioning::check_matrices(
+        &shell.mass,
+        &shell.stiffness,
+        &shell.damping,
+        &wording,
+        refuse,
+    )
+}
+
+/// The refusal for the shell, naming the values that set its mass and grommets.
+fn shell_refusal(p: &Parameters, why: &str) -> ModelError {
+    ModelError::Inconsistent(format!("{why}; from {}", shell_values(p)))
+}
+
+/// The values that set the shell's mass and grommets, for messages.
+pub(crate) fn shell_values(p: &Parameters) -> String {
+    use Param::*;
+    let inertia = [ShellIxx, ShellIxy, ShellIxz, ShellIyy, ShellIyz, ShellIzz].map(|q| p[q]);
+    format!(
+        "shell.mass = {} kg, shell.Ixx, shell.Ixy, shell.Ixz, shell.Iyy, shell.Iyz, shell.Izz = \
+         {inertia:?} kg.m2, shell.cgX, shell.cgY, shell.cgZ = {:?} m, grommet.kx, grommet.ky, grommet.kz = \
+         {:?} N/m, grommet.x, grommet.y, grommet.z = {:?} m",
+        p[ShellMass],
+        [p[ShellCgX], p[ShellCgY], p[ShellCgZ]],
+        [p[GrommetKx], p[GrommetKy], p[GrommetKz]],
+        [p[GrommetX], p[GrommetY], p[GrommetZ]],
+    )
 }

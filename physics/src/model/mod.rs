@@ -2,6 +2,7 @@
 //! and the coupled system (docs/model.md): no FMI here.
 
 pub mod choices;
+pub mod compressor;
 pub mod conditioning;
 pub mod coupled;
 pub mod coupled_integrate;
@@ -25,9 +26,9 @@ pub mod simulate;
 pub mod spectrum;
 pub mod spring;
 pub mod steady;
-pub mod system;
 
 pub use choices::{Arrangement, DampingModel, ExcitationType, Material, SpringMode, StartMode};
+pub use compressor::Compressor;
 pub use coupled::Coupled;
 pub use coupled_integrate::{CoupledIntegrator, CoupledOutputs, CoupledSquares, CoupledState};
 pub use drive::{DriveCycle, DrivePhase};
@@ -40,4 +41,3 @@ pub use shell::Shell;
 pub use shell_integrate::{ShellIntegrator, ShellLoad, ShellOutputs, ShellState};
 pub use simulate::{simulate, Run, SpeedProfile};
 pub use steady::{steady_rms, CoupledRms, CoupledSteady, PeriodicSolution, SteadyRms};
-pub use system::Model;

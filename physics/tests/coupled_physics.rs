@@ -3,11 +3,11 @@
 
 use std::f64::consts::TAU;
 
-use compressor_suspension::model::coupled::{Matrix12, COUPLED_DOF_NAMES};
-use compressor_suspension::model::modes::modes_of;
-use compressor_suspension::model::{
-    modes, presets, steady_rms, Coupled, CoupledSteady, DampingModel, Model, Param, Parameters,
-    Shell, SpringMode,
+use compressor_physics::model::coupled::{Matrix12, COUPLED_DOF_NAMES};
+use compressor_physics::model::modes::modes_of;
+use compressor_physics::model::{
+    modes, presets, steady_rms, Compressor, Coupled, CoupledSteady, DampingModel, Param,
+    Parameters, Shell, SpringMode,
 };
 use nalgebra::{Matrix6, Vector3};
 use num_complex::Complex64;
@@ -206,7 +206,7 @@ fn stiff_grommets_give_back_the_rigid_shell_compressor() {
     // modes (~100 Hz already at ten times the default grommet rates), so the
     // forced response is in its asymptotic range from the first scale on.
     let speed = 20.0;
-    let rigid = Model::new(&with(&[(Param::CrankSpeed, speed)])).unwrap();
+    let rigid = Compressor::new(&with(&[(Param::CrankSpeed, speed)])).unwrap();
     let reference: Vec<f64> = modes(&rigid).iter().map(|m| m.frequency).collect();
     let rigid_base = steady_rms(&rigid).unwrap().base_force;
     let mut errors = Vec::new();
@@ -245,7 +245,7 @@ fn stiff_grommets_give_back_the_rigid_shell_compressor() {
 
 /// The compressor's mass matrix about B: `q = S q_B` with
 /// `S = [I, -[r_c]x; 0, I]`, `r_c = (0, 0, d)` the compressor CG above B.
-fn compressor_mass_about_base(model: &Model) -> Matrix6<f64> {
+fn compressor_mass_about_base(model: &Compressor) -> Matrix6<f64> {
     let r = Vector3::new(0.0, 0.0, model.layout.d);
     let mut s = Matrix6::identity();
     s.fixed_view_mut::<3, 3>(0, 3).copy_from(&-r.cross_matrix());
@@ -416,7 +416,7 @@ fn a_coupled_system_beyond_the_solvers_is_refused_though_each_body_passes() {
         (GrommetKz, 1e9),
     ]);
     p.set_spring_mode(SpringMode::Rates);
-    Model::new(&p).unwrap();
+    Compressor::new(&p).unwrap();
     Shell::new(&p).unwrap();
     let err = Coupled::new(&p).unwrap_err().to_string();
     assert!(

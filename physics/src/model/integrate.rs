@@ -29,6 +29,7 @@ use std::f64::consts::TAU;
 
 use nalgebra::{SMatrix, SVector, Vector3, Vector6};
 
+use crate::model::compressor::Compressor;
 use crate::model::error::ModelError;
 use crate::model::linear::{
     harmonic_column, harmonic_rotation, mat_vec, second_order_system, InputRamp, LinearCore,
@@ -36,7 +37,6 @@ use crate::model::linear::{
 };
 use crate::model::modes::modes;
 use crate::model::steady::PeriodicSolution;
-use crate::model::system::Model;
 
 type Matrix12 = SMatrix<f64, 12, 12>;
 type Vector12 = SVector<f64, 12>;
@@ -66,7 +66,7 @@ impl State {
     }
 
     /// On the periodic steady state at speed `omega` [rad/s], crank angle 0.
-    pub fn periodic(model: &Model, omega: f64, time: f64) -> Result<State, ModelError> {
+    pub fn periodic(model: &Compressor, omega: f64, time: f64) -> Result<State, ModelError> {
         let (q, v) = PeriodicSolution::solve(model, omega)?.state_at(0.0);
         Ok(State {
             q,
@@ -161,7 +161,7 @@ pub struct Outputs {
 /// Advances a [`State`] of one model; caches transition matrices per step length.
 #[derive(Clone, Debug)]
 pub struct Integrator {
-    model: Model,
+    model: Compressor,
     core: LinearCore<12, 6, 3>,
     minv_stiffness: SMatrix<f64, 6, 6>,
     minv_damping: SMatrix<f64, 6, 6>,
@@ -172,7 +172,7 @@ pub struct Integrator {
 
 impl Integrator {
     /// Prepares the state-space form `x' = A x + B_F F + B_s (q_s + beta q_s')` of `model`.
-    pub fn new(model: &Model) -> Result<Integrator, ModelError> {
+    pub fn new(model: &Compressor) -> Result<Integrator, ModelError> {
         let minv = model
             .mass
             .try_inverse()
@@ -224,7 +224,7 @@ impl Integrator {
     }
 
     /// The model being integrated.
-    pub fn model(&self) -> &Model {
+    pub fn model(&self) -> &Compressor {
         &self.model
     }
 
@@ -437,7 +437,7 @@ fn shell_at_rest(shell: &ShellMotion) -> bool {
 /// The compressor's periodic state and sensor acceleration at `omega` from its
 /// harmonic balance ([`PeriodicSolution`]).
 fn periodic_coefficients(
-    model: &Model,
+    model: &Compressor,
     omega: f64,
 ) -> Result<PeriodicCoefficients<12, 3>, ModelError> {
     let solution = PeriodicSolution::solve(model, omega)?;
@@ -460,7 +460,14 @@ mod tests {
     use crate::model::presets;
 
     /// The square integral by composite Simpson over `n` tiny steps.
-    fn simpson(model: &Model, start: State, h: f64, omega: f64, alpha: f64, n: usize) -> [f64; 3] {
+    fn simpson(
+        model: &Compressor,
+        start: State,
+        h: f64,
+        omega: f64,
+        alpha: f64,
+        n: usize,
+    ) -> [f64; 3] {
         let mut integrator = Integrator::new(model).unwrap();
         let mut state = start;
         let dt = h / n as f64;
@@ -488,7 +495,7 @@ mod tests {
     fn outputs_alone_have_the_bits_of_outputs() {
         // The FMU computes only what is read: each per-output method must
         // return exactly what `outputs` does (bit for bit, no tolerance).
-        let model = Model::new(&presets::paper()).unwrap();
+        let model = Compressor::new(&presets::paper()).unwrap();
         let mut integrator = Integrator::new(&model).unwrap();
         let mut state = State::rest(0.0);
         state.angle = 0.7;
@@ -517,7 +524,7 @@ mod tests {
 
     #[test]
     fn square_integral_matches_fine_quadrature_with_a_transient() {
-        let model = Model::new(&presets::paper()).unwrap();
+        let model = Compressor::new(&presets::paper()).unwrap();
         let omega = model.omega;
         // From rest at a crank angle of 1.1 rad: transient, periodic part and
         // cross terms (both phases of both harmonics) all matter.

@@ -7,10 +7,10 @@
 use nalgebra::{Const, DimMin, SMatrix, SVector, Vector3, Vector6};
 use num_complex::Complex64;
 
+use crate::model::compressor::Compressor;
 use crate::model::coupled::{Coupled, COUPLED_DOF};
 use crate::model::error::ModelError;
 use crate::model::second_order::SecondOrder;
-use crate::model::system::Model;
 
 /// The complex amplitudes of an R-component output at one harmonic:
 /// `y(t) = Re(A e^{i h angle})`.
@@ -176,7 +176,7 @@ impl PeriodicSolution<6> {
     }
 
     /// RMS of sensor acceleration, objective and transmitted load.
-    pub fn rms(&self, model: &Model) -> SteadyRms {
+    pub fn rms(&self, model: &Compressor) -> SteadyRms {
         let mut sensor = Vector3::<f64>::zeros();
         let mut base = Vector6::<f64>::zeros();
         for h in &self.harmonics {
@@ -230,7 +230,7 @@ pub fn rms_of<const R: usize>(amplitudes: &[SVector<Complex64, R>]) -> [f64; R] 
 }
 
 /// Steady-state RMS at the model's own crank speed.
-pub fn steady_rms(model: &Model) -> Result<SteadyRms, ModelError> {
+pub fn steady_rms(model: &Compressor) -> Result<SteadyRms, ModelError> {
     Ok(PeriodicSolution::solve(model, model.omega)?.rms(model))
 }
 

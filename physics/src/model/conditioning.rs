@@ -3,15 +3,15 @@
 //! handle. A model passes only when every derived value is finite, the mass
 //! matrix is well conditioned, and the natural frequencies and damping rates
 //! lie in the band the integrator steps with a bounded number of substeps.
+//!
+//! The checks take the matrices of any assembly (the compressor, the shell,
+//! the coupled system); each assembly calls them with its own wording and
+//! the refusal that names its own parameters.
 
 use nalgebra::allocator::Allocator;
 use nalgebra::{Const, DefaultAllocator, DimDiff, DimSub, Matrix6, SMatrix, U1};
 
-use crate::model::coupled::Coupled;
 use crate::model::error::ModelError;
-use crate::model::params::{Param, Parameters};
-use crate::model::shell::Shell;
-use crate::model::system::Model;
 
 /// Lowest natural frequency a suspension may have [Hz]: a period of 1000 s.
 pub const LOWEST_FREQUENCY: f64 = 1e-3;
@@ -28,94 +28,21 @@ pub const MAX_MASS_CONDITION: f64 = 1e12;
 /// Fastest modal decay rate [1/s] (eigenvalues of `M^-1/2 C M^-1/2`).
 pub const MAX_DAMPING_RATE: f64 = 1e6;
 
-/// Checks `model` as a whole.
-pub fn check(model: &Model) -> Result<(), ModelError> {
-    check_finite(model)?;
-    let wording = Wording {
-        mounts: "springs",
-        body: "body",
-        assembly: "suspension",
-        damping: format!(
-            "damping.alpha = {}, damping.beta = {} s",
-            model.params[Param::DampingAlpha],
-            model.params[Param::DampingBeta]
-        ),
-    };
-    check_matrices(
-        &model.mass,
-        &model.stiffness,
-        &model.damping,
-        &wording,
-        |why| refusal(model, why),
-    )
-}
-
-/// Checks the shell on its grommets alone (docs/model.md §11.3) like [`check`].
-pub fn check_shell(shell: &Shell, params: &Parameters) -> Result<(), ModelError> {
-    let matrices = [
-        ("shell mass", &shell.mass),
-        ("grommet stiffness", &shell.stiffness),
-        ("grommet damping", &shell.damping),
-    ];
-    let finite = shell.sensor_map.iter().all(|x| x.is_finite());
-    let refuse = |why: &str| shell_refusal(params, why);
-    check_all_finite(&matrices, finite, refuse)?;
-    let wording = Wording {
-        mounts: "grommets",
-        body: "shell",
-        assembly: "shell on its grommets",
-        damping: format!("grommet.beta = {} s", params[Param::GrommetBeta]),
-    };
-    check_matrices(
-        &shell.mass,
-        &shell.stiffness,
-        &shell.damping,
-        &wording,
-        refuse,
-    )
-}
-
-/// Checks the coupled 12-DoF system (docs/model.md §11.4) like [`check`]; its
-/// two bodies have passed their own checks.
-pub fn check_coupled(coupled: &Coupled) -> Result<(), ModelError> {
-    let p = &coupled.compressor.params;
-    let wording = Wording {
-        mounts: "springs and grommets",
-        body: "compressor and shell",
-        assembly: "compressor in its shell",
-        damping: format!(
-            "damping.alpha = {}, damping.beta = {} s, grommet.beta = {} s",
-            p[Param::DampingAlpha],
-            p[Param::DampingBeta],
-            p[Param::GrommetBeta]
-        ),
-    };
-    check_matrices(
-        &coupled.mass,
-        &coupled.stiffness,
-        &coupled.damping,
-        &wording,
-        |why| {
-            let compressor = refusal(&coupled.compressor, why);
-            ModelError::Inconsistent(format!("{compressor}, {}", shell_values(p)))
-        },
-    )
-}
-
 /// What the refusal messages call the parts of the system checked.
-struct Wording {
+pub struct Wording {
     /// The elastic elements, e.g. `springs`.
-    mounts: &'static str,
+    pub mounts: &'static str,
     /// The moving body, e.g. `body`.
-    body: &'static str,
+    pub body: &'static str,
     /// The whole, e.g. `suspension`.
-    assembly: &'static str,
+    pub assembly: &'static str,
     /// The damping parameters with their values.
-    damping: String,
+    pub damping: String,
 }
 
-/// The conditioning checks on `(M, K, C)` of any dimension.
-fn check_matrices<const N: usize>(
+/// The conditioning checks on `(M, K, C)` of any dimension; `refuse` turns
+/// what failed into the assembly's refusal.
+pub fn check_matrices<const N: usize>(
     mass: &SMatrix<f64, N, N>,
     stiffness: &SMatrix<f64, N, N>,
     damping: &SMatrix<f64, N, N>,
@@ -211,8 +138,9 @@ where
     Ok(())
 }
 
-/// Refuses the first matrix with an entry that is not finite.
-fn check_all_finite(
+/// Refuses the first matrix with an entry that is not finite, then maps
+/// that are not (`maps_finite` false).
+pub fn check_all_finite(
     matrices: &[(&str, &Matrix6<f64>)],
     maps_finite: bool,
     refuse: impl Fn(&str) -> ModelError,
@@ -229,39 +157,6 @@ fn check_all_finite(
         return Err(refuse("the force or sensor map is not finite"));
     }
     Ok(())
-}
-
-fn check_finite(model: &Model) -> Result<(), ModelError> {
-    let s = &model.spring;
-    let d = s.design.as_ref();
-    let derived = [
-        ("derived.spring.K", s.axial_rate),
-        ("derived.spring.kLateral", s.lateral_rate),
-        ("derived.spring.sag", s.static_sag),
-        ("derived.spring.hs", s.loaded_length.unwrap_or(0.0)),
-        ("derived.spring.L0", d.map_or(0.0, |d| d.free_length)),
-        ("derived.spring.C", d.map_or(0.0, |d| d.index)),
-        (
-            "derived.spring.safetyFactor",
-            d.map_or(0.0, |d| d.safety_factor),
-        ),
-        (
-            "derived.spring.bucklingMargin",
-            d.map_or(0.0, |d| d.buckling_margin),
-        ),
-    ];
-    if let Some((name, value)) = derived.iter().find(|(_, v)| !v.is_finite()) {
-        return Err(refusal(model, &format!("{name} = {value} is not finite")));
-    }
-    let matrices = [
-        ("mass", &model.mass),
-        ("stiffness", &model.stiffness),
-        ("damping", &model.damping),
-        ("base load", &model.base_stiffness),
-    ];
-    let maps_finite = model.force_map.iter().all(|x| x.is_finite())
-        && model.sensor_map.iter().all(|x| x.is_finite());
-    check_all_finite(&matrices, maps_finite, |why| refusal(model, why))
 }
 
 /// `L^-1` with `M = L L^T`.
@@ -287,52 +182,4 @@ fn extremes(values: impl Iterator<Item = f64>) -> (f64, f64) {
     values.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
         (lo.min(v), hi.max(v))
     })
-}
-
-/// The refusal, naming the values that set masses and stiffnesses.
-fn refusal(model: &Model, why: &str) -> ModelError {
-    let p = &model.params;
-    let inertia = [
-        Param::BodyIxx,
-        Param::BodyIxy,
-        Param::BodyIxz,
-        Param::BodyIyy,
-        Param::BodyIyz,
-        Param::BodyIzz,
-    ]
-    .map(|q| p[q]);
-    let l = &model.layout;
-    ModelError::Inconsistent(format!(
-        "{why}; from body.mass = {} kg, body.Ixx, body.Ixy, body.Ixz, body.Iyy, body.Iyz, body.Izz = \
-         {:?} kg.m2, spring rates K = {} N/m and k' = {} N/m (derived.spring.K, derived.spring.kLateral), \
-         mount a, b, L = {}, {}, {} m, body.cgHeight = {} m",
-        p[Param::BodyMass],
-        inertia,
-        model.spring.axial_rate,
-        model.spring.lateral_rate,
-        l.a,
-        l.b,
-        l.l,
-        l.d
-    ))
-}
-
-/// The refusal for the shell, naming the values that set its mass and grommets.
-fn shell_refusal(p: &Parameters, why: &str) -> ModelError {
-    ModelError::Inconsistent(format!("{why}; from {}", shell_values(p)))
-}
-
-/// The values that set the shell's mass and grommets, for messages.
-fn shell_values(p: &Parameters) -> String {
-    use Param::*;
-    let inertia = [ShellIxx, ShellIxy, ShellIxz, ShellIyy, ShellIyz, ShellIzz].map(|q| p[q]);
-    format!(
-        "shell.mass = {} kg, shell.Ixx, shell.Ixy, shell.Ixz, shell.Iyy, shell.Iyz, shell.Izz = \
-         {inertia:?} kg.m2, shell.cgX, shell.cgY, shell.cgZ = {:?} m, grommet.kx, grommet.ky, grommet.kz = \
-         {:?} N/m, grommet.x, grommet.y, grommet.z = {:?} m",
-        p[ShellMass],
-        [p[ShellCgX], p[ShellCgY], p[ShellCgZ]],
-        [p[GrommetKx], p[GrommetKy], p[GrommetKz]],
-        [p[GrommetX], p[GrommetY], p[GrommetZ]],
-    )
 }

@@ -5,14 +5,14 @@
 
 use std::f64::consts::TAU;
 
-use compressor_suspension::model::{
-    presets, Coupled, CoupledIntegrator, CoupledState, CoupledSteady, DampingModel, Integrator,
-    Model, Param, Shell, ShellIntegrator, ShellLoad, ShellMotion, ShellState, State,
+use compressor_physics::model::{
+    presets, Compressor, Coupled, CoupledIntegrator, CoupledState, CoupledSteady, DampingModel,
+    Integrator, Param, Shell, ShellIntegrator, ShellLoad, ShellMotion, ShellState, State,
 };
 use nalgebra::{SVector, Vector2, Vector6};
 
-fn paper_model() -> Model {
-    Model::new(&presets::paper()).unwrap()
+fn paper_model() -> Compressor {
+    Compressor::new(&presets::paper()).unwrap()
 }
 
 /// A shell motion of realistic size (0.1 mm, a few mrad, their rates).
@@ -67,7 +67,7 @@ fn a_shell_at_rest_gives_the_rigid_shell_results_bit_for_bit() {
             };
             let oa = rigid.outputs(&a, w, alpha);
             let ob = moving.outputs_with_shell(&b, w, alpha, &at_rest);
-            let all = |s: &State, i: [f64; 3], o: &compressor_suspension::model::Outputs| {
+            let all = |s: &State, i: [f64; 3], o: &compressor_physics::model::Outputs| {
                 let mut v: Vec<f64> = s.q.iter().chain(s.v.iter()).copied().collect();
                 v.extend([s.angle, s.time]);
                 v.extend(i);
@@ -123,7 +123,7 @@ fn rk4_simpson<const D: usize, const R: usize>(
 /// with `n` substeps, written from the model's matrices (not the integrator's
 /// first-order form); the end state and the squared sensor acceleration's integral.
 fn compressor_rk4(
-    model: &Model,
+    model: &Compressor,
     start: &State,
     h: f64,
     omega: f64,
@@ -283,7 +283,7 @@ fn undamped_coupled_free_vibration_conserves_energy() {
     let coupled = Coupled::new(&p).unwrap();
     assert_eq!(
         coupled.damping,
-        compressor_suspension::model::coupled::Matrix12::zeros()
+        compressor_physics::model::coupled::Matrix12::zeros()
     );
     let mut integrator = CoupledIntegrator::new(&coupled).unwrap();
     let mut state = CoupledState::rest(0.0);

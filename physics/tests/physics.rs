@@ -2,10 +2,11 @@
 
 use std::f64::consts::{PI, TAU};
 
-use compressor_suspension::model::paper::{table2, table3::Table3, table5, table6};
-use compressor_suspension::model::{
-    modes, presets, simulate, spectrum, steady_rms, Arrangement, DampingModel, ExcitationType,
-    Integrator, Model, Param, Parameters, PeriodicSolution, SpeedProfile, StartMode, State,
+use compressor_physics::model::paper::{table2, table3::Table3, table5, table6};
+use compressor_physics::model::{
+    modes, presets, simulate, spectrum, steady_rms, Arrangement, Compressor, DampingModel,
+    ExcitationType, Integrator, Param, Parameters, PeriodicSolution, SpeedProfile, StartMode,
+    State,
 };
 use nalgebra::Vector3;
 
@@ -26,7 +27,7 @@ fn relative(a: f64, b: f64) -> f64 {
 
 #[test]
 fn vertical_mode_is_sqrt_4k_over_m() {
-    let model = Model::new(&paper()).unwrap();
+    let model = Compressor::new(&paper()).unwrap();
     let t = Table3::of_preset();
     let expected = (4.0 * t.axial_rate / t.mass).sqrt() / TAU;
     let z = modes(&model).into_iter().find(|m| m.label == "Z").unwrap();
@@ -39,7 +40,7 @@ fn vertical_mode_is_sqrt_4k_over_m() {
 
 #[test]
 fn torsion_mode_is_sqrt_kpsipsi_over_ipsi() {
-    let model = Model::new(&paper()).unwrap();
+    let model = Compressor::new(&paper()).unwrap();
     let k = model.spring.lateral_rate;
     let t = Table3::of_preset();
     let (a, b, l) = (t.a, t.b, t.l);
@@ -54,7 +55,7 @@ fn torsion_mode_is_sqrt_kpsipsi_over_ipsi() {
 
 /// The coupled {X, theta} pair from the 2x2 closed form of docs/model.md §5.
 fn x_theta_pair(params: &Parameters) -> (f64, f64, f64, f64) {
-    let model = Model::new(params).unwrap();
+    let model = Compressor::new(params).unwrap();
     let k = model.spring.lateral_rate;
     let kk = model.spring.axial_rate;
     let (a, b, d) = (model.layout.a, model.layout.b, model.layout.d);
@@ -75,7 +76,7 @@ fn x_theta_pair_matches_closed_form_and_its_invariant() {
         let params = with(paper(), &[(Param::BodyCgHeight, d)]);
         let (f1, f2, fx0, ft0) = x_theta_pair(&params);
         let _ = ft0;
-        let found: Vec<f64> = modes(&Model::new(&params).unwrap())
+        let found: Vec<f64> = modes(&Compressor::new(&params).unwrap())
             .iter()
             .filter(|m| m.label == "X" || m.label == "theta")
             .map(|m| m.frequency)
@@ -86,7 +87,7 @@ fn x_theta_pair_matches_closed_form_and_its_invariant() {
         assert!(relative(found[1], f2) < 1e-10, "d={d}: {found:?} vs {f2}");
         // f1 f2 = f_X0 f_theta0 independently of d, with f_X0 the sway on k'
         // alone and f_theta0 the rocking on the axial rates alone.
-        let model = Model::new(&params).unwrap();
+        let model = Compressor::new(&params).unwrap();
         let (kk, a) = (model.spring.axial_rate, model.layout.a);
         let rocking = (2.0 * kk * 2.0 * a * a / params[Param::BodyIyy]).sqrt() / TAU;
         assert!(relative(f1 * f2, fx0 * rocking) < 1e-12);
@@ -104,7 +105,7 @@ fn stiffness_is_symmetric_positive_definite_and_matches_model_md_terms() {
             (Param::MountL, 0.04),
         ],
     );
-    let model = Model::new(&params).unwrap();
+    let model = Compressor::new(&params).unwrap();
     let kmat = model.stiffness;
     assert!((kmat - kmat.transpose()).abs().max() < 1e-9);
     assert!(kmat.cholesky().is_some());
@@ -133,7 +134,7 @@ fn stiffness_is_symmetric_positive_definite_and_matches_model_md_terms() {
 
 #[test]
 fn static_sag_is_mg_over_4k() {
-    let model = Model::new(&paper()).unwrap();
+    let model = Compressor::new(&paper()).unwrap();
     let t = Table3::of_preset();
     let g = paper()[Param::Gravity];
     let expected = t.mass * g / (4.0 * t.axial_rate);
@@ -153,7 +154,7 @@ fn undamped_free_vibration_conserves_energy_over_1e5_steps() {
             (Param::CrankSpeed, 0.0),
         ],
     );
-    let model = Model::new(&params).unwrap();
+    let model = Compressor::new(&params).unwrap();
     let mut integrator = Integrator::new(&model).unwrap();
     let mut state = State::rest(0.0);
     state.q = nalgebra::Vector6::new(1e-3, -2e-3, 5e-4, 0.01, -0.02, 0.015);
@@ -169,7 +170,7 @@ fn undamped_free_vibration_conserves_energy_over_1e5_steps() {
 
 #[test]
 fn time_domain_rms_from_periodic_start_equals_harmonic_rms() {
-    let model = Model::new(&paper()).unwrap();
+    let model = Compressor::new(&paper()).unwrap();
     let exact = steady_rms(&model).unwrap();
     // One second: 50 whole crank periods sampled at 1 kHz.
     let run = simulate(
@@ -201,7 +202,7 @@ fn time_domain_rms_from_periodic_start_equals_harmonic_rms() {
 fn varying_speed_path_agrees_with_exact_constant_speed_path() {
     // A tiny alpha forces the quadrature path; it must agree with the exact
     // path to far better than the 1e-6 target over 2 s.
-    let model = Model::new(&paper()).unwrap();
+    let model = Compressor::new(&paper()).unwrap();
     let mut exact = Integrator::new(&model).unwrap();
     let mut quad = Integrator::new(&model).unwrap();
     let omega = TAU * 50.0;
@@ -221,7 +222,7 @@ fn varying_speed_path_agrees_with_exact_constant_speed_path() {
 
 #[test]
 fn from_rest_with_damping_converges_to_the_steady_state() {
-    let model = Model::new(&paper()).unwrap();
+    let model = Compressor::new(&paper()).unwrap();
     let exact = steady_rms(&model).unwrap();
     let run = simulate(
         &model,
@@ -254,7 +255,7 @@ fn from_rest_with_damping_converges_to_the_steady_state() {
 
 #[test]
 fn sensor_acceleration_is_cg_acceleration_plus_alpha_cross_r() {
-    let model = Model::new(&paper()).unwrap();
+    let model = Compressor::new(&paper()).unwrap();
     let run = simulate(
         &model,
         SpeedProfile::run_up(50.0, 2.0),
@@ -274,7 +275,7 @@ fn sensor_acceleration_is_cg_acceleration_plus_alpha_cross_r() {
 
 #[test]
 fn paper_preset_reproduces_model_md_figures() {
-    let model = Model::new(&paper()).unwrap();
+    let model = Compressor::new(&paper()).unwrap();
     let found = modes(&model);
     let pair: Vec<f64> = found
         .iter()
@@ -301,7 +302,7 @@ fn transmitted_force_rms_matches_hand_estimate() {
     // Mass-controlled at 50 Hz: the shell feels the springs' force k' u, with
     // u close to the body's displacement F/(m w^2). Check the X force against
     // the exact harmonic computation of K_base q.
-    let model = Model::new(&paper()).unwrap();
+    let model = Compressor::new(&paper()).unwrap();
     let solution = PeriodicSolution::solve(&model, model.omega).unwrap();
     let rms = solution.rms(&model);
     let mut hand = 0.0;
@@ -321,7 +322,7 @@ fn transmitted_force_rms_matches_hand_estimate() {
 
 #[test]
 fn run_up_from_standstill_passes_the_low_modes_and_settles() {
-    let model = Model::new(&paper()).unwrap();
+    let model = Compressor::new(&paper()).unwrap();
     let run = simulate(
         &model,
         SpeedProfile::run_up(50.0, 2.0),
@@ -360,7 +361,7 @@ fn quadrature_test_spectrum_shows_the_first_mode_and_the_drive() {
         paper(),
         &[(Param::ExcitationType, ExcitationType::Quadrature.into())],
     );
-    let model = Model::new(&params).unwrap();
+    let model = Compressor::new(&params).unwrap();
     let run = simulate(
         &model,
         SpeedProfile::Constant(50.0),
@@ -419,19 +420,19 @@ fn invalid_parameters_are_refused_with_their_names() {
             (Param::SpringCoilDiameter, 8e-3),
         ],
     );
-    assert!(Model::new(&design).is_ok());
+    assert!(Compressor::new(&design).is_ok());
     // d >= D cannot be reached within Table 4's ranges, so check the rule directly.
     let crank = with(
         paper(),
         &[(Param::CrankRadius, 0.05), (Param::CrankRodLength, 0.04)],
     );
-    let err = Model::new(&crank).unwrap_err().to_string();
+    let err = Compressor::new(&crank).unwrap_err().to_string();
     assert!(
         err.contains("crank.rodLength") && err.contains("crank.radius"),
         "{err}"
     );
     let inertia = with(paper(), &[(Param::BodyIxy, 0.02)]);
-    let err = Model::new(&inertia).unwrap_err().to_string();
+    let err = Compressor::new(&inertia).unwrap_err().to_string();
     assert!(err.contains("positive definite"), "{err}");
     let unstable = with(
         paper(),
@@ -440,7 +441,7 @@ fn invalid_parameters_are_refused_with_their_names() {
             (Param::BodyCgHeight, 0.9),
         ],
     );
-    assert!(Model::new(&unstable)
+    assert!(Compressor::new(&unstable)
         .unwrap_err()
         .to_string()
         .contains("unstable"));
@@ -450,7 +451,7 @@ fn invalid_parameters_are_refused_with_their_names() {
 
 #[test]
 fn presets_are_complete_and_paper_design_uses_the_wire() {
-    let model = Model::new(&presets::load("paper-design").unwrap()).unwrap();
+    let model = Compressor::new(&presets::load("paper-design").unwrap()).unwrap();
     let details = model.spring.design.unwrap();
     assert!((model.spring.axial_rate - 3853.0).abs() < 1.0);
     let initial = table5::INITIAL;
@@ -472,7 +473,7 @@ fn presets_are_complete_and_paper_design_uses_the_wire() {
 fn far_above_resonance_the_sensor_follows_the_mass_line() {
     // At high speed the springs stop mattering: q'' -> M^-1 T_F^T F, so the
     // objective approaches the rigid free-body value within (f_n / f)^2.
-    let model = Model::new(&paper()).unwrap();
+    let model = Compressor::new(&paper()).unwrap();
     let f = 500.0;
     let fast = model.with_omega(TAU * f);
     let minv = model.mass.try_inverse().unwrap();
