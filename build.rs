@@ -1,71 +1,40 @@
-//! Build script: turns each model's variable table
-//! (`src/fmi2/models/*_variables.rs`) into `<Model>.xml` and `<Model>.guid`
-//! in OUT_DIR, and restricts the cdylib's exports to the `fmi2*` functions.
+//! Build script: turns each block's variable table and structure
+//! (`compressor_physics::blocks`, a build-dependency) into `<Model>.xml` and
+//! `<Model>.guid` in OUT_DIR, and restricts the cdylib's exports to the
+//! `fmi2*` functions.
 //!
-//! The table, the parameter table and the presets are compiled here from the
-//! same files the library uses, so there is one source of truth.
+//! The description declares both interfaces, Model Exchange and
+//! Co-Simulation, over the same variables. Its GUID is the first 128 bits of
+//! the SHA-256 of the description written with a placeholder GUID: the same
+//! interface gives the same GUID, any change a new one.
 
-// The included files also serve the library: not all they define is used here.
-#![allow(dead_code, unused_imports)]
-
-#[path = "src/fmi2/models/compressor_variables.rs"]
-mod fmi2_compressor_variables;
-#[path = "src/fmi2/models/coupled_variables.rs"]
-mod fmi2_coupled_variables;
-#[path = "src/fmi2/description.rs"]
-mod fmi2_description;
-#[path = "src/fmi2/models/drive_variables.rs"]
-mod fmi2_drive_variables;
-#[path = "src/fmi2/fingerprint.rs"]
-mod fmi2_fingerprint;
-#[path = "src/fmi2/models/rows.rs"]
-mod fmi2_rows;
-#[path = "src/fmi2/models/shell_variables.rs"]
-mod fmi2_shell_variables;
-#[path = "src/fmi2/models/sources.rs"]
-mod fmi2_sources;
-#[path = "src/fmi2/table.rs"]
-mod fmi2_table;
-
-mod fmi2 {
-    pub(crate) use crate::fmi2_description as description;
-    pub(crate) use crate::fmi2_fingerprint as fingerprint;
-    pub(crate) use crate::fmi2_table as table;
-    pub(crate) mod models {
-        pub(crate) use crate::fmi2_rows as rows;
-        pub(crate) use crate::fmi2_sources as sources;
-    }
-}
-
+use std::io;
 use std::path::PathBuf;
 
+use compressor_physics::blocks::compressor_drive::CompressorDrive;
+use compressor_physics::blocks::compressor_in_shell::CompressorInShell;
+use compressor_physics::blocks::compressor_shell::CompressorShell;
+use compressor_physics::blocks::compressor_suspension::CompressorSuspension;
+use compressor_physics::blocks::structure::{structure, Layout, Structure, Unknown};
+use compressor_physics::blocks::table::{base_unit_attributes, LOG_CATEGORIES};
+use compressor_physics::blocks::{Block, Interface, Role, UnitDefinition, ValueType, Variable};
+use compressor_physics::model::params::Enumeration;
+use quick_xml::events::{BytesDecl, Event};
+use quick_xml::Writer;
+use sha2::{Digest, Sha256};
+
+/// What the description holds in place of the GUID while it is hashed.
+const GUID_PLACEHOLDER: &str = "{00000000-0000-0000-0000-000000000000}";
+
 fn main() {
-    for path in [
-        "src/fmi2/description.rs",
-        "src/fmi2/fingerprint.rs",
-        "src/fmi2/table.rs",
-        "src/fmi2/models/compressor_variables.rs",
-        "src/fmi2/models/coupled_variables.rs",
-        "src/fmi2/models/drive_variables.rs",
-        "src/fmi2/models/rows.rs",
-        "src/fmi2/models/shell_variables.rs",
-        "src/fmi2/models/sources.rs",
-    ] {
-        println!("cargo:rerun-if-changed={path}");
-    }
+    println!("cargo:rerun-if-changed=build.rs");
     let out = PathBuf::from(std::env::var("OUT_DIR").expect("cargo sets OUT_DIR"));
-    // One description per model; `src/fmi2/models/mod.rs` includes them.
     let written = [
-        fmi2_compressor_variables::interface(),
-        fmi2_shell_variables::interface(),
-        fmi2_coupled_variables::interface(),
-        fmi2_drive_variables::interface(),
-    ]
-    .map(|interface| {
-        let (xml, guid) = fmi2::description::model_description(&interface)
-            .expect("model description is writable");
-        (interface.identifier, xml, guid)
-    });
+        description::<CompressorSuspension>(Layout::linear::<CompressorSuspension, 12, 6, 3, 12>()),
+        description::<CompressorShell>(Layout::linear::<CompressorShell, 12, 6, 6, 6>()),
+        description::<CompressorInShell>(Layout::linear::<CompressorInShell, 24, 0, 9, 0>()),
+        description::<CompressorDrive>(Layout::explicit(CompressorDrive::value_dependencies)),
+    ];
     for (identifier, xml, guid) in written {
         std::fs::write(out.join(format!("{identifier}.xml")), xml).expect("OUT_DIR is writable");
         std::fs::write(out.join(format!("{identifier}.guid")), guid).expect("OUT_DIR is writable");
@@ -86,4 +55,265 @@ fn main() {
         );
         println!("cargo:rustc-cdylib-link-arg=-Wl,-z,nodelete");
     }
+}
+
+/// The identifier, description and GUID of block `B`.
+fn description<B: Block>(layout: Layout<B::Value>) -> (&'static str, String, String) {
+    let interface = B::interface();
+    let structure = structure(&interface.variables, &layout);
+    let text = write(interface, &structure, GUID_PLACEHOLDER).expect("the description is writable");
+    let guid = guid_of(&text);
+    (
+        interface.identifier,
+        text.replacen(GUID_PLACEHOLDER, &guid, 1),
+        guid,
+    )
+}
+
+/// The GUID of a description written with [`GUID_PLACEHOLDER`], formatted
+/// as `{8-4-4-4-12}`.
+fn guid_of(text_with_placeholder: &str) -> String {
+    let digest = Sha256::digest(text_with_placeholder.as_bytes());
+    let hex: String = digest[..16].iter().map(|b| format!("{b:02x}")).collect();
+    format!(
+        "{{{}-{}-{}-{}-{}}}",
+        &hex[0..8],
+        &hex[8..12],
+        &hex[12..16],
+        &hex[16..20],
+        &hex[20..32]
+    )
+}
+
+fn number(value: f64) -> String {
+    format!("{value}")
+}
+
+/// The attributes every interface element shares.
+fn common_flags(identifier: &str) -> [(&str, &str); 6] {
+    [
+        ("modelIdentifier", identifier),
+        ("needsExecutionTool", "false"),
+        ("canBeInstantiatedOnlyOncePerProcess", "false"),
+        ("canNotUseMemoryManagementFunctions", "true"),
+        ("canGetAndSetFMUstate", "true"),
+        ("canSerializeFMUstate", "true"),
+    ]
+}
+
+fn write<V: Copy + PartialEq + 'static>(
+    interface: &Interface<Role<V>>,
+    structure: &Structure,
+    guid: &str,
+) -> io::Result<String> {
+    let capabilities = interface.capabilities;
+    let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
+    w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
+    let derivative_order = capabilities.max_output_derivative_order.to_string();
+    w.create_element("fmiModelDescription")
+        .with_attribute(("fmiVersion", "2.0"))
+        .with_attribute(("modelName", interface.identifier))
+        .with_attribute(("guid", guid))
+        .with_attribute(("description", interface.description))
+        .with_attribute(("generationTool", "compressor-suspension build.rs"))
+        .with_attribute(("variableNamingConvention", "structured"))
+        .with_attribute(("numberOfEventIndicators", "0"))
+        .write_inner_content(|w| {
+            w.create_element("ModelExchange")
+                .with_attributes(common_flags(interface.identifier))
+                .with_attribute(("completedIntegratorStepNotNeeded", "true"))
+                .with_attribute(("providesDirectionalDerivative", "true"))
+                .write_empty()?;
+            w.create_element("CoSimulation")
+                .with_attributes(common_flags(interface.identifier))
+                .with_attribute(("canHandleVariableCommunicationStepSize", "true"))
+                .with_attribute((
+                    "canInterpolateInputs",
+                    if capabilities.can_interpolate_inputs {
+                        "true"
+                    } else {
+                        "false"
+                    },
+                ))
+                .with_attribute(("maxOutputDerivativeOrder", derivative_order.as_str()))
+                .with_attribute(("canRunAsynchronuously", "false"))
+                .with_attribute(("providesDirectionalDerivative", "true"))
+                .write_empty()?;
+            write_units(w, &interface.units)?;
+            write_types(w, interface.enumerations)?;
+            w.create_element("LogCategories").write_inner_content(|w| {
+                for (name, description) in LOG_CATEGORIES {
+                    w.create_element("Category")
+                        .with_attribute(("name", *name))
+                        .with_attribute(("description", *description))
+                        .write_empty()?;
+                }
+                Ok(())
+            })?;
+            w.create_element("DefaultExperiment")
+                .with_attribute(("startTime", "0"))
+                .with_attribute(("stopTime", number(capabilities.stop_time).as_str()))
+                .with_attribute(("stepSize", "0.001"))
+                .write_empty()?;
+            w.create_element("ModelVariables")
+                .write_inner_content(|w| {
+                    for (index, v) in interface.variables.iter().enumerate() {
+                        write_variable(w, index, v, structure.derivative_of(index))?;
+                    }
+                    Ok(())
+                })?;
+            write_structure(w, structure)
+        })?;
+    let mut text = String::from_utf8(w.into_inner()).map_err(io::Error::other)?;
+    text.push('\n');
+    Ok(text)
+}
+
+fn write_units(w: &mut Writer<Vec<u8>>, units: &[UnitDefinition]) -> io::Result<()> {
+    w.create_element("UnitDefinitions")
+        .write_inner_content(|w| {
+            for unit in units {
+                let (name, _, displays) = unit;
+                w.create_element("Unit")
+                    .with_attribute(("name", *name))
+                    .write_inner_content(|w| {
+                        let mut base = w.create_element("BaseUnit");
+                        for (key, exponent) in base_unit_attributes(unit) {
+                            base = base.with_attribute((key, exponent.as_str()));
+                        }
+                        base.write_empty()?;
+                        for (display, factor) in *displays {
+                            w.create_element("DisplayUnit")
+                                .with_attribute(("name", *display))
+                                .with_attribute(("factor", number(*factor).as_str()))
+                                .write_empty()?;
+                        }
+                        Ok(())
+                    })?;
+            }
+            Ok(())
+        })?;
+    Ok(())
+}
+
+fn write_types(w: &mut Writer<Vec<u8>>, enumerations: &[&Enumeration]) -> io::Result<()> {
+    // The schema wants at least one type in a <TypeDefinitions>.
+    if enumerations.is_empty() {
+        return Ok(());
+    }
+    w.create_element("TypeDefinitions")
+        .write_inner_content(|w| {
+            for e in enumerations {
+                w.create_element("SimpleType")
+                    .with_attribute(("name", e.type_name))
+                    .write_inner_content(|w| {
+                        w.create_element("Enumeration").write_inner_content(|w| {
+                            for (i, (name, description)) in e.items.iter().enumerate() {
+                                w.create_element("Item")
+                                    .with_attribute(("name", *name))
+                                    .with_attribute((
+                                        "value",
+                                        (e.first + i as i32).to_string().as_str(),
+                                    ))
+                                    .with_attribute(("description", *description))
+                                    .write_empty()?;
+                            }
+                            Ok(())
+                        })?;
+                        Ok(())
+                    })?;
+            }
+            Ok(())
+        })?;
+    Ok(())
+}
+
+fn write_variable<S: 'static>(
+    w: &mut Writer<Vec<u8>>,
+    index: usize,
+    v: &Variable<S>,
+    derivative_of: Option<usize>,
+) -> io::Result<()> {
+    let reference = index.to_string();
+    let mut element = w
+        .create_element("ScalarVariable")
+        .with_attribute(("name", v.name))
+        .with_attribute(("valueReference", reference.as_str()))
+        .with_attribute(("description", v.description))
+        .with_attribute(("causality", v.causality.as_str()))
+        .with_attribute(("variability", v.variability.as_str()));
+    if let Some(initial) = v.initial() {
+        element = element.with_attribute(("initial", initial));
+    }
+    element.write_inner_content(|w| {
+        let (tag, declared) = match v.value_type {
+            ValueType::Real => ("Real", None),
+            ValueType::Integer => ("Integer", None),
+            ValueType::Boolean => ("Boolean", None),
+            ValueType::Enumeration(e) => ("Enumeration", Some(e.type_name)),
+        };
+        let mut inner = w.create_element(tag);
+        if let Some(declared) = declared {
+            inner = inner.with_attribute(("declaredType", declared));
+        }
+        if !v.unit.is_empty() {
+            inner = inner.with_attribute(("unit", v.unit));
+        }
+        if let Some(display) = v.display_unit {
+            inner = inner.with_attribute(("displayUnit", display));
+        }
+        if let (Some((min, max)), ValueType::Real | ValueType::Integer) = (v.range, v.value_type) {
+            inner = inner
+                .with_attribute(("min", number(min).as_str()))
+                .with_attribute(("max", number(max).as_str()));
+        }
+        if let Some(start) = v.start {
+            let text = match v.value_type {
+                ValueType::Boolean => (start != 0.0).to_string(),
+                ValueType::Real => number(start),
+                ValueType::Integer | ValueType::Enumeration(_) => format!("{}", start as i64),
+            };
+            inner = inner.with_attribute(("start", text.as_str()));
+        }
+        // The state this variable is the derivative of (indices are 1-based).
+        let derivative = derivative_of.map(|state| (state + 1).to_string());
+        if let Some(state) = &derivative {
+            inner = inner.with_attribute(("derivative", state.as_str()));
+        }
+        inner.write_empty()?;
+        Ok(())
+    })?;
+    Ok(())
+}
+
+/// `<Unknown>` elements of `list`, indices and dependencies 1-based.
+fn write_unknowns(w: &mut Writer<Vec<u8>>, tag: &str, list: &[Unknown]) -> io::Result<()> {
+    w.create_element(tag).write_inner_content(|w| {
+        for unknown in list {
+            let dependencies = unknown
+                .dependencies
+                .iter()
+                .map(|i| (i + 1).to_string())
+                .collect::<Vec<_>>()
+                .join(" ");
+            w.create_element("Unknown")
+                .with_attribute(("index", (unknown.index + 1).to_string().as_str()))
+                .with_attribute(("dependencies", dependencies.as_str()))
+                .write_empty()?;
+        }
+        Ok(())
+    })?;
+    Ok(())
+}
+
+fn write_structure(w: &mut Writer<Vec<u8>>, structure: &Structure) -> io::Result<()> {
+    w.create_element("ModelStructure")
+        .write_inner_content(|w| {
+            write_unknowns(w, "Outputs", &structure.outputs)?;
+            if !structure.derivatives.is_empty() {
+                write_unknowns(w, "Derivatives", &structure.derivatives)?;
+            }
+            write_unknowns(w, "InitialUnknowns", &structure.initial_unknowns)
+        })?;
+    Ok(())
 }

@@ -1,6 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="CompressorDrive" guid="{853aa7d9-69ec-7ef0-5fa3-b86b7f637e07}" description="Drive of a hermetic refrigerator compressor: the thermostat&apos;s on/off cycle as crank speed (start ramp, running, exponential coast-down), with its time derivative" generationTool="compressor-suspension build.rs" variableNamingConvention="structured" numberOfEventIndicators="0">
-  <CoSimulation modelIdentifier="CompressorDrive" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+<fmiModelDescription fmiVersion="2.0" modelName="CompressorDrive" guid="{b897c2ee-fca4-64ea-aa64-26cc025b4f87}" description="Drive of a hermetic refrigerator compressor: the thermostat&apos;s on/off cycle as crank speed (start ramp, running, exponential coast-down), with its time derivative" generationTool="compressor-suspension build.rs" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <ModelExchange modelIdentifier="CompressorDrive" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" completedIntegratorStepNotNeeded="true" providesDirectionalDerivative="true"/>
+  <CoSimulation modelIdentifier="CompressorDrive" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="s">
       <BaseUnit s="1"/>
@@ -17,6 +18,7 @@
     <Category name="logStatusError" description="errors: refused calls and values, failed steps"/>
     <Category name="logStatusWarning" description="warnings"/>
     <Category name="logCalls" description="the name of every FMI call on an instance (debug)"/>
+    <Category name="logEvents" description="time events of Model Exchange (debug)"/>
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="9" stepSize="0.001"/>
   <ModelVariables>
@@ -44,18 +46,18 @@
     <ScalarVariable name="crank.speed" valueReference="7" description="Crank speed of the thermostat cycle (connect to the compressor&apos;s crank.speed input)" causality="output" variability="continuous" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="crank.speedRate" valueReference="8" description="Time derivative of crank.speed (right-continuous at the switches)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="crank.speedRate" valueReference="8" description="Time derivative of crank.speed (right-continuous at the switches; connect to the compressor&apos;s crank.speedRate input)" causality="output" variability="continuous" initial="calculated">
       <Real unit="Hz/s"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="8" dependencies=""/>
-      <Unknown index="9" dependencies=""/>
+      <Unknown index="8" dependencies="1"/>
+      <Unknown index="9" dependencies="1"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="8"/>
-      <Unknown index="9"/>
+      <Unknown index="8" dependencies="2 3 4 5 6 7"/>
+      <Unknown index="9" dependencies="2 3 4 5 6 7"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,6 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="CompressorInShell" guid="{03ad975b-af0f-6b27-b1c5-71364bfbc849}" description="Hermetic refrigerator compressor on four helical springs in its shell on four rubber grommets to the cabinet: the coupled 12-DoF system, slider-crank and unbalance excitation, exact linear time integration" generationTool="compressor-suspension build.rs" variableNamingConvention="structured" numberOfEventIndicators="0">
-  <CoSimulation modelIdentifier="CompressorInShell" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+<fmiModelDescription fmiVersion="2.0" modelName="CompressorInShell" guid="{684bcba7-329e-d491-cd83-4843ccad16c8}" description="Hermetic refrigerator compressor on four helical springs in its shell on four rubber grommets to the cabinet: the coupled 12-DoF system, slider-crank and unbalance excitation, exact linear time integration" generationTool="compressor-suspension build.rs" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <ModelExchange modelIdentifier="CompressorInShell" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" completedIntegratorStepNotNeeded="true" providesDirectionalDerivative="true"/>
+  <CoSimulation modelIdentifier="CompressorInShell" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="kg">
       <BaseUnit kg="1"/>
@@ -54,6 +55,27 @@
     <Unit name="rad/s2">
       <BaseUnit s="-2" rad="1"/>
     </Unit>
+    <Unit name="Hz/s">
+      <BaseUnit s="-2"/>
+    </Unit>
+    <Unit name="m2/s3">
+      <BaseUnit m="2" s="-3"/>
+    </Unit>
+    <Unit name="N2.s">
+      <BaseUnit kg="2" m="2" s="-3"/>
+    </Unit>
+    <Unit name="N2.m2.s">
+      <BaseUnit kg="2" m="4" s="-3"/>
+    </Unit>
+    <Unit name="m2/s4">
+      <BaseUnit m="2" s="-4"/>
+    </Unit>
+    <Unit name="N2">
+      <BaseUnit kg="2" m="2" s="-4"/>
+    </Unit>
+    <Unit name="N2.m2">
+      <BaseUnit kg="2" m="4" s="-4"/>
+    </Unit>
   </UnitDefinitions>
   <TypeDefinitions>
     <SimpleType name="Arrangement">
@@ -104,6 +126,7 @@
     <Category name="logStatusError" description="errors: refused calls and values, failed steps"/>
     <Category name="logStatusWarning" description="warnings"/>
     <Category name="logCalls" description="the name of every FMI call on an instance (debug)"/>
+    <Category name="logEvents" description="time events of Model Exchange (debug)"/>
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="1" stepSize="0.001"/>
   <ModelVariables>
@@ -360,22 +383,22 @@
       <Real unit="m/s2"/>
     </ScalarVariable>
     <ScalarVariable name="cg.ax" valueReference="84" description="CG acceleration along X" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s2"/>
+      <Real unit="m/s2" derivative="97"/>
     </ScalarVariable>
     <ScalarVariable name="cg.ay" valueReference="85" description="CG acceleration along Y" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s2"/>
+      <Real unit="m/s2" derivative="98"/>
     </ScalarVariable>
     <ScalarVariable name="cg.az" valueReference="86" description="CG acceleration along Z" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s2"/>
+      <Real unit="m/s2" derivative="99"/>
     </ScalarVariable>
     <ScalarVariable name="cg.alphaX" valueReference="87" description="Angular acceleration about X" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s2"/>
+      <Real unit="rad/s2" derivative="100"/>
     </ScalarVariable>
     <ScalarVariable name="cg.alphaY" valueReference="88" description="Angular acceleration about Y" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s2"/>
+      <Real unit="rad/s2" derivative="101"/>
     </ScalarVariable>
     <ScalarVariable name="cg.alphaZ" valueReference="89" description="Angular acceleration about Z" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s2"/>
+      <Real unit="rad/s2" derivative="102"/>
     </ScalarVariable>
     <ScalarVariable name="cg.x" valueReference="90" description="CG displacement along X from static equilibrium" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
@@ -396,22 +419,22 @@
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="cg.vx" valueReference="96" description="CG velocity along X" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s" displayUnit="mm/s"/>
+      <Real unit="m/s" displayUnit="mm/s" derivative="91"/>
     </ScalarVariable>
     <ScalarVariable name="cg.vy" valueReference="97" description="CG velocity along Y" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s" displayUnit="mm/s"/>
+      <Real unit="m/s" displayUnit="mm/s" derivative="92"/>
     </ScalarVariable>
     <ScalarVariable name="cg.vz" valueReference="98" description="CG velocity along Z" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s" displayUnit="mm/s"/>
+      <Real unit="m/s" displayUnit="mm/s" derivative="93"/>
     </ScalarVariable>
     <ScalarVariable name="cg.omegaX" valueReference="99" description="Angular velocity about X" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+      <Real unit="rad/s" derivative="94"/>
     </ScalarVariable>
     <ScalarVariable name="cg.omegaY" valueReference="100" description="Angular velocity about Y" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+      <Real unit="rad/s" derivative="95"/>
     </ScalarVariable>
     <ScalarVariable name="cg.omegaZ" valueReference="101" description="Angular velocity about Z" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+      <Real unit="rad/s" derivative="96"/>
     </ScalarVariable>
     <ScalarVariable name="base.Fx" valueReference="102" description="Force on the shell through the springs along X" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
@@ -468,22 +491,22 @@
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="shell.vx" valueReference="120" description="Shell velocity at B along X" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s" displayUnit="mm/s"/>
+      <Real unit="m/s" displayUnit="mm/s" derivative="115"/>
     </ScalarVariable>
     <ScalarVariable name="shell.vy" valueReference="121" description="Shell velocity at B along Y" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s" displayUnit="mm/s"/>
+      <Real unit="m/s" displayUnit="mm/s" derivative="116"/>
     </ScalarVariable>
     <ScalarVariable name="shell.vz" valueReference="122" description="Shell velocity at B along Z" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s" displayUnit="mm/s"/>
+      <Real unit="m/s" displayUnit="mm/s" derivative="117"/>
     </ScalarVariable>
     <ScalarVariable name="shell.omegaX" valueReference="123" description="Shell angular velocity about X" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+      <Real unit="rad/s" derivative="118"/>
     </ScalarVariable>
     <ScalarVariable name="shell.omegaY" valueReference="124" description="Shell angular velocity about Y" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+      <Real unit="rad/s" derivative="119"/>
     </ScalarVariable>
     <ScalarVariable name="shell.omegaZ" valueReference="125" description="Shell angular velocity about Z" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+      <Real unit="rad/s" derivative="120"/>
     </ScalarVariable>
     <ScalarVariable name="shellSensor.ax" valueReference="126" description="Shell sensor acceleration along X" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
@@ -533,18 +556,99 @@
     <ScalarVariable name="rms.cabinet.F" valueReference="141" description="sqrt(rms.cabinet.Fx^2 + rms.cabinet.Fy^2 + rms.cabinet.Fz^2)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
+    <ScalarVariable name="crank.speedRate" valueReference="142" description="Rate of crank.speed (connect the drive&apos;s crank.speedRate): the crank&apos;s angular acceleration over 2 pi, which enters the piston and unbalance forces" causality="input" variability="continuous">
+      <Real unit="Hz/s" min="-1000000000" max="1000000000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="shell.ax" valueReference="143" description="Shell acceleration at B along X" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="121"/>
+    </ScalarVariable>
+    <ScalarVariable name="shell.ay" valueReference="144" description="Shell acceleration at B along Y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="122"/>
+    </ScalarVariable>
+    <ScalarVariable name="shell.az" valueReference="145" description="Shell acceleration at B along Z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="123"/>
+    </ScalarVariable>
+    <ScalarVariable name="shell.alphaX" valueReference="146" description="Shell angular acceleration about X" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="124"/>
+    </ScalarVariable>
+    <ScalarVariable name="shell.alphaY" valueReference="147" description="Shell angular acceleration about Y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="125"/>
+    </ScalarVariable>
+    <ScalarVariable name="shell.alphaZ" valueReference="148" description="Shell angular acceleration about Z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="126"/>
+    </ScalarVariable>
+    <ScalarVariable name="crank.rotation" valueReference="149" description="Crank angle turned since the start: the continuous state behind crank.angle (which is it modulo 2 pi)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(crank.rotation)" valueReference="150" description="Rate of crank.rotation: 2 pi crank.speed" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="150"/>
+    </ScalarVariable>
+    <ScalarVariable name="rms.integral.x" valueReference="151" description="Integral of the square of the output its name follows, since rms.startTime: the continuous state behind the running RMS" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m2/s3"/>
+    </ScalarVariable>
+    <ScalarVariable name="rms.integral.y" valueReference="152" description="Integral of the square of the output its name follows, since rms.startTime: the continuous state behind the running RMS" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m2/s3"/>
+    </ScalarVariable>
+    <ScalarVariable name="rms.integral.z" valueReference="153" description="Integral of the square of the output its name follows, since rms.startTime: the continuous state behind the running RMS" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m2/s3"/>
+    </ScalarVariable>
+    <ScalarVariable name="rms.integral.cabinet.Fx" valueReference="154" description="Integral of the square of the output its name follows, since rms.startTime: the continuous state behind the running RMS" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N2.s"/>
+    </ScalarVariable>
+    <ScalarVariable name="rms.integral.cabinet.Fy" valueReference="155" description="Integral of the square of the output its name follows, since rms.startTime: the continuous state behind the running RMS" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N2.s"/>
+    </ScalarVariable>
+    <ScalarVariable name="rms.integral.cabinet.Fz" valueReference="156" description="Integral of the square of the output its name follows, since rms.startTime: the continuous state behind the running RMS" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N2.s"/>
+    </ScalarVariable>
+    <ScalarVariable name="rms.integral.cabinet.Mx" valueReference="157" description="Integral of the square of the output its name follows, since rms.startTime: the continuous state behind the running RMS" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N2.m2.s"/>
+    </ScalarVariable>
+    <ScalarVariable name="rms.integral.cabinet.My" valueReference="158" description="Integral of the square of the output its name follows, since rms.startTime: the continuous state behind the running RMS" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N2.m2.s"/>
+    </ScalarVariable>
+    <ScalarVariable name="rms.integral.cabinet.Mz" valueReference="159" description="Integral of the square of the output its name follows, since rms.startTime: the continuous state behind the running RMS" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N2.m2.s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(rms.integral.x)" valueReference="160" description="Rate of the square integral: the squared output after rms.startTime, 0 before" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m2/s4" derivative="152"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(rms.integral.y)" valueReference="161" description="Rate of the square integral: the squared output after rms.startTime, 0 before" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m2/s4" derivative="153"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(rms.integral.z)" valueReference="162" description="Rate of the square integral: the squared output after rms.startTime, 0 before" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m2/s4" derivative="154"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(rms.integral.cabinet.Fx)" valueReference="163" description="Rate of the square integral: the squared output after rms.startTime, 0 before" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N2" derivative="155"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(rms.integral.cabinet.Fy)" valueReference="164" description="Rate of the square integral: the squared output after rms.startTime, 0 before" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N2" derivative="156"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(rms.integral.cabinet.Fz)" valueReference="165" description="Rate of the square integral: the squared output after rms.startTime, 0 before" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N2" derivative="157"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(rms.integral.cabinet.Mx)" valueReference="166" description="Rate of the square integral: the squared output after rms.startTime, 0 before" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N2.m2" derivative="158"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(rms.integral.cabinet.My)" valueReference="167" description="Rate of the square integral: the squared output after rms.startTime, 0 before" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N2.m2" derivative="159"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(rms.integral.cabinet.Mz)" valueReference="168" description="Rate of the square integral: the squared output after rms.startTime, 0 before" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N2.m2" derivative="160"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="82" dependencies="38"/>
-      <Unknown index="83" dependencies="38"/>
-      <Unknown index="84" dependencies="38"/>
-      <Unknown index="85" dependencies="38"/>
-      <Unknown index="86" dependencies="38"/>
-      <Unknown index="87" dependencies="38"/>
-      <Unknown index="88" dependencies="38"/>
-      <Unknown index="89" dependencies="38"/>
-      <Unknown index="90" dependencies="38"/>
+      <Unknown index="82" dependencies="38 91 92 93 94 95 96 97 98 99 100 101 102 115 116 117 118 119 120 121 122 123 124 125 126 143 150"/>
+      <Unknown index="83" dependencies="38 91 92 93 94 95 96 97 98 99 100 101 102 115 116 117 118 119 120 121 122 123 124 125 126 143 150"/>
+      <Unknown index="84" dependencies="38 91 92 93 94 95 96 97 98 99 100 101 102 115 116 117 118 119 120 121 122 123 124 125 126 143 150"/>
+      <Unknown index="85" dependencies="38 91 92 93 94 95 96 97 98 99 100 101 102 115 116 117 118 119 120 121 122 123 124 125 126 143 150"/>
+      <Unknown index="86" dependencies="38 91 92 93 94 95 96 97 98 99 100 101 102 115 116 117 118 119 120 121 122 123 124 125 126 143 150"/>
+      <Unknown index="87" dependencies="38 91 92 93 94 95 96 97 98 99 100 101 102 115 116 117 118 119 120 121 122 123 124 125 126 143 150"/>
+      <Unknown index="88" dependencies="38 91 92 93 94 95 96 97 98 99 100 101 102 115 116 117 118 119 120 121 122 123 124 125 126 143 150"/>
+      <Unknown index="89" dependencies="38 91 92 93 94 95 96 97 98 99 100 101 102 115 116 117 118 119 120 121 122 123 124 125 126 143 150"/>
+      <Unknown index="90" dependencies="38 91 92 93 94 95 96 97 98 99 100 101 102 115 116 117 118 119 120 121 122 123 124 125 126 143 150"/>
       <Unknown index="91" dependencies=""/>
       <Unknown index="92" dependencies=""/>
       <Unknown index="93" dependencies=""/>
@@ -557,18 +661,18 @@
       <Unknown index="100" dependencies=""/>
       <Unknown index="101" dependencies=""/>
       <Unknown index="102" dependencies=""/>
-      <Unknown index="103" dependencies=""/>
-      <Unknown index="104" dependencies=""/>
-      <Unknown index="105" dependencies=""/>
-      <Unknown index="106" dependencies=""/>
-      <Unknown index="107" dependencies=""/>
-      <Unknown index="108" dependencies=""/>
-      <Unknown index="109" dependencies=""/>
-      <Unknown index="110" dependencies=""/>
-      <Unknown index="111" dependencies=""/>
-      <Unknown index="112" dependencies=""/>
-      <Unknown index="113" dependencies=""/>
-      <Unknown index="114" dependencies=""/>
+      <Unknown index="103" dependencies="91 92 93 94 95 96 97 98 99 100 101 102 115 116 117 118 119 120 121 122 123 124 125 126"/>
+      <Unknown index="104" dependencies="91 92 93 94 95 96 97 98 99 100 101 102 115 116 117 118 119 120 121 122 123 124 125 126"/>
+      <Unknown index="105" dependencies="91 92 93 94 95 96 97 98 99 100 101 102 115 116 117 118 119 120 121 122 123 124 125 126"/>
+      <Unknown index="106" dependencies="91 92 93 94 95 96 97 98 99 100 101 102 115 116 117 118 119 120 121 122 123 124 125 126"/>
+      <Unknown index="107" dependencies="91 92 93 94 95 96 97 98 99 100 101 102 115 116 117 118 119 120 121 122 123 124 125 126"/>
+      <Unknown index="108" dependencies="91 92 93 94 95 96 97 98 99 100 101 102 115 116 117 118 119 120 121 122 123 124 125 126"/>
+      <Unknown index="109" dependencies="1 152"/>
+      <Unknown index="110" dependencies="1 153"/>
+      <Unknown index="111" dependencies="1 154"/>
+      <Unknown index="112" dependencies="1 152 153 154"/>
+      <Unknown index="113" dependencies="150"/>
+      <Unknown index="114" dependencies="91 92 93 94 95 96"/>
       <Unknown index="115" dependencies=""/>
       <Unknown index="116" dependencies=""/>
       <Unknown index="117" dependencies=""/>
@@ -581,15 +685,140 @@
       <Unknown index="124" dependencies=""/>
       <Unknown index="125" dependencies=""/>
       <Unknown index="126" dependencies=""/>
-      <Unknown index="127" dependencies=""/>
-      <Unknown index="128" dependencies=""/>
-      <Unknown index="129" dependencies=""/>
-      <Unknown index="130" dependencies=""/>
-      <Unknown index="131" dependencies=""/>
-      <Unknown index="132" dependencies=""/>
-      <Unknown index="133" dependencies=""/>
-      <Unknown index="134" dependencies=""/>
-      <Unknown index="135" dependencies=""/>
+      <Unknown index="127" dependencies="91 92 93 94 95 96 97 98 99 100 101 102 115 116 117 118 119 120 121 122 123 124 125 126"/>
+      <Unknown index="128" dependencies="91 92 93 94 95 96 97 98 99 100 101 102 115 116 117 118 119 120 121 122 123 124 125 126"/>
+      <Unknown index="129" dependencies="91 92 93 94 95 96 97 98 99 100 101 102 115 116 117 118 119 120 121 122 123 124 125 126"/>
+      <Unknown index="130" dependencies="115 116 117 118 119 120 121 122 123 124 125 126"/>
+      <Unknown index="131" dependencies="115 116 117 118 119 120 121 122 123 124 125 126"/>
+      <Unknown index="132" dependencies="115 116 117 118 119 120 121 122 123 124 125 126"/>
+      <Unknown index="133" dependencies="115 116 117 118 119 120 121 122 123 124 125 126"/>
+      <Unknown index="134" dependencies="115 116 117 118 119 120 121 122 123 124 125 126"/>
+      <Unknown index="135" dependencies="115 116 117 118 119 120 121 122 123 124 125 126"/>
+      <Unknown index="136" dependencies="1 155"/>
+      <Unknown index="137" dependencies="1 156"/>
+      <Unknown index="138" dependencies="1 157"/>
+      <Unknown index="139" dependencies="1 158"/>
+      <Unknown index="140" dependencies="1 159"/>
+      <Unknown index="141" dependencies="1 160"/>
+      <Unknown index="142" dependencies="1 155 156 157"/>
+      <Unknown index="144" dependencies="91 92 93 94 95 96 97 98 99 100 101 102 115 116 117 118 119 120 121 122 123 124 125 126"/>
+      <Unknown index="145" dependencies="91 92 93 94 95 96 97 98 99 100 101 102 115 116 117 118 119 120 121 122 123 124 125 126"/>
+      <Unknown index="146" dependencies="91 92 93 94 95 96 97 98 99 100 101 102 115 116 117 118 119 120 121 122 123 124 125 126"/>
+      <Unknown index="147" dependencies="91 92 93 94 95 96 97 98 99 100 101 102 115 116 117 118 119 120 121 122 123 124 125 126"/>
+      <Unknown index="148" dependencies="91 92 93 94 95 96 97 98 99 100 101 102 115 116 117 118 119 120 121 122 123 124 125 126"/>
+      <Unknown index="149" dependencies="91 92 93 94 95 96 97 98 99 100 101 102 115 116 117 118 119 120 121 122 123 124 125 126"/>
+    </Outputs>
+    <Derivatives>
+      <Unknown index="97" dependencies="97"/>
+      <Unknown index="98" dependencies="98"/>
+      <Unknown index="99" dependencies="99"/>
+      <Unknown index="100" dependencies="100"/>
+      <Unknown index="101" dependencies="101"/>
+      <Unknown index="102" dependencies="102"/>
+      <Unknown index="121" dependencies="121"/>
+      <Unknown index="122" dependencies="122"/>
+      <Unknown index="123" dependencies="123"/>
+      <Unknown index="124" dependencies="124"/>
+      <Unknown index="125" dependencies="125"/>
+      <Unknown index="126" dependencies="126"/>
+      <Unknown index="85" dependencies="38 91 92 93 94 95 96 97 98 99 100 101 102 115 116 117 118 119 120 121 122 123 124 125 126 143 150"/>
+      <Unknown index="86" dependencies="38 91 92 93 94 95 96 97 98 99 100 101 102 115 116 117 118 119 120 121 122 123 124 125 126 143 150"/>
+      <Unknown index="87" dependencies="38 91 92 93 94 95 96 97 98 99 100 101 102 115 116 117 118 119 120 121 122 123 124 125 126 143 150"/>
+      <Unknown index="88" dependencies="38 91 92 93 94 95 96 97 98 99 100 101 102 115 116 117 118 119 120 121 122 123 124 125 126 143 150"/>
+      <Unknown index="89" dependencies="38 91 92 93 94 95 96 97 98 99 100 101 102 115 116 117 118 119 120 121 122 123 124 125 126 143 150"/>
+      <Unknown index="90" dependencies="38 91 92 93 94 95 96 97 98 99 100 101 102 115 116 117 118 119 120 121 122 123 124 125 126 143 150"/>
+      <Unknown index="144" dependencies="91 92 93 94 95 96 97 98 99 100 101 102 115 116 117 118 119 120 121 122 123 124 125 126"/>
+      <Unknown index="145" dependencies="91 92 93 94 95 96 97 98 99 100 101 102 115 116 117 118 119 120 121 122 123 124 125 126"/>
+      <Unknown index="146" dependencies="91 92 93 94 95 96 97 98 99 100 101 102 115 116 117 118 119 120 121 122 123 124 125 126"/>
+      <Unknown index="147" dependencies="91 92 93 94 95 96 97 98 99 100 101 102 115 116 117 118 119 120 121 122 123 124 125 126"/>
+      <Unknown index="148" dependencies="91 92 93 94 95 96 97 98 99 100 101 102 115 116 117 118 119 120 121 122 123 124 125 126"/>
+      <Unknown index="149" dependencies="91 92 93 94 95 96 97 98 99 100 101 102 115 116 117 118 119 120 121 122 123 124 125 126"/>
+      <Unknown index="151" dependencies="38"/>
+      <Unknown index="161" dependencies="38 91 92 93 94 95 96 97 98 99 100 101 102 115 116 117 118 119 120 121 122 123 124 125 126 143 150"/>
+      <Unknown index="162" dependencies="38 91 92 93 94 95 96 97 98 99 100 101 102 115 116 117 118 119 120 121 122 123 124 125 126 143 150"/>
+      <Unknown index="163" dependencies="38 91 92 93 94 95 96 97 98 99 100 101 102 115 116 117 118 119 120 121 122 123 124 125 126 143 150"/>
+      <Unknown index="164" dependencies="115 116 117 118 119 120 121 122 123 124 125 126"/>
+      <Unknown index="165" dependencies="115 116 117 118 119 120 121 122 123 124 125 126"/>
+      <Unknown index="166" dependencies="115 116 117 118 119 120 121 122 123 124 125 126"/>
+      <Unknown index="167" dependencies="115 116 117 118 119 120 121 122 123 124 125 126"/>
+      <Unknown index="168" dependencies="115 116 117 118 119 120 121 122 123 124 125 126"/>
+      <Unknown index="169" dependencies="115 116 117 118 119 120 121 122 123 124 125 126"/>
+    </Derivatives>
+    <InitialUnknowns>
+      <Unknown index="62" dependencies="2 3 4 5 6 7 8 9 15 16 17 18 19 20 21 22 23 24 39"/>
+      <Unknown index="63" dependencies="2 3 4 5 6 7 8 9 15 16 17 18 19 20 21 22 23 24 39"/>
+      <Unknown index="64" dependencies="2 3 4 5 6 7 8 9 15 16 17 18 19 20 21 22 23 24 39"/>
+      <Unknown index="65" dependencies="2 3 4 5 6 7 8 9 15 16 17 18 19 20 21 22 23 24 39"/>
+      <Unknown index="66" dependencies="2 3 4 5 6 7 8 9 15 16 17 18 19 20 21 22 23 24 39"/>
+      <Unknown index="67" dependencies="2 3 4 5 6 7 8 9 15 16 17 18 19 20 21 22 23 24 39"/>
+      <Unknown index="68" dependencies="2 3 4 5 6 7 8 9 15 16 17 18 19 20 21 22 23 24 39"/>
+      <Unknown index="69" dependencies="2 3 4 5 6 7 8 9 15 16 17 18 19 20 21 22 23 24 39"/>
+      <Unknown index="70" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56"/>
+      <Unknown index="71" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56"/>
+      <Unknown index="72" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56"/>
+      <Unknown index="73" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56"/>
+      <Unknown index="74" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56"/>
+      <Unknown index="75" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56"/>
+      <Unknown index="76" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56"/>
+      <Unknown index="77" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56"/>
+      <Unknown index="78" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56"/>
+      <Unknown index="79" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56"/>
+      <Unknown index="80" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56"/>
+      <Unknown index="81" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56"/>
+      <Unknown index="82" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 60 143"/>
+      <Unknown index="83" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 60 143"/>
+      <Unknown index="84" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 60 143"/>
+      <Unknown index="85" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 60 143"/>
+      <Unknown index="86" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 60 143"/>
+      <Unknown index="87" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 60 143"/>
+      <Unknown index="88" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 60 143"/>
+      <Unknown index="89" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 60 143"/>
+      <Unknown index="90" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 60 143"/>
+      <Unknown index="91" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 60"/>
+      <Unknown index="92" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 60"/>
+      <Unknown index="93" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 60"/>
+      <Unknown index="94" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 60"/>
+      <Unknown index="95" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 60"/>
+      <Unknown index="96" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 60"/>
+      <Unknown index="97" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 60"/>
+      <Unknown index="98" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 60"/>
+      <Unknown index="99" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 60"/>
+      <Unknown index="100" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 60"/>
+      <Unknown index="101" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 60"/>
+      <Unknown index="102" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 60"/>
+      <Unknown index="103" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 60"/>
+      <Unknown index="104" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 60"/>
+      <Unknown index="105" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 60"/>
+      <Unknown index="106" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 60"/>
+      <Unknown index="107" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 60"/>
+      <Unknown index="108" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 60"/>
+      <Unknown index="109" dependencies=""/>
+      <Unknown index="110" dependencies=""/>
+      <Unknown index="111" dependencies=""/>
+      <Unknown index="112" dependencies=""/>
+      <Unknown index="113" dependencies=""/>
+      <Unknown index="114" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 60"/>
+      <Unknown index="115" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 60"/>
+      <Unknown index="116" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 60"/>
+      <Unknown index="117" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 60"/>
+      <Unknown index="118" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 60"/>
+      <Unknown index="119" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 60"/>
+      <Unknown index="120" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 60"/>
+      <Unknown index="121" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 60"/>
+      <Unknown index="122" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 60"/>
+      <Unknown index="123" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 60"/>
+      <Unknown index="124" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 60"/>
+      <Unknown index="125" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 60"/>
+      <Unknown index="126" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 60"/>
+      <Unknown index="127" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
+      <Unknown index="128" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
+      <Unknown index="129" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
+      <Unknown index="130" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 60"/>
+      <Unknown index="131" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 60"/>
+      <Unknown index="132" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 60"/>
+      <Unknown index="133" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 60"/>
+      <Unknown index="134" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 60"/>
+      <Unknown index="135" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 60"/>
       <Unknown index="136" dependencies=""/>
       <Unknown index="137" dependencies=""/>
       <Unknown index="138" dependencies=""/>
@@ -597,89 +826,32 @@
       <Unknown index="140" dependencies=""/>
       <Unknown index="141" dependencies=""/>
       <Unknown index="142" dependencies=""/>
-    </Outputs>
-    <InitialUnknowns>
-      <Unknown index="62"/>
-      <Unknown index="63"/>
-      <Unknown index="64"/>
-      <Unknown index="65"/>
-      <Unknown index="66"/>
-      <Unknown index="67"/>
-      <Unknown index="68"/>
-      <Unknown index="69"/>
-      <Unknown index="70"/>
-      <Unknown index="71"/>
-      <Unknown index="72"/>
-      <Unknown index="73"/>
-      <Unknown index="74"/>
-      <Unknown index="75"/>
-      <Unknown index="76"/>
-      <Unknown index="77"/>
-      <Unknown index="78"/>
-      <Unknown index="79"/>
-      <Unknown index="80"/>
-      <Unknown index="81"/>
-      <Unknown index="82"/>
-      <Unknown index="83"/>
-      <Unknown index="84"/>
-      <Unknown index="85"/>
-      <Unknown index="86"/>
-      <Unknown index="87"/>
-      <Unknown index="88"/>
-      <Unknown index="89"/>
-      <Unknown index="90"/>
-      <Unknown index="91"/>
-      <Unknown index="92"/>
-      <Unknown index="93"/>
-      <Unknown index="94"/>
-      <Unknown index="95"/>
-      <Unknown index="96"/>
-      <Unknown index="97"/>
-      <Unknown index="98"/>
-      <Unknown index="99"/>
-      <Unknown index="100"/>
-      <Unknown index="101"/>
-      <Unknown index="102"/>
-      <Unknown index="103"/>
-      <Unknown index="104"/>
-      <Unknown index="105"/>
-      <Unknown index="106"/>
-      <Unknown index="107"/>
-      <Unknown index="108"/>
-      <Unknown index="109"/>
-      <Unknown index="110"/>
-      <Unknown index="111"/>
-      <Unknown index="112"/>
-      <Unknown index="113"/>
-      <Unknown index="114"/>
-      <Unknown index="115"/>
-      <Unknown index="116"/>
-      <Unknown index="117"/>
-      <Unknown index="118"/>
-      <Unknown index="119"/>
-      <Unknown index="120"/>
-      <Unknown index="121"/>
-      <Unknown index="122"/>
-      <Unknown index="123"/>
-      <Unknown index="124"/>
-      <Unknown index="125"/>
-      <Unknown index="126"/>
-      <Unknown index="127"/>
-      <Unknown index="128"/>
-      <Unknown index="129"/>
-      <Unknown index="130"/>
-      <Unknown index="131"/>
-      <Unknown index="132"/>
-      <Unknown index="133"/>
-      <Unknown index="134"/>
-      <Unknown index="135"/>
-      <Unknown index="136"/>
-      <Unknown index="137"/>
-      <Unknown index="138"/>
-      <Unknown index="139"/>
-      <Unknown index="140"/>
-      <Unknown index="141"/>
-      <Unknown index="142"/>
+      <Unknown index="144" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 60"/>
+      <Unknown index="145" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 60"/>
+      <Unknown index="146" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 60"/>
+      <Unknown index="147" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 60"/>
+      <Unknown index="148" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 60"/>
+      <Unknown index="149" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 60"/>
+      <Unknown index="150" dependencies=""/>
+      <Unknown index="151" dependencies="38"/>
+      <Unknown index="152" dependencies=""/>
+      <Unknown index="153" dependencies=""/>
+      <Unknown index="154" dependencies=""/>
+      <Unknown index="155" dependencies=""/>
+      <Unknown index="156" dependencies=""/>
+      <Unknown index="157" dependencies=""/>
+      <Unknown index="158" dependencies=""/>
+      <Unknown index="159" dependencies=""/>
+      <Unknown index="160" dependencies=""/>
+      <Unknown index="161" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 60 61 143"/>
+      <Unknown index="162" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 60 61 143"/>
+      <Unknown index="163" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 60 61 143"/>
+      <Unknown index="164" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 60 61"/>
+      <Unknown index="165" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 60 61"/>
+      <Unknown index="166" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 60 61"/>
+      <Unknown index="167" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 60 61"/>
+      <Unknown index="168" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 60 61"/>
+      <Unknown index="169" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 60 61"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

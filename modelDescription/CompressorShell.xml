@@ -1,6 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="CompressorShell" guid="{29b05a6a-270f-205b-ab63-16ab6351e0db}" description="Shell of a hermetic refrigerator compressor on four rubber grommets to the cabinet: 6-DoF rigid body driven by the load at the base centre, exact linear time integration" generationTool="compressor-suspension build.rs" variableNamingConvention="structured" numberOfEventIndicators="0">
-  <CoSimulation modelIdentifier="CompressorShell" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+<fmiModelDescription fmiVersion="2.0" modelName="CompressorShell" guid="{b7862a5f-3301-e902-1204-ba3daa3f5cc7}" description="Shell of a hermetic refrigerator compressor on four rubber grommets to the cabinet: 6-DoF rigid body driven by the load at the base centre, exact linear time integration" generationTool="compressor-suspension build.rs" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <ModelExchange modelIdentifier="CompressorShell" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" completedIntegratorStepNotNeeded="true" providesDirectionalDerivative="true"/>
+  <CoSimulation modelIdentifier="CompressorShell" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="kg">
       <BaseUnit kg="1"/>
@@ -10,10 +11,6 @@
       <BaseUnit kg="1" m="2"/>
       <DisplayUnit name="kg.cm2" factor="10000"/>
     </Unit>
-    <Unit name="kg.m">
-      <BaseUnit kg="1" m="1"/>
-      <DisplayUnit name="g.mm" factor="1000000"/>
-    </Unit>
     <Unit name="m">
       <BaseUnit m="1"/>
       <DisplayUnit name="mm" factor="1000"/>
@@ -21,9 +18,6 @@
     <Unit name="s">
       <BaseUnit s="1"/>
       <DisplayUnit name="ms" factor="1000"/>
-    </Unit>
-    <Unit name="1/s">
-      <BaseUnit s="-1"/>
     </Unit>
     <Unit name="Hz">
       <BaseUnit s="-1"/>
@@ -54,11 +48,24 @@
     <Unit name="rad/s2">
       <BaseUnit s="-2" rad="1"/>
     </Unit>
+    <Unit name="N2.s">
+      <BaseUnit kg="2" m="2" s="-3"/>
+    </Unit>
+    <Unit name="N2.m2.s">
+      <BaseUnit kg="2" m="4" s="-3"/>
+    </Unit>
+    <Unit name="N2">
+      <BaseUnit kg="2" m="2" s="-4"/>
+    </Unit>
+    <Unit name="N2.m2">
+      <BaseUnit kg="2" m="4" s="-4"/>
+    </Unit>
   </UnitDefinitions>
   <LogCategories>
     <Category name="logStatusError" description="errors: refused calls and values, failed steps"/>
     <Category name="logStatusWarning" description="warnings"/>
     <Category name="logCalls" description="the name of every FMI call on an instance (debug)"/>
+    <Category name="logEvents" description="time events of Model Exchange (debug)"/>
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="1" stepSize="0.001"/>
   <ModelVariables>
@@ -183,22 +190,22 @@
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="shell.vx" valueReference="40" description="Shell velocity at B along X" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s" displayUnit="mm/s"/>
+      <Real unit="m/s" displayUnit="mm/s" derivative="35"/>
     </ScalarVariable>
     <ScalarVariable name="shell.vy" valueReference="41" description="Shell velocity at B along Y" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s" displayUnit="mm/s"/>
+      <Real unit="m/s" displayUnit="mm/s" derivative="36"/>
     </ScalarVariable>
     <ScalarVariable name="shell.vz" valueReference="42" description="Shell velocity at B along Z" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s" displayUnit="mm/s"/>
+      <Real unit="m/s" displayUnit="mm/s" derivative="37"/>
     </ScalarVariable>
     <ScalarVariable name="shell.omegaX" valueReference="43" description="Shell angular velocity about X" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+      <Real unit="rad/s" derivative="38"/>
     </ScalarVariable>
     <ScalarVariable name="shell.omegaY" valueReference="44" description="Shell angular velocity about Y" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+      <Real unit="rad/s" derivative="39"/>
     </ScalarVariable>
     <ScalarVariable name="shell.omegaZ" valueReference="45" description="Shell angular velocity about Z" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+      <Real unit="rad/s" derivative="40"/>
     </ScalarVariable>
     <ScalarVariable name="shellSensor.ax" valueReference="46" description="Shell sensor acceleration along X" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
@@ -248,6 +255,60 @@
     <ScalarVariable name="rms.cabinet.F" valueReference="61" description="sqrt(rms.cabinet.Fx^2 + rms.cabinet.Fy^2 + rms.cabinet.Fz^2)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
+    <ScalarVariable name="shell.ax" valueReference="62" description="Shell acceleration at B along X" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="41"/>
+    </ScalarVariable>
+    <ScalarVariable name="shell.ay" valueReference="63" description="Shell acceleration at B along Y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="42"/>
+    </ScalarVariable>
+    <ScalarVariable name="shell.az" valueReference="64" description="Shell acceleration at B along Z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="43"/>
+    </ScalarVariable>
+    <ScalarVariable name="shell.alphaX" valueReference="65" description="Shell angular acceleration about X" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="44"/>
+    </ScalarVariable>
+    <ScalarVariable name="shell.alphaY" valueReference="66" description="Shell angular acceleration about Y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="45"/>
+    </ScalarVariable>
+    <ScalarVariable name="shell.alphaZ" valueReference="67" description="Shell angular acceleration about Z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="46"/>
+    </ScalarVariable>
+    <ScalarVariable name="rms.integral.cabinet.Fx" valueReference="68" description="Integral of the square of the output its name follows, since rms.startTime: the continuous state behind the running RMS" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N2.s"/>
+    </ScalarVariable>
+    <ScalarVariable name="rms.integral.cabinet.Fy" valueReference="69" description="Integral of the square of the output its name follows, since rms.startTime: the continuous state behind the running RMS" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N2.s"/>
+    </ScalarVariable>
+    <ScalarVariable name="rms.integral.cabinet.Fz" valueReference="70" description="Integral of the square of the output its name follows, since rms.startTime: the continuous state behind the running RMS" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N2.s"/>
+    </ScalarVariable>
+    <ScalarVariable name="rms.integral.cabinet.Mx" valueReference="71" description="Integral of the square of the output its name follows, since rms.startTime: the continuous state behind the running RMS" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N2.m2.s"/>
+    </ScalarVariable>
+    <ScalarVariable name="rms.integral.cabinet.My" valueReference="72" description="Integral of the square of the output its name follows, since rms.startTime: the continuous state behind the running RMS" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N2.m2.s"/>
+    </ScalarVariable>
+    <ScalarVariable name="rms.integral.cabinet.Mz" valueReference="73" description="Integral of the square of the output its name follows, since rms.startTime: the continuous state behind the running RMS" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N2.m2.s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(rms.integral.cabinet.Fx)" valueReference="74" description="Rate of the square integral: the squared output after rms.startTime, 0 before" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N2" derivative="69"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(rms.integral.cabinet.Fy)" valueReference="75" description="Rate of the square integral: the squared output after rms.startTime, 0 before" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N2" derivative="70"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(rms.integral.cabinet.Fz)" valueReference="76" description="Rate of the square integral: the squared output after rms.startTime, 0 before" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N2" derivative="71"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(rms.integral.cabinet.Mx)" valueReference="77" description="Rate of the square integral: the squared output after rms.startTime, 0 before" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N2.m2" derivative="72"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(rms.integral.cabinet.My)" valueReference="78" description="Rate of the square integral: the squared output after rms.startTime, 0 before" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N2.m2" derivative="73"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(rms.integral.cabinet.Mz)" valueReference="79" description="Rate of the square integral: the squared output after rms.startTime, 0 before" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N2.m2" derivative="74"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -263,9 +324,71 @@
       <Unknown index="44" dependencies=""/>
       <Unknown index="45" dependencies=""/>
       <Unknown index="46" dependencies=""/>
-      <Unknown index="47" dependencies="29 30 31 32 33 34"/>
-      <Unknown index="48" dependencies="29 30 31 32 33 34"/>
-      <Unknown index="49" dependencies="29 30 31 32 33 34"/>
+      <Unknown index="47" dependencies="29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
+      <Unknown index="48" dependencies="29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
+      <Unknown index="49" dependencies="29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
+      <Unknown index="50" dependencies="35 36 37 38 39 40 41 42 43 44 45 46"/>
+      <Unknown index="51" dependencies="35 36 37 38 39 40 41 42 43 44 45 46"/>
+      <Unknown index="52" dependencies="35 36 37 38 39 40 41 42 43 44 45 46"/>
+      <Unknown index="53" dependencies="35 36 37 38 39 40 41 42 43 44 45 46"/>
+      <Unknown index="54" dependencies="35 36 37 38 39 40 41 42 43 44 45 46"/>
+      <Unknown index="55" dependencies="35 36 37 38 39 40 41 42 43 44 45 46"/>
+      <Unknown index="56" dependencies="1 69"/>
+      <Unknown index="57" dependencies="1 70"/>
+      <Unknown index="58" dependencies="1 71"/>
+      <Unknown index="59" dependencies="1 72"/>
+      <Unknown index="60" dependencies="1 73"/>
+      <Unknown index="61" dependencies="1 74"/>
+      <Unknown index="62" dependencies="1 69 70 71"/>
+      <Unknown index="63" dependencies="29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
+      <Unknown index="64" dependencies="29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
+      <Unknown index="65" dependencies="29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
+      <Unknown index="66" dependencies="29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
+      <Unknown index="67" dependencies="29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
+      <Unknown index="68" dependencies="29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
+    </Outputs>
+    <Derivatives>
+      <Unknown index="41" dependencies="41"/>
+      <Unknown index="42" dependencies="42"/>
+      <Unknown index="43" dependencies="43"/>
+      <Unknown index="44" dependencies="44"/>
+      <Unknown index="45" dependencies="45"/>
+      <Unknown index="46" dependencies="46"/>
+      <Unknown index="63" dependencies="29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
+      <Unknown index="64" dependencies="29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
+      <Unknown index="65" dependencies="29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
+      <Unknown index="66" dependencies="29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
+      <Unknown index="67" dependencies="29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
+      <Unknown index="68" dependencies="29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
+      <Unknown index="75" dependencies="35 36 37 38 39 40 41 42 43 44 45 46"/>
+      <Unknown index="76" dependencies="35 36 37 38 39 40 41 42 43 44 45 46"/>
+      <Unknown index="77" dependencies="35 36 37 38 39 40 41 42 43 44 45 46"/>
+      <Unknown index="78" dependencies="35 36 37 38 39 40 41 42 43 44 45 46"/>
+      <Unknown index="79" dependencies="35 36 37 38 39 40 41 42 43 44 45 46"/>
+      <Unknown index="80" dependencies="35 36 37 38 39 40 41 42 43 44 45 46"/>
+    </Derivatives>
+    <InitialUnknowns>
+      <Unknown index="23" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18"/>
+      <Unknown index="24" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18"/>
+      <Unknown index="25" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18"/>
+      <Unknown index="26" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18"/>
+      <Unknown index="27" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18"/>
+      <Unknown index="28" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18"/>
+      <Unknown index="35" dependencies=""/>
+      <Unknown index="36" dependencies=""/>
+      <Unknown index="37" dependencies=""/>
+      <Unknown index="38" dependencies=""/>
+      <Unknown index="39" dependencies=""/>
+      <Unknown index="40" dependencies=""/>
+      <Unknown index="41" dependencies=""/>
+      <Unknown index="42" dependencies=""/>
+      <Unknown index="43" dependencies=""/>
+      <Unknown index="44" dependencies=""/>
+      <Unknown index="45" dependencies=""/>
+      <Unknown index="46" dependencies=""/>
+      <Unknown index="47" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 29 30 31 32 33 34"/>
+      <Unknown index="48" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 29 30 31 32 33 34"/>
+      <Unknown index="49" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 29 30 31 32 33 34"/>
       <Unknown index="50" dependencies=""/>
       <Unknown index="51" dependencies=""/>
       <Unknown index="52" dependencies=""/>
@@ -279,42 +402,24 @@
       <Unknown index="60" dependencies=""/>
       <Unknown index="61" dependencies=""/>
       <Unknown index="62" dependencies=""/>
-    </Outputs>
-    <InitialUnknowns>
-      <Unknown index="23"/>
-      <Unknown index="24"/>
-      <Unknown index="25"/>
-      <Unknown index="26"/>
-      <Unknown index="27"/>
-      <Unknown index="28"/>
-      <Unknown index="35"/>
-      <Unknown index="36"/>
-      <Unknown index="37"/>
-      <Unknown index="38"/>
-      <Unknown index="39"/>
-      <Unknown index="40"/>
-      <Unknown index="41"/>
-      <Unknown index="42"/>
-      <Unknown index="43"/>
-      <Unknown index="44"/>
-      <Unknown index="45"/>
-      <Unknown index="46"/>
-      <Unknown index="47"/>
-      <Unknown index="48"/>
-      <Unknown index="49"/>
-      <Unknown index="50"/>
-      <Unknown index="51"/>
-      <Unknown index="52"/>
-      <Unknown index="53"/>
-      <Unknown index="54"/>
-      <Unknown index="55"/>
-      <Unknown index="56"/>
-      <Unknown index="57"/>
-      <Unknown index="58"/>
-      <Unknown index="59"/>
-      <Unknown index="60"/>
-      <Unknown index="61"/>
-      <Unknown index="62"/>
+      <Unknown index="63" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 29 30 31 32 33 34"/>
+      <Unknown index="64" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 29 30 31 32 33 34"/>
+      <Unknown index="65" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 29 30 31 32 33 34"/>
+      <Unknown index="66" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 29 30 31 32 33 34"/>
+      <Unknown index="67" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 29 30 31 32 33 34"/>
+      <Unknown index="68" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 29 30 31 32 33 34"/>
+      <Unknown index="69" dependencies=""/>
+      <Unknown index="70" dependencies=""/>
+      <Unknown index="71" dependencies=""/>
+      <Unknown index="72" dependencies=""/>
+      <Unknown index="73" dependencies=""/>
+      <Unknown index="74" dependencies=""/>
+      <Unknown index="75" dependencies=""/>
+      <Unknown index="76" dependencies=""/>
+      <Unknown index="77" dependencies=""/>
+      <Unknown index="78" dependencies=""/>
+      <Unknown index="79" dependencies=""/>
+      <Unknown index="80" dependencies=""/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

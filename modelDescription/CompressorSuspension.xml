@@ -1,6 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="CompressorSuspension" guid="{24fe38c0-9755-4321-02a6-db774f3c7645}" description="Hermetic refrigerator compressor on four helical springs: 6-DoF rigid body, slider-crank and unbalance excitation, the shell motion at the base centre as an input (zero: a rigid shell), exact linear time integration" generationTool="compressor-suspension build.rs" variableNamingConvention="structured" numberOfEventIndicators="0">
-  <CoSimulation modelIdentifier="CompressorSuspension" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+<fmiModelDescription fmiVersion="2.0" modelName="CompressorSuspension" guid="{410a112e-bf33-236b-9304-5112031c9abb}" description="Hermetic refrigerator compressor on four helical springs: 6-DoF rigid body, slider-crank and unbalance excitation, the shell motion at the base centre as an input (zero: a rigid shell), exact linear time integration" generationTool="compressor-suspension build.rs" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <ModelExchange modelIdentifier="CompressorSuspension" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" completedIntegratorStepNotNeeded="true" providesDirectionalDerivative="true"/>
+  <CoSimulation modelIdentifier="CompressorSuspension" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="kg">
       <BaseUnit kg="1"/>
@@ -54,6 +55,15 @@
     <Unit name="rad/s2">
       <BaseUnit s="-2" rad="1"/>
     </Unit>
+    <Unit name="Hz/s">
+      <BaseUnit s="-2"/>
+    </Unit>
+    <Unit name="m2/s3">
+      <BaseUnit m="2" s="-3"/>
+    </Unit>
+    <Unit name="m2/s4">
+      <BaseUnit m="2" s="-4"/>
+    </Unit>
   </UnitDefinitions>
   <TypeDefinitions>
     <SimpleType name="Arrangement">
@@ -104,6 +114,7 @@
     <Category name="logStatusError" description="errors: refused calls and values, failed steps"/>
     <Category name="logStatusWarning" description="warnings"/>
     <Category name="logCalls" description="the name of every FMI call on an instance (debug)"/>
+    <Category name="logEvents" description="time events of Model Exchange (debug)"/>
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="1" stepSize="0.001"/>
   <ModelVariables>
@@ -282,22 +293,22 @@
       <Real unit="m/s2"/>
     </ScalarVariable>
     <ScalarVariable name="cg.ax" valueReference="58" description="CG acceleration along X" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s2"/>
+      <Real unit="m/s2" derivative="71"/>
     </ScalarVariable>
     <ScalarVariable name="cg.ay" valueReference="59" description="CG acceleration along Y" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s2"/>
+      <Real unit="m/s2" derivative="72"/>
     </ScalarVariable>
     <ScalarVariable name="cg.az" valueReference="60" description="CG acceleration along Z" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s2"/>
+      <Real unit="m/s2" derivative="73"/>
     </ScalarVariable>
     <ScalarVariable name="cg.alphaX" valueReference="61" description="Angular acceleration about X" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s2"/>
+      <Real unit="rad/s2" derivative="74"/>
     </ScalarVariable>
     <ScalarVariable name="cg.alphaY" valueReference="62" description="Angular acceleration about Y" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s2"/>
+      <Real unit="rad/s2" derivative="75"/>
     </ScalarVariable>
     <ScalarVariable name="cg.alphaZ" valueReference="63" description="Angular acceleration about Z" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s2"/>
+      <Real unit="rad/s2" derivative="76"/>
     </ScalarVariable>
     <ScalarVariable name="cg.x" valueReference="64" description="CG displacement along X from static equilibrium" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
@@ -318,22 +329,22 @@
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="cg.vx" valueReference="70" description="CG velocity along X" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s" displayUnit="mm/s"/>
+      <Real unit="m/s" displayUnit="mm/s" derivative="65"/>
     </ScalarVariable>
     <ScalarVariable name="cg.vy" valueReference="71" description="CG velocity along Y" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s" displayUnit="mm/s"/>
+      <Real unit="m/s" displayUnit="mm/s" derivative="66"/>
     </ScalarVariable>
     <ScalarVariable name="cg.vz" valueReference="72" description="CG velocity along Z" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s" displayUnit="mm/s"/>
+      <Real unit="m/s" displayUnit="mm/s" derivative="67"/>
     </ScalarVariable>
     <ScalarVariable name="cg.omegaX" valueReference="73" description="Angular velocity about X" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+      <Real unit="rad/s" derivative="68"/>
     </ScalarVariable>
     <ScalarVariable name="cg.omegaY" valueReference="74" description="Angular velocity about Y" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+      <Real unit="rad/s" derivative="69"/>
     </ScalarVariable>
     <ScalarVariable name="cg.omegaZ" valueReference="75" description="Angular velocity about Z" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+      <Real unit="rad/s" derivative="70"/>
     </ScalarVariable>
     <ScalarVariable name="base.Fx" valueReference="76" description="Force on the shell through the springs along X" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
@@ -407,18 +418,45 @@
     <ScalarVariable name="shell.omegaZ" valueReference="99" description="Shell angular velocity about Z" causality="input" variability="continuous">
       <Real unit="rad/s" min="-1000000000" max="1000000000" start="0"/>
     </ScalarVariable>
+    <ScalarVariable name="crank.speedRate" valueReference="100" description="Rate of crank.speed (connect the drive&apos;s crank.speedRate): the crank&apos;s angular acceleration over 2 pi, which enters the piston and unbalance forces" causality="input" variability="continuous">
+      <Real unit="Hz/s" min="-1000000000" max="1000000000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="crank.rotation" valueReference="101" description="Crank angle turned since the start: the continuous state behind crank.angle (which is it modulo 2 pi)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(crank.rotation)" valueReference="102" description="Rate of crank.rotation: 2 pi crank.speed" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="102"/>
+    </ScalarVariable>
+    <ScalarVariable name="rms.integral.x" valueReference="103" description="Integral of the square of the output its name follows, since rms.startTime: the continuous state behind the running RMS" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m2/s3"/>
+    </ScalarVariable>
+    <ScalarVariable name="rms.integral.y" valueReference="104" description="Integral of the square of the output its name follows, since rms.startTime: the continuous state behind the running RMS" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m2/s3"/>
+    </ScalarVariable>
+    <ScalarVariable name="rms.integral.z" valueReference="105" description="Integral of the square of the output its name follows, since rms.startTime: the continuous state behind the running RMS" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m2/s3"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(rms.integral.x)" valueReference="106" description="Rate of the square integral: the squared output after rms.startTime, 0 before" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m2/s4" derivative="104"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(rms.integral.y)" valueReference="107" description="Rate of the square integral: the squared output after rms.startTime, 0 before" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m2/s4" derivative="105"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(rms.integral.z)" valueReference="108" description="Rate of the square integral: the squared output after rms.startTime, 0 before" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m2/s4" derivative="106"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="56" dependencies="38 89 90 91 92 93 94 95 96 97 98 99 100"/>
-      <Unknown index="57" dependencies="38 89 90 91 92 93 94 95 96 97 98 99 100"/>
-      <Unknown index="58" dependencies="38 89 90 91 92 93 94 95 96 97 98 99 100"/>
-      <Unknown index="59" dependencies="38 89 90 91 92 93 94 95 96 97 98 99 100"/>
-      <Unknown index="60" dependencies="38 89 90 91 92 93 94 95 96 97 98 99 100"/>
-      <Unknown index="61" dependencies="38 89 90 91 92 93 94 95 96 97 98 99 100"/>
-      <Unknown index="62" dependencies="38 89 90 91 92 93 94 95 96 97 98 99 100"/>
-      <Unknown index="63" dependencies="38 89 90 91 92 93 94 95 96 97 98 99 100"/>
-      <Unknown index="64" dependencies="38 89 90 91 92 93 94 95 96 97 98 99 100"/>
+      <Unknown index="56" dependencies="38 65 66 67 68 69 70 71 72 73 74 75 76 89 90 91 92 93 94 95 96 97 98 99 100 101 102"/>
+      <Unknown index="57" dependencies="38 65 66 67 68 69 70 71 72 73 74 75 76 89 90 91 92 93 94 95 96 97 98 99 100 101 102"/>
+      <Unknown index="58" dependencies="38 65 66 67 68 69 70 71 72 73 74 75 76 89 90 91 92 93 94 95 96 97 98 99 100 101 102"/>
+      <Unknown index="59" dependencies="38 65 66 67 68 69 70 71 72 73 74 75 76 89 90 91 92 93 94 95 96 97 98 99 100 101 102"/>
+      <Unknown index="60" dependencies="38 65 66 67 68 69 70 71 72 73 74 75 76 89 90 91 92 93 94 95 96 97 98 99 100 101 102"/>
+      <Unknown index="61" dependencies="38 65 66 67 68 69 70 71 72 73 74 75 76 89 90 91 92 93 94 95 96 97 98 99 100 101 102"/>
+      <Unknown index="62" dependencies="38 65 66 67 68 69 70 71 72 73 74 75 76 89 90 91 92 93 94 95 96 97 98 99 100 101 102"/>
+      <Unknown index="63" dependencies="38 65 66 67 68 69 70 71 72 73 74 75 76 89 90 91 92 93 94 95 96 97 98 99 100 101 102"/>
+      <Unknown index="64" dependencies="38 65 66 67 68 69 70 71 72 73 74 75 76 89 90 91 92 93 94 95 96 97 98 99 100 101 102"/>
       <Unknown index="65" dependencies=""/>
       <Unknown index="66" dependencies=""/>
       <Unknown index="67" dependencies=""/>
@@ -431,67 +469,93 @@
       <Unknown index="74" dependencies=""/>
       <Unknown index="75" dependencies=""/>
       <Unknown index="76" dependencies=""/>
-      <Unknown index="77" dependencies="89 90 91 92 93 94 95 96 97 98 99 100"/>
-      <Unknown index="78" dependencies="89 90 91 92 93 94 95 96 97 98 99 100"/>
-      <Unknown index="79" dependencies="89 90 91 92 93 94 95 96 97 98 99 100"/>
-      <Unknown index="80" dependencies="89 90 91 92 93 94 95 96 97 98 99 100"/>
-      <Unknown index="81" dependencies="89 90 91 92 93 94 95 96 97 98 99 100"/>
-      <Unknown index="82" dependencies="89 90 91 92 93 94 95 96 97 98 99 100"/>
+      <Unknown index="77" dependencies="65 66 67 68 69 70 71 72 73 74 75 76 89 90 91 92 93 94 95 96 97 98 99 100"/>
+      <Unknown index="78" dependencies="65 66 67 68 69 70 71 72 73 74 75 76 89 90 91 92 93 94 95 96 97 98 99 100"/>
+      <Unknown index="79" dependencies="65 66 67 68 69 70 71 72 73 74 75 76 89 90 91 92 93 94 95 96 97 98 99 100"/>
+      <Unknown index="80" dependencies="65 66 67 68 69 70 71 72 73 74 75 76 89 90 91 92 93 94 95 96 97 98 99 100"/>
+      <Unknown index="81" dependencies="65 66 67 68 69 70 71 72 73 74 75 76 89 90 91 92 93 94 95 96 97 98 99 100"/>
+      <Unknown index="82" dependencies="65 66 67 68 69 70 71 72 73 74 75 76 89 90 91 92 93 94 95 96 97 98 99 100"/>
+      <Unknown index="83" dependencies="1 104"/>
+      <Unknown index="84" dependencies="1 105"/>
+      <Unknown index="85" dependencies="1 106"/>
+      <Unknown index="86" dependencies="1 104 105 106"/>
+      <Unknown index="87" dependencies="102"/>
+      <Unknown index="88" dependencies="65 66 67 68 69 70"/>
+    </Outputs>
+    <Derivatives>
+      <Unknown index="71" dependencies="71"/>
+      <Unknown index="72" dependencies="72"/>
+      <Unknown index="73" dependencies="73"/>
+      <Unknown index="74" dependencies="74"/>
+      <Unknown index="75" dependencies="75"/>
+      <Unknown index="76" dependencies="76"/>
+      <Unknown index="59" dependencies="38 65 66 67 68 69 70 71 72 73 74 75 76 89 90 91 92 93 94 95 96 97 98 99 100 101 102"/>
+      <Unknown index="60" dependencies="38 65 66 67 68 69 70 71 72 73 74 75 76 89 90 91 92 93 94 95 96 97 98 99 100 101 102"/>
+      <Unknown index="61" dependencies="38 65 66 67 68 69 70 71 72 73 74 75 76 89 90 91 92 93 94 95 96 97 98 99 100 101 102"/>
+      <Unknown index="62" dependencies="38 65 66 67 68 69 70 71 72 73 74 75 76 89 90 91 92 93 94 95 96 97 98 99 100 101 102"/>
+      <Unknown index="63" dependencies="38 65 66 67 68 69 70 71 72 73 74 75 76 89 90 91 92 93 94 95 96 97 98 99 100 101 102"/>
+      <Unknown index="64" dependencies="38 65 66 67 68 69 70 71 72 73 74 75 76 89 90 91 92 93 94 95 96 97 98 99 100 101 102"/>
+      <Unknown index="103" dependencies="38"/>
+      <Unknown index="107" dependencies="38 65 66 67 68 69 70 71 72 73 74 75 76 89 90 91 92 93 94 95 96 97 98 99 100 101 102"/>
+      <Unknown index="108" dependencies="38 65 66 67 68 69 70 71 72 73 74 75 76 89 90 91 92 93 94 95 96 97 98 99 100 101 102"/>
+      <Unknown index="109" dependencies="38 65 66 67 68 69 70 71 72 73 74 75 76 89 90 91 92 93 94 95 96 97 98 99 100 101 102"/>
+    </Derivatives>
+    <InitialUnknowns>
+      <Unknown index="42" dependencies="2 3 4 5 6 7 8 9 15 16 17 18 19 20 21 22 23 24 39"/>
+      <Unknown index="43" dependencies="2 3 4 5 6 7 8 9 15 16 17 18 19 20 21 22 23 24 39"/>
+      <Unknown index="44" dependencies="2 3 4 5 6 7 8 9 15 16 17 18 19 20 21 22 23 24 39"/>
+      <Unknown index="45" dependencies="2 3 4 5 6 7 8 9 15 16 17 18 19 20 21 22 23 24 39"/>
+      <Unknown index="46" dependencies="2 3 4 5 6 7 8 9 15 16 17 18 19 20 21 22 23 24 39"/>
+      <Unknown index="47" dependencies="2 3 4 5 6 7 8 9 15 16 17 18 19 20 21 22 23 24 39"/>
+      <Unknown index="48" dependencies="2 3 4 5 6 7 8 9 15 16 17 18 19 20 21 22 23 24 39"/>
+      <Unknown index="49" dependencies="2 3 4 5 6 7 8 9 15 16 17 18 19 20 21 22 23 24 39"/>
+      <Unknown index="50" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 39"/>
+      <Unknown index="51" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 39"/>
+      <Unknown index="52" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 39"/>
+      <Unknown index="53" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 39"/>
+      <Unknown index="54" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 39"/>
+      <Unknown index="55" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 39"/>
+      <Unknown index="56" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="57" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="58" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="59" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="60" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="61" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="62" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="63" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="64" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="65" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40"/>
+      <Unknown index="66" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40"/>
+      <Unknown index="67" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40"/>
+      <Unknown index="68" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40"/>
+      <Unknown index="69" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40"/>
+      <Unknown index="70" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40"/>
+      <Unknown index="71" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40"/>
+      <Unknown index="72" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40"/>
+      <Unknown index="73" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40"/>
+      <Unknown index="74" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40"/>
+      <Unknown index="75" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40"/>
+      <Unknown index="76" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40"/>
+      <Unknown index="77" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 89 90 91 92 93 94 95 96 97 98 99 100"/>
+      <Unknown index="78" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 89 90 91 92 93 94 95 96 97 98 99 100"/>
+      <Unknown index="79" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 89 90 91 92 93 94 95 96 97 98 99 100"/>
+      <Unknown index="80" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 89 90 91 92 93 94 95 96 97 98 99 100"/>
+      <Unknown index="81" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 89 90 91 92 93 94 95 96 97 98 99 100"/>
+      <Unknown index="82" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 89 90 91 92 93 94 95 96 97 98 99 100"/>
       <Unknown index="83" dependencies=""/>
       <Unknown index="84" dependencies=""/>
       <Unknown index="85" dependencies=""/>
       <Unknown index="86" dependencies=""/>
       <Unknown index="87" dependencies=""/>
-      <Unknown index="88" dependencies=""/>
-    </Outputs>
-    <InitialUnknowns>
-      <Unknown index="42"/>
-      <Unknown index="43"/>
-      <Unknown index="44"/>
-      <Unknown index="45"/>
-      <Unknown index="46"/>
-      <Unknown index="47"/>
-      <Unknown index="48"/>
-      <Unknown index="49"/>
-      <Unknown index="50"/>
-      <Unknown index="51"/>
-      <Unknown index="52"/>
-      <Unknown index="53"/>
-      <Unknown index="54"/>
-      <Unknown index="55"/>
-      <Unknown index="56"/>
-      <Unknown index="57"/>
-      <Unknown index="58"/>
-      <Unknown index="59"/>
-      <Unknown index="60"/>
-      <Unknown index="61"/>
-      <Unknown index="62"/>
-      <Unknown index="63"/>
-      <Unknown index="64"/>
-      <Unknown index="65"/>
-      <Unknown index="66"/>
-      <Unknown index="67"/>
-      <Unknown index="68"/>
-      <Unknown index="69"/>
-      <Unknown index="70"/>
-      <Unknown index="71"/>
-      <Unknown index="72"/>
-      <Unknown index="73"/>
-      <Unknown index="74"/>
-      <Unknown index="75"/>
-      <Unknown index="76"/>
-      <Unknown index="77"/>
-      <Unknown index="78"/>
-      <Unknown index="79"/>
-      <Unknown index="80"/>
-      <Unknown index="81"/>
-      <Unknown index="82"/>
-      <Unknown index="83"/>
-      <Unknown index="84"/>
-      <Unknown index="85"/>
-      <Unknown index="86"/>
-      <Unknown index="87"/>
-      <Unknown index="88"/>
+      <Unknown index="88" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40"/>
+      <Unknown index="102" dependencies=""/>
+      <Unknown index="103" dependencies="38"/>
+      <Unknown index="104" dependencies=""/>
+      <Unknown index="105" dependencies=""/>
+      <Unknown index="106" dependencies=""/>
+      <Unknown index="107" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="108" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="109" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -12,7 +12,7 @@ use common::{get, import, messages_of, models, started, vr, Model};
 use compressor_physics::model::{
     presets, steady_rms, Compressor as Physics, Integrator, Param, PeriodicSolution, State,
 };
-use compressor_suspension::fmi2::table::{Causality, ValueType, Variability};
+use compressor_suspension::export::{Causality, ValueType, Variability};
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
 use fmi::traits::{FmiImport, FmiStatus};
@@ -322,7 +322,7 @@ fn bad_calls_return_errors_with_messages_and_never_crash() {
                 "communicationStepSize = 0 must be positive",
                 "communicationStepSize = -0.001 must be positive",
                 "does not match the FMU's time",
-                "fmi2GetDirectionalDerivative: not supported",
+                "fmi2GetDirectionalDerivative: time is not a known here",
                 "unknown log category 'noSuchCategory'",
             ]
             .map(str::to_string),

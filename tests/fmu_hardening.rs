@@ -8,7 +8,7 @@ mod common;
 
 use common::{messages_of, model, models, Model};
 use compressor_physics::model::{presets, steady_rms, Compressor as Physics};
-use compressor_suspension::fmi2::table::{Causality, ValueType};
+use compressor_suspension::export::{Causality, ValueType};
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
 use fmi::traits::FmiStatus;
@@ -60,15 +60,55 @@ fn assert_all_finite(model: &Model, inst: &mut InstanceCS, context: &str) {
 }
 
 /// Two values for each real input with a declared range: one inside, then
-/// its maximum (the top crank speed, the largest shell motion or load).
+/// its maximum (the top crank speed, the largest shell motion or load). The
+/// crank-speed rate is not among them: in Co-Simulation it ramps the crank
+/// speed over the step, so its steppable values depend on the speed (see
+/// [`assert_speed_rate_ramps_within_the_speed_range`]).
 fn input_extremes(model: &Model) -> Vec<(&'static str, f64)> {
     model
         .variables
         .iter()
         .filter(|v| v.causality == Causality::Input && v.value_type == ValueType::Real)
+        .filter(|v| v.name != "crank.speedRate")
         .filter_map(|v| v.range.map(|(lo, hi)| (v.name, lo, hi)))
         .flat_map(|(name, lo, hi)| [(name, lo + 0.034 * (hi - lo)), (name, hi)])
         .collect()
+}
+
+/// A crank-speed rate that ramps the speed to the ends of its range within
+/// the step is stepped; one that ramps it past an end is refused with the
+/// ramp's values, and changes nothing.
+fn assert_speed_rate_ramps_within_the_speed_range(
+    model: &Model,
+    inst: &mut InstanceCS,
+    t: &mut f64,
+    context: &str,
+) {
+    let inputs = model.names_where(|v| v.causality == Causality::Input);
+    if !inputs.contains(&"crank.speedRate") {
+        return;
+    }
+    let (rate, speed) = (model.vr("crank.speedRate"), model.vr("crank.speed"));
+    let mut now = [0.0];
+    inst.get_real(&[speed], &mut now).unwrap();
+    let (lo, hi) = model.variable("crank.speed").range.unwrap();
+    for bound in [hi, lo] {
+        // To the bound within the step, a hair inside.
+        let reach = (bound - now[0]) / H * (1.0 - 1e-9);
+        inst.set_real(&[rate], &[reach]).unwrap();
+        inst.do_step(*t, H, true)
+            .unwrap_or_else(|e| panic!("{context}: crank.speedRate = {reach} refused: {e:?}"));
+        *t += H;
+        assert_all_finite(model, inst, context);
+        inst.get_real(&[speed], &mut now).unwrap();
+        let beyond = (bound - now[0]) / H * 2.0 + (bound - now[0]).signum();
+        inst.set_real(&[rate], &[beyond]).unwrap();
+        assert!(
+            inst.do_step(*t, H, true).is_err(),
+            "{context}: crank.speedRate = {beyond}"
+        );
+    }
+    inst.set_real(&[rate], &[0.0]).unwrap();
 }
 
 /// Steps an accepted configuration with short, long, tiny and ramping steps,
@@ -91,6 +131,7 @@ fn assert_steppable(model: &Model, inst: &mut InstanceCS, context: &str) {
         t += H;
         assert_all_finite(model, inst, context);
     }
+    assert_speed_rate_ramps_within_the_speed_range(model, inst, &mut t, context);
 }
 
 #[test]

@@ -9,7 +9,7 @@ use std::collections::BTreeSet;
 
 use common::names::{BASE, SHELL_MOTION};
 use common::{model, models, Model};
-use compressor_suspension::fmi2::table::{Causality, ValueType};
+use compressor_suspension::export::{Causality, ValueType};
 use fmi::fmi2::instance::{CoSimulation, Common};
 
 /// `<Outputs>` of a description: each unknown's 1-based index and its
@@ -39,8 +39,38 @@ fn declared_outputs(xml: &str) -> Vec<(usize, Option<Vec<usize>>)> {
         .collect()
 }
 
-/// Each output's declared dependencies as names.
-fn dependencies(model: &Model) -> Vec<(&'static str, BTreeSet<&'static str>)> {
+/// The `(derivative, state)` pairs of a description: each variable with a
+/// `derivative` attribute and the state it names.
+fn derivatives(model: &Model) -> Vec<(&'static str, &'static str)> {
+    let xml = model.entry.description;
+    xml.split("<ScalarVariable")
+        .skip(1)
+        .filter_map(|element| {
+            let name = element.split("name=\"").nth(1)?.split('"').next()?;
+            let index: usize = element
+                .split("derivative=\"")
+                .nth(1)?
+                .split('"')
+                .next()?
+                .parse()
+                .ok()?;
+            let derivative = model.variables.iter().find(|v| v.name == name)?.name;
+            Some((derivative, model.variables[index - 1].name))
+        })
+        .collect()
+}
+
+/// The continuous states of a description: the variables a `derivative`
+/// attribute names.
+fn states(model: &Model) -> BTreeSet<&'static str> {
+    derivatives(model)
+        .into_iter()
+        .map(|(_, state)| state)
+        .collect()
+}
+
+/// Each output's declared dependencies as names (inputs, states and time).
+fn all_dependencies(model: &Model) -> Vec<(&'static str, BTreeSet<&'static str>)> {
     declared_outputs(model.entry.description)
         .into_iter()
         .map(|(index, deps)| {
@@ -51,6 +81,15 @@ fn dependencies(model: &Model) -> Vec<(&'static str, BTreeSet<&'static str>)> {
                 deps.iter().map(|i| model.variables[i - 1].name).collect(),
             )
         })
+        .collect()
+}
+
+/// Each output's declared direct dependencies on inputs (its feedthrough).
+fn dependencies(model: &Model) -> Vec<(&'static str, BTreeSet<&'static str>)> {
+    let inputs = set_of(model.names_where(|v| v.causality == Causality::Input));
+    all_dependencies(model)
+        .into_iter()
+        .map(|(name, deps)| (name, deps.intersection(&inputs).copied().collect()))
         .collect()
 }
 
@@ -67,18 +106,25 @@ fn set_of<'a>(names: impl IntoIterator<Item = &'a str>) -> BTreeSet<&'a str> {
 }
 
 #[test]
-fn outputs_lists_every_output_with_an_explicit_list_of_inputs() {
+fn outputs_lists_every_output_with_an_explicit_list_of_knowns() {
     for model in models() {
-        let listed: Vec<&str> = dependencies(model).iter().map(|(n, _)| *n).collect();
+        let listed: Vec<&str> = all_dependencies(model).iter().map(|(n, _)| *n).collect();
         let outputs = model.names_where(|v| v.causality == Causality::Output);
         assert_eq!(listed, outputs, "{}", model.id());
-        let inputs = set_of(model.names_where(|v| v.causality == Causality::Input));
-        for (name, deps) in dependencies(model) {
+        // The knowns at an instant: inputs, continuous states, time.
+        let mut knowns = set_of(model.names_where(|v| v.causality == Causality::Input));
+        knowns.extend(states(model));
+        knowns.insert("time");
+        for (name, deps) in all_dependencies(model) {
             assert!(
-                deps.is_subset(&inputs),
+                deps.is_subset(&knowns),
                 "{}: {name} depends on {deps:?}",
                 model.id()
             );
+            // A state that is an output is a known itself: it depends on nothing.
+            if states(model).contains(name) {
+                assert!(deps.is_empty(), "{}: {name}", model.id());
+            }
         }
         // Indices ascending, as FMI 2.0 requires.
         for (_, deps) in declared_outputs(model.entry.description) {
@@ -200,7 +246,7 @@ fn with_causality<'m>(
     model: &'m Model,
     name: &str,
     causality: Causality,
-) -> &'m compressor_suspension::fmi2::table::Variable<()> {
+) -> &'m compressor_suspension::export::Variable<()> {
     assert!(model.has(name), "{} has no {name}", model.id());
     let v = model.variable(name);
     assert_eq!(v.causality, causality, "{}: {name}", model.id());
@@ -270,7 +316,7 @@ fn the_coupled_fmu_outputs_what_the_two_others_output() {
         }
     }
     let inputs = coupled.names_where(|v| v.causality == Causality::Input);
-    assert_eq!(inputs, ["crank.speed"]);
+    assert_eq!(inputs, ["crank.speed", "crank.speedRate"]);
     // Every parameter of either body is a parameter of the coupled system.
     for other in [model("CompressorSuspension"), model("CompressorShell")] {
         for name in other.names_where(|v| {
@@ -284,7 +330,7 @@ fn the_coupled_fmu_outputs_what_the_two_others_output() {
 /// Names in one cell: a whole group of inputs as `prefix.*`.
 fn compact(model: &Model, names: &BTreeSet<&str>) -> String {
     if names.is_empty() {
-        return "none (state)".to_string();
+        return "none".to_string();
     }
     let mut cells = Vec::new();
     let mut left: BTreeSet<&str> = names.clone();
@@ -308,28 +354,47 @@ fn compact(model: &Model, names: &BTreeSet<&str>) -> String {
     rest.join(", ")
 }
 
-/// The interface of `model` as docs/fmu.md shows it: inputs and outputs
-/// with unit, direct dependencies and meaning, then the parameter groups.
+/// The interface of `model` as docs/fmu.md shows it: inputs, outputs and
+/// Model Exchange's own variables with unit, direct dependencies on inputs,
+/// their part in the state vector and meaning, then the parameter groups.
 fn interface_table(model: &Model) -> String {
     let deps = dependencies(model);
+    let pairs = derivatives(model);
     let mut text = String::from(
-        "| variable | unit | causality | depends directly on | meaning |\n|---|---|---|---|---|\n",
+        "| variable | unit | causality | depends directly on | Model Exchange | meaning |\n\
+         |---|---|---|---|---|---|\n",
     );
-    for v in model
-        .variables
-        .iter()
-        .filter(|v| matches!(v.causality, Causality::Input | Causality::Output))
-    {
+    for v in model.variables.iter().filter(|v| {
+        matches!(
+            v.causality,
+            Causality::Input | Causality::Output | Causality::Local
+        )
+    }) {
         let (causality, on) = match v.causality {
             Causality::Input => ("input", "—".to_string()),
+            Causality::Local => ("local", "—".to_string()),
             _ => {
                 let d = &deps.iter().find(|(n, _)| *n == v.name).unwrap().1;
                 ("output", compact(model, d))
             }
         };
+        let state = pairs
+            .iter()
+            .find(|(_, state)| *state == v.name)
+            .map(|(rate, _)| format!("state, rate `{rate}`"));
+        let rate = pairs
+            .iter()
+            .find(|(rate, _)| *rate == v.name)
+            .map(|(_, state)| format!("rate of `{state}`"));
+        let me = match (state, rate) {
+            (Some(s), Some(r)) => format!("{s}; {r}"),
+            (Some(s), None) => s,
+            (None, Some(r)) => r,
+            (None, None) => String::new(),
+        };
         let unit = if v.unit.is_empty() { "1" } else { v.unit };
         text += &format!(
-            "| `{}` | {unit} | {causality} | {on} | {} |\n",
+            "| `{}` | {unit} | {causality} | {on} | {me} | {} |\n",
             v.name,
             v.description.replace('|', "\\|")
         );

@@ -6,9 +6,28 @@ mod common;
 use std::io::Read;
 use std::process::Command;
 
-use compressor_suspension::fmi2::fingerprint::{guid_of, GUID_PLACEHOLDER};
-use compressor_suspension::fmi2::models::REGISTRY;
-use compressor_suspension::fmi2::{GUID, MODEL_DESCRIPTION};
+use compressor_suspension::export::MODELS as REGISTRY;
+use sha2::{Digest, Sha256};
+
+/// What build.rs hashes in place of the GUID.
+const GUID_PLACEHOLDER: &str = "{00000000-0000-0000-0000-000000000000}";
+
+/// The GUID as the documented fingerprint: the first 128 bits of the
+/// SHA-256 of the description with the placeholder, as `{8-4-4-4-12}`.
+fn guid_of(text: &str) -> String {
+    let hex: String = Sha256::digest(text.as_bytes())[..16]
+        .iter()
+        .map(|b| format!("{b:02x}"))
+        .collect();
+    format!(
+        "{{{}-{}-{}-{}-{}}}",
+        &hex[0..8],
+        &hex[8..12],
+        &hex[12..16],
+        &hex[16..20],
+        &hex[20..32]
+    )
+}
 
 fn entries(model: &common::Model) -> Vec<(String, Vec<u8>)> {
     let bytes = std::fs::read(model.path()).unwrap();
@@ -31,7 +50,7 @@ fn committed_model_descriptions_are_not_stale() {
             .check_committed_description(&dir)
             .unwrap_or_else(|why| panic!("{why}"));
     }
-    assert_eq!(MODEL_DESCRIPTION, REGISTRY[0].description);
+    assert_eq!(REGISTRY[0].identifier, "CompressorSuspension");
 }
 
 #[test]
@@ -69,11 +88,12 @@ fn every_model_has_its_own_guid_and_identifier() {
 
 #[test]
 fn guid_is_the_fingerprint_of_the_description() {
-    let text = MODEL_DESCRIPTION.replacen(GUID, GUID_PLACEHOLDER, 1);
-    assert_eq!(GUID, guid_of(&text));
-    assert_eq!(MODEL_DESCRIPTION.matches(GUID).count(), 1);
+    let (description, guid) = (REGISTRY[0].description, REGISTRY[0].guid);
+    let text = description.replacen(guid, GUID_PLACEHOLDER, 1);
+    assert_eq!(guid, guid_of(&text));
+    assert_eq!(description.matches(guid).count(), 1);
     // One more character anywhere gives another GUID.
-    assert_ne!(guid_of(&text.replacen("spring.d", "spring.dd", 1)), GUID);
+    assert_ne!(guid_of(&text.replacen("spring.d", "spring.dd", 1)), guid);
 }
 
 #[test]
@@ -170,6 +190,17 @@ fn library_exports_only_fmi2_functions_and_needs_only_system_libraries() {
         "fmi2GetIntegerStatus",
         "fmi2GetBooleanStatus",
         "fmi2GetStringStatus",
+        // Model Exchange.
+        "fmi2EnterEventMode",
+        "fmi2NewDiscreteStates",
+        "fmi2EnterContinuousTimeMode",
+        "fmi2CompletedIntegratorStep",
+        "fmi2SetTime",
+        "fmi2SetContinuousStates",
+        "fmi2GetDerivatives",
+        "fmi2GetEventIndicators",
+        "fmi2GetContinuousStates",
+        "fmi2GetNominalsOfContinuousStates",
     ];
     expected.sort_unstable();
     let mut found: Vec<&str> = symbols.iter().map(String::as_str).collect();

@@ -3,8 +3,8 @@
 //! shipped (its modelDescription.xml); new variables are appended after it.
 //! Every model of the registry must have its list here.
 
-use compressor_suspension::fmi2::models::REGISTRY;
-use compressor_suspension::fmi2::table::value_reference_in;
+use compressor_physics::blocks::table::value_reference_in;
+use compressor_suspension::export::MODELS as REGISTRY;
 
 /// The published variables of each model: name and value reference.
 const FROZEN: &[(&str, &[(&str, u32)])] = &[

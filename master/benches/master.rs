@@ -16,7 +16,8 @@ use std::path::PathBuf;
 use std::process::Command;
 use std::time::Instant;
 
-use compressor_suspension::fmi2::variables::value_reference;
+use compressor_physics::blocks::compressor_suspension::CompressorSuspension;
+use compressor_physics::blocks::Block;
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common};
 use suspension_master::sweep::SIGNALS;
@@ -70,7 +71,11 @@ fn bare_ns(fmu: &PathBuf) -> f64 {
     // The signals a sweep reads at every step.
     let vrs: Vec<u32> = SIGNALS
         .iter()
-        .map(|n| value_reference(n).unwrap())
+        .map(|n| {
+            CompressorSuspension::interface()
+                .value_reference(n)
+                .unwrap()
+        })
         .collect();
     let mut best = f64::INFINITY;
     for _ in 0..3 {

@@ -90,7 +90,7 @@ fn zip_with(name: &str, build: impl FnOnce(&mut zip::ZipWriter<std::fs::File>)) 
 }
 
 fn description() -> &'static str {
-    compressor_suspension::fmi2::MODEL_DESCRIPTION
+    compressor_suspension::export::MODELS[0].description
 }
 
 #[test]

@@ -9,6 +9,7 @@
 #![deny(unsafe_code)]
 #![warn(missing_docs)]
 
+pub mod blocks;
 pub mod model;
 pub mod names;
 pub mod optimize;

@@ -2,7 +2,7 @@
 //! start and stop, the FMU's time as a compensated sum of the steps, and the
 //! tolerance with which a master's communication point must match it.
 
-use crate::fmi2::machine::Phase;
+use crate::fmi2::machine::{Kind, Phase};
 
 /// The refusal of a saved state from before initialisation that holds a run
 /// (time moved, or a model's integrals or motion not at their start).
@@ -12,6 +12,8 @@ pub const BEFORE_INITIALISATION: &str = "a state before initialisation holds a r
 /// `fmi2Reset` restores and an FMU state saves besides the model's values.
 #[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Clock {
+    /// The interface the instance serves.
+    pub kind: Kind,
     /// Where the instance is.
     pub phase: Phase,
     /// From `fmi2SetupExperiment`.
@@ -33,9 +35,10 @@ pub struct Clock {
 }
 
 impl Clock {
-    /// The clock of a freshly instantiated instance.
-    pub fn fresh() -> Clock {
+    /// The clock of a freshly instantiated instance of `kind`.
+    pub fn fresh(kind: Kind) -> Clock {
         Clock {
+            kind,
             phase: Phase::Instantiated,
             start_time: 0.0,
             stop_time: None,
@@ -50,6 +53,21 @@ impl Clock {
     /// Whether initialisation is done (the model runs on its own state).
     pub fn is_initialised(&self) -> bool {
         !matches!(self.phase, Phase::Instantiated | Phase::InitializationMode)
+    }
+
+    /// Model Exchange: the importer's time `t` (`fmi2SetTime`), checked
+    /// finite and not before the start.
+    pub fn set_time(&mut self, function: &str, t: f64) -> Result<(), String> {
+        let floor = self.start_time - self.tolerance(t);
+        if !(t.is_finite() && t >= floor) {
+            return Err(format!(
+                "{function}: time = {t} s must be finite and not before startTime = {} s",
+                self.start_time
+            ));
+        }
+        self.time = t;
+        self.last_successful_time = t;
+        Ok(())
     }
 
     /// Puts the time back to `start` with no steps taken.
@@ -128,7 +146,11 @@ impl Clock {
         if self.stop_time.is_some_and(|stop| stop < self.start_time) {
             return Err("stopTime is before startTime".to_string());
         }
-        if self.time < self.start_time || self.last_successful_time != self.time {
+        let before_start = match self.kind {
+            Kind::CoSimulation => self.time < self.start_time,
+            Kind::ModelExchange => self.time < self.start_time - self.tolerance(self.time),
+        };
+        if before_start || self.last_successful_time != self.time {
             return Err(format!(
                 "time = {} is not a step end after startTime = {}",
                 self.time, self.start_time
@@ -148,8 +170,12 @@ impl Clock {
                 self.time_magnitude_sum
             ));
         }
-        if self.terminated || self.phase == Phase::Fatal {
-            return Err(format!("phase {} cannot be restored", self.phase.name()));
+        if self.terminated || self.phase == Phase::Fatal || !self.phase.belongs_to(self.kind) {
+            return Err(format!(
+                "phase {} of a {} instance cannot be restored",
+                self.phase.name(),
+                self.kind.name()
+            ));
         }
         if !self.is_initialised() && self.time != self.start_time {
             return Err(BEFORE_INITIALISATION.to_string());
@@ -164,7 +190,7 @@ mod tests {
 
     #[test]
     fn ten_million_steps_of_a_millisecond_do_not_drift() {
-        let mut clock = Clock::fresh();
+        let mut clock = Clock::fresh(Kind::CoSimulation);
         for _ in 0..10_000_000 {
             clock.advance(1e-3);
         }
@@ -179,7 +205,7 @@ mod tests {
 
     #[test]
     fn a_step_past_stop_time_by_more_than_rounding_is_refused() {
-        let mut clock = Clock::fresh();
+        let mut clock = Clock::fresh(Kind::CoSimulation);
         clock.stop_time = Some(3.0);
         clock.restart(0.0);
         clock.advance(3.0 - 1e-3);

@@ -1,49 +1,114 @@
-//! One FMU instance of any model in safe Rust: the state machine, value
-//! references, all-or-nothing set, time, logging and FMU states. The model's
-//! own work is its [`Binding`]'s; the C shims in `ffi` only translate
+//! One FMU instance of any block in safe Rust, for either interface: the
+//! state machines, value references, all-or-nothing set, time, logging, FMU
+//! states, Model Exchange's calls and directional derivatives. The
+//! dynamics are the [`Engine`]'s; the C shims in `ffi` only translate
 //! pointers and reach an instance through the object-safe [`Fmu`] trait.
 //!
 //! A refused call (illegal sequence, unknown value reference, bad value)
 //! changes nothing and returns an error; the instance stays in its phase.
 
-use crate::fmi2::binding::Binding;
-use crate::fmi2::clock::Clock;
-use crate::fmi2::machine::{Call, Phase};
-use crate::fmi2::snapshot;
-pub use crate::fmi2::status::{error, CallResult, Category, LogSink, Refusal, Status};
-use crate::fmi2::table::{CallKind, Causality, Variability, Variable, LOG_CATEGORIES};
+use compressor_physics::blocks::table::LOG_CATEGORIES;
+use compressor_physics::blocks::{Causality, Role, ValueType, Variability, Variable};
 
-/// One instance of model `M`.
-pub struct Instance<M: Binding> {
+use crate::fmi2::clock::Clock;
+use crate::fmi2::engine::values::validate;
+use crate::fmi2::engine::{name_of, Engine, EventInfo};
+use crate::fmi2::machine::{Call, Kind, Phase};
+use crate::fmi2::snapshot;
+pub use crate::fmi2::status::{error, CallResult, Category, LogSink, Refusal, Status, CATEGORIES};
+
+/// The C type family of an `fmi2Get*` / `fmi2Set*` call.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum CallKind {
+    /// `fmi2GetReal` / `fmi2SetReal`.
+    Real,
+    /// `fmi2GetInteger` / `fmi2SetInteger` (integers and enumerations).
+    Integer,
+    /// `fmi2GetBoolean` / `fmi2SetBoolean`.
+    Boolean,
+    /// `fmi2GetString` / `fmi2SetString` (no variable of these FMUs).
+    String,
+}
+
+impl CallKind {
+    /// The kind's name in messages.
+    pub fn name(self) -> &'static str {
+        match self {
+            CallKind::Real => "Real",
+            CallKind::Integer => "Integer",
+            CallKind::Boolean => "Boolean",
+            CallKind::String => "String",
+        }
+    }
+
+    /// Whether a call of this kind reads or writes a variable of `value_type`.
+    pub fn accepts(self, value_type: ValueType) -> bool {
+        matches!(
+            (value_type, self),
+            (ValueType::Real, CallKind::Real)
+                | (
+                    ValueType::Integer | ValueType::Enumeration(_),
+                    CallKind::Integer
+                )
+                | (ValueType::Boolean, CallKind::Boolean)
+        )
+    }
+
+    /// The phase mask of a set call of this kind.
+    fn set_call(self) -> Call {
+        match self {
+            CallKind::Real => Call::SetReal,
+            CallKind::Integer | CallKind::Boolean | CallKind::String => Call::SetDiscrete,
+        }
+    }
+}
+
+/// What Model Exchange's `fmi2CompletedIntegratorStep` reports.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct StepCompletion {
+    /// The FMU asks for an event now.
+    pub enter_event_mode: bool,
+    /// The FMU asks to end the run.
+    pub terminate: bool,
+}
+
+/// One instance of the block served by engine `E`.
+pub struct Instance<E: Engine> {
     name: String,
+    guid: &'static str,
     log: LogSink,
-    logging: [bool; 3],
-    initial_logging: [bool; 3],
+    logging: [bool; CATEGORIES],
+    initial_logging: [bool; CATEGORIES],
     clock: Clock,
-    model: M,
+    engine: E,
 }
 
 /// Most values one `fmi2Set*` call validates before applying them without
 /// allocating; longer calls are checked in an allocated list.
 const SET_INLINE: usize = 16;
 
-impl<M: Binding> Instance<M> {
-    /// A freshly instantiated instance; `logging_on` enables the debug category.
-    pub fn new(name: &str, log: LogSink, logging_on: bool) -> Self {
-        let logging = [true, true, logging_on];
+/// A variable of the table of `E`.
+type Row<E> = Variable<Role<<E as Engine>::Value>>;
+
+impl<E: Engine> Instance<E> {
+    /// A freshly instantiated instance of the model `guid` for `kind`;
+    /// `logging_on` enables the debug categories.
+    pub fn new(name: &str, guid: &'static str, kind: Kind, log: LogSink, logging_on: bool) -> Self {
+        let logging = [true, true, logging_on, logging_on];
         Instance {
             name: name.to_string(),
+            guid,
             log,
             logging,
             initial_logging: logging,
-            clock: Clock::fresh(),
-            model: M::fresh(),
+            clock: Clock::fresh(kind),
+            engine: E::fresh(),
         }
     }
 
-    /// The model's values (for tests and the binding's own checks).
-    pub fn model(&self) -> &M {
-        &self.model
+    /// The engine (for tests).
+    pub fn engine(&self) -> &E {
+        &self.engine
     }
 
     /// The clock (phase and time).
@@ -51,9 +116,13 @@ impl<M: Binding> Instance<M> {
         &self.clock
     }
 
+    fn table() -> &'static [Row<E>] {
+        &E::interface().variables
+    }
+
     #[inline(always)]
-    fn variable(&self, vr: u32, function: &str) -> CallResult<&'static Variable<M::Source>> {
-        let table = M::table();
+    fn variable(&self, vr: u32, function: &str) -> CallResult<&'static Row<E>> {
+        let table = Self::table();
         table.get(vr as usize).ok_or_else(|| {
             error(format!(
                 "{function}: value reference {vr} is not a variable of this FMU (valid: 0 to {})",
@@ -68,9 +137,9 @@ impl<M: Binding> Instance<M> {
         vr: u32,
         function: &str,
         kind: CallKind,
-    ) -> CallResult<&'static Variable<M::Source>> {
+    ) -> CallResult<&'static Row<E>> {
         let v = self.variable(vr, function)?;
-        if v.value_type.accepts(kind) {
+        if kind.accepts(v.value_type) {
             Ok(v)
         } else {
             Err(error(format!(
@@ -83,10 +152,16 @@ impl<M: Binding> Instance<M> {
     }
 
     /// Whether `v` may be set now; the message says why not.
-    fn check_settable(&self, v: &Variable<M::Source>, function: &str) -> CallResult {
+    fn check_settable(&self, v: &Row<E>, function: &str) -> CallResult {
+        let phase = self.clock.phase;
+        let before = matches!(phase, Phase::Instantiated | Phase::InitializationMode);
         let ok = match (v.causality, v.variability) {
-            (Causality::Input, _) | (Causality::Parameter, Variability::Tunable) => true,
-            (Causality::Parameter, Variability::Fixed) => !self.clock.is_initialised(),
+            // Continuous-time mode: continuous inputs only.
+            (Causality::Input, _) => true,
+            (Causality::Parameter, Variability::Tunable) => {
+                before || matches!(phase, Phase::StepComplete | Phase::EventMode)
+            }
+            (Causality::Parameter, Variability::Fixed) => before,
             _ => false,
         };
         if ok {
@@ -96,8 +171,13 @@ impl<M: Binding> Instance<M> {
             (Causality::Parameter, Variability::Fixed) => {
                 "is a fixed parameter and cannot be set after fmi2ExitInitializationMode"
             }
+            (Causality::Parameter, _) => {
+                "is a tunable parameter: it can be set between steps or in Event Mode, \
+                 not in Continuous-Time Mode"
+            }
             (Causality::CalculatedParameter, _) => "is a calculated parameter and cannot be set",
             (Causality::Output, _) => "is an output and cannot be set",
+            (Causality::Local, _) => "is computed by the model and cannot be set",
             _ => "is the independent variable and cannot be set",
         };
         Err(error(format!("{function}: {} {what}", v.name)))
@@ -113,34 +193,70 @@ impl<M: Binding> Instance<M> {
         kind: CallKind,
         vr: u32,
         value: f64,
-    ) -> CallResult<(M::Source, f64)> {
+    ) -> CallResult<(Role<E::Value>, f64)> {
         let v = self.typed_variable(vr, function, kind)?;
         self.check_settable(v, function)?;
-        M::validate(v.source, value).map_err(|e| error(format!("{function}: {e}")))?;
-        Ok((v.source, value))
+        validate(v.role, value, || v.name.to_string())
+            .map_err(|e| error(format!("{function}: {e}")))?;
+        Ok((v.role, value))
     }
 
-    fn apply(&mut self, function: &str, checked: &[(M::Source, f64)]) -> CallResult {
-        // Between steps, a tunable change that makes an impossible combination
-        // is refused here, with the values it names, and nothing is applied.
-        if self.clock.phase == Phase::StepComplete {
-            self.model
+    fn apply(&mut self, function: &str, checked: &[(Role<E::Value>, f64)]) -> CallResult {
+        // After initialisation, a tunable change that makes an impossible
+        // combination is refused here, with the values it names, and nothing
+        // is applied.
+        if self.clock.is_initialised() {
+            self.engine
                 .check_combination(checked)
                 .map_err(|e| error(format!("{function}: {e}")))?;
         }
-        for (source, value) in checked {
-            self.model
-                .write(*source, *value)
+        for (role, value) in checked {
+            self.engine
+                .write(*role, *value)
                 .map_err(|e| error(format!("{function}: {e}")))?;
         }
         Ok(())
     }
+
+    /// Checks that `call` belongs to this instance's interface and is legal
+    /// in its phase.
+    #[inline]
+    fn check_call(&self, call: Call, function: &str) -> CallResult {
+        if let Some(kind) = call.interface() {
+            if kind != self.clock.kind {
+                return Err(interface_refusal(function, kind, self.clock.kind));
+            }
+        }
+        self.check_phase(call, function)
+    }
+
+    /// A real variable's role for `function` (directional derivatives).
+    fn real_role(&self, vr: u32, function: &str) -> CallResult<Role<E::Value>> {
+        Ok(self.typed_variable(vr, function, CallKind::Real)?.role)
+    }
+
+    /// Checks that `n` is the number of continuous states.
+    fn check_state_count(function: &str, name: &str, n: usize) -> CallResult {
+        let states = E::state_count();
+        if n != states {
+            return Err(error(format!(
+                "{function}: {name} = {n}, but this FMU has {states} continuous states"
+            )));
+        }
+        Ok(())
+    }
+
+    fn engine_error(function: &str) -> impl Fn(String) -> Refusal + '_ {
+        move |e| error(format!("{function}: {e}"))
+    }
 }
 
-/// The FMI calls on an instance of any model, as the C shims make them.
+/// The FMI calls on an instance of any block, as the C shims make them.
 pub trait Fmu {
     /// The instance name given at instantiation.
     fn name(&self) -> &str;
+    /// The interface the instance serves.
+    fn kind(&self) -> Kind;
     /// Current phase.
     fn phase(&self) -> Phase;
     /// Sends a message to the importer's logger when its category is on.
@@ -149,10 +265,13 @@ pub trait Fmu {
     fn logs_calls(&self) -> bool;
     /// Moves to Fatal after a panic; nothing but freeing is allowed afterwards.
     fn set_fatal(&mut self);
-    /// Checks that `call` (named `function`) is legal now.
+    /// Checks that `call` (named `function`) belongs to the instance's
+    /// interface and is legal now.
     fn check_phase(&self, call: Call, function: &str) -> CallResult;
     /// The number of variables: no value array of one call is longer.
     fn variable_count(&self) -> usize;
+    /// The number of continuous states (Model Exchange).
+    fn state_count(&self) -> usize;
     /// `fmi2SetDebugLogging`.
     fn set_debug_logging(&mut self, on: bool, categories: &[String]) -> CallResult;
     /// `fmi2SetupExperiment`.
@@ -196,17 +315,45 @@ pub trait Fmu {
         orders: &[i32],
         values: &mut [f64],
     ) -> CallResult;
+    /// `fmi2GetDirectionalDerivative`.
+    fn directional_derivative(
+        &mut self,
+        unknowns: &[u32],
+        knowns: &[u32],
+        seed: &[f64],
+        out: &mut [f64],
+    ) -> CallResult;
     /// `fmi2DoStep` from `t` over `h`.
     fn do_step(&mut self, t: f64, h: f64) -> CallResult;
     /// `fmi2GetRealStatus(fmi2LastSuccessfulTime)`.
     fn last_successful_time(&self) -> CallResult<f64>;
     /// `fmi2GetBooleanStatus(fmi2Terminated)`: whether the FMU asks to stop.
     fn terminated(&self) -> CallResult<bool>;
+    /// `fmi2SetTime`.
+    fn set_time(&mut self, t: f64) -> CallResult;
+    /// `fmi2SetContinuousStates`.
+    fn set_continuous_states(&mut self, x: &[f64]) -> CallResult;
+    /// `fmi2GetContinuousStates`.
+    fn get_continuous_states(&mut self, x: &mut [f64]) -> CallResult;
+    /// `fmi2GetDerivatives`.
+    fn get_derivatives(&mut self, dx: &mut [f64]) -> CallResult;
+    /// `fmi2GetNominalsOfContinuousStates`.
+    fn get_nominals(&mut self, x: &mut [f64]) -> CallResult;
+    /// `fmi2GetEventIndicators` of `ni` values (this library's blocks have none).
+    fn get_event_indicators(&mut self, ni: usize) -> CallResult;
+    /// `fmi2EnterEventMode`.
+    fn enter_event_mode(&mut self) -> CallResult;
+    /// `fmi2NewDiscreteStates`.
+    fn new_discrete_states(&mut self) -> CallResult<EventInfo>;
+    /// `fmi2EnterContinuousTimeMode`.
+    fn enter_continuous_time_mode(&mut self) -> CallResult;
+    /// `fmi2CompletedIntegratorStep`.
+    fn completed_integrator_step(&mut self) -> CallResult<StepCompletion>;
     /// `fmi2GetFMUstate` and serialisation: the instance as bytes.
     fn save(&self) -> CallResult<Vec<u8>>;
     /// `fmi2SetFMUstate`: restores bytes made by [`Fmu::save`] for the same
-    /// model, in this or another instance or process. Refused bytes leave the
-    /// instance as it was.
+    /// model and interface, in this or another instance or process. Refused
+    /// bytes leave the instance as it was.
     fn restore(&mut self, bytes: &[u8]) -> CallResult;
     /// `fmi2DeSerializeFMUstate`: checks that bytes restore, without applying them.
     fn check_state_bytes(&self, bytes: &[u8]) -> CallResult;
@@ -214,9 +361,13 @@ pub trait Fmu {
     fn unsupported(&self, function: &str, why: &str) -> Refusal;
 }
 
-impl<M: Binding> Fmu for Instance<M> {
+impl<E: Engine> Fmu for Instance<E> {
     fn name(&self) -> &str {
         &self.name
+    }
+
+    fn kind(&self) -> Kind {
+        self.clock.kind
     }
 
     fn phase(&self) -> Phase {
@@ -248,11 +399,15 @@ impl<M: Binding> Fmu for Instance<M> {
     }
 
     fn variable_count(&self) -> usize {
-        M::table().len()
+        Self::table().len()
+    }
+
+    fn state_count(&self) -> usize {
+        E::state_count()
     }
 
     fn set_debug_logging(&mut self, on: bool, categories: &[String]) -> CallResult {
-        self.check_phase(Call::SetDebugLogging, "fmi2SetDebugLogging")?;
+        self.check_call(Call::SetDebugLogging, "fmi2SetDebugLogging")?;
         let mut indices = Vec::with_capacity(categories.len());
         for name in categories {
             let index = LOG_CATEGORIES
@@ -268,7 +423,7 @@ impl<M: Binding> Fmu for Instance<M> {
             indices.push(index);
         }
         if indices.is_empty() {
-            self.logging = [on; 3];
+            self.logging = [on; CATEGORIES];
         } else {
             for index in indices {
                 self.logging[index] = on;
@@ -277,15 +432,15 @@ impl<M: Binding> Fmu for Instance<M> {
         Ok(())
     }
 
-    /// The tolerance is not used: every model of this library is integrated
-    /// exactly (to rounding) for any step.
+    /// The tolerance is not used by Co-Simulation (every step is exact to
+    /// rounding) nor by Model Exchange (the importer's solver integrates).
     fn setup_experiment(
         &mut self,
         tolerance: Option<f64>,
         start: f64,
         stop: Option<f64>,
     ) -> CallResult {
-        self.check_phase(Call::SetupExperiment, "fmi2SetupExperiment")?;
+        self.check_call(Call::SetupExperiment, "fmi2SetupExperiment")?;
         if !start.is_finite() {
             return Err(error(format!(
                 "fmi2SetupExperiment: startTime = {start} must be finite"
@@ -311,33 +466,34 @@ impl<M: Binding> Fmu for Instance<M> {
     }
 
     fn enter_initialization_mode(&mut self) -> CallResult {
-        self.check_phase(Call::EnterInitializationMode, "fmi2EnterInitializationMode")?;
+        self.check_call(Call::EnterInitializationMode, "fmi2EnterInitializationMode")?;
         self.clock.phase = Phase::InitializationMode;
         Ok(())
     }
 
     fn exit_initialization_mode(&mut self) -> CallResult {
         let function = "fmi2ExitInitializationMode";
-        self.check_phase(Call::ExitInitializationMode, function)?;
+        self.check_call(Call::ExitInitializationMode, function)?;
         let start = self.clock.start_time;
         self.clock.restart(start);
-        self.model
-            .initialize(&self.clock)
-            .map_err(|e| error(format!("{function}: {e}")))?;
-        self.clock.phase = Phase::StepComplete;
+        let kind = self.clock.kind;
+        self.engine
+            .initialize(&self.clock, kind)
+            .map_err(Self::engine_error(function))?;
+        self.clock.phase = Phase::running(kind);
         Ok(())
     }
 
     fn terminate(&mut self) -> CallResult {
-        self.check_phase(Call::Terminate, "fmi2Terminate")?;
+        self.check_call(Call::Terminate, "fmi2Terminate")?;
         self.clock.phase = Phase::Terminated;
         Ok(())
     }
 
     fn reset(&mut self) -> CallResult {
-        self.check_phase(Call::Reset, "fmi2Reset")?;
-        self.clock = Clock::fresh();
-        self.model = M::fresh();
+        self.check_call(Call::Reset, "fmi2Reset")?;
+        self.clock = Clock::fresh(self.clock.kind);
+        self.engine = E::fresh();
         self.logging = self.initial_logging;
         Ok(())
     }
@@ -349,12 +505,12 @@ impl<M: Binding> Fmu for Instance<M> {
         vrs: &[u32],
         values: &mut [f64],
     ) -> CallResult {
-        self.check_phase(Call::GetValues, function)?;
+        self.check_call(Call::GetValues, function)?;
         for (vr, value) in vrs.iter().zip(values.iter_mut()) {
             let v = self.typed_variable(*vr, function, kind)?;
             *value = self
-                .model
-                .read(&self.clock, v.source)
+                .engine
+                .read(&self.clock, v.role)
                 .map_err(|e| error(format!("{function}: {}: {e}", v.name)))?;
         }
         Ok(())
@@ -367,10 +523,10 @@ impl<M: Binding> Fmu for Instance<M> {
         vrs: &[u32],
         values: &dyn Fn(usize) -> f64,
     ) -> CallResult {
-        self.check_phase(Call::SetValues, function)?;
+        self.check_call(kind.set_call(), function)?;
         let check = |k: usize, vr: u32| self.settable_value(function, kind, vr, values(k));
         if vrs.len() <= SET_INLINE {
-            let mut checked = [(M::table()[0].source, 0.0); SET_INLINE];
+            let mut checked = [(Role::Time, 0.0); SET_INLINE];
             for (k, vr) in vrs.iter().enumerate() {
                 checked[k] = check(k, *vr)?;
             }
@@ -387,7 +543,10 @@ impl<M: Binding> Fmu for Instance<M> {
 
     fn set_input_derivatives(&mut self, vrs: &[u32], orders: &[i32], values: &[f64]) -> CallResult {
         let function = "fmi2SetRealInputDerivatives";
-        self.check_phase(Call::SetInputDerivatives, function)?;
+        self.check_call(Call::SetInputDerivatives, function)?;
+        if !E::interface().capabilities.can_interpolate_inputs {
+            return Err(self.unsupported(function, "canInterpolateInputs is false"));
+        }
         for ((vr, order), value) in vrs.iter().zip(orders).zip(values) {
             let v = self.variable(*vr, function)?;
             if v.causality != Causality::Input {
@@ -407,10 +566,10 @@ impl<M: Binding> Fmu for Instance<M> {
             }
         }
         for (vr, value) in vrs.iter().zip(values) {
-            let source = self.variable(*vr, function)?.source;
-            self.model
-                .set_input_derivative(source, *value)
-                .map_err(|e| error(format!("{function}: {e}")))?;
+            let role = self.variable(*vr, function)?.role;
+            self.engine
+                .set_input_derivative(role, *value)
+                .map_err(Self::engine_error(function))?;
         }
         Ok(())
     }
@@ -422,10 +581,11 @@ impl<M: Binding> Fmu for Instance<M> {
         values: &mut [f64],
     ) -> CallResult {
         let function = "fmi2GetRealOutputDerivatives";
-        if M::MAX_OUTPUT_DERIVATIVE_ORDER == 0 {
+        let max = E::max_output_derivative_order();
+        if max == 0 {
             return Err(self.unsupported(function, "maxOutputDerivativeOrder is 0"));
         }
-        self.check_phase(Call::GetOutputDerivatives, function)?;
+        self.check_call(Call::GetOutputDerivatives, function)?;
         let mut requests = Vec::with_capacity(vrs.len());
         for (vr, order) in vrs.iter().zip(orders) {
             let v = self.typed_variable(*vr, function, CallKind::Real)?;
@@ -435,7 +595,6 @@ impl<M: Binding> Fmu for Instance<M> {
                     v.name
                 )));
             }
-            let max = M::MAX_OUTPUT_DERIVATIVE_ORDER;
             let order = u32::try_from(*order)
                 .ok()
                 .filter(|o| (1..=max).contains(o))
@@ -450,52 +609,180 @@ impl<M: Binding> Fmu for Instance<M> {
         }
         for ((v, order), value) in requests.into_iter().zip(values.iter_mut()) {
             *value = self
-                .model
-                .output_derivative(&self.clock, v.source, order)
+                .engine
+                .output_derivative(&self.clock, v.role, order)
                 .map_err(|e| error(format!("{function}: {}: {e}", v.name)))?;
         }
         Ok(())
     }
 
+    fn directional_derivative(
+        &mut self,
+        unknowns: &[u32],
+        knowns: &[u32],
+        seed: &[f64],
+        out: &mut [f64],
+    ) -> CallResult {
+        let function = "fmi2GetDirectionalDerivative";
+        self.check_call(Call::GetDirectionalDerivative, function)?;
+        let unknown_roles = unknowns
+            .iter()
+            .map(|vr| self.real_role(*vr, function))
+            .collect::<CallResult<Vec<_>>>()?;
+        let known_roles = knowns
+            .iter()
+            .zip(seed)
+            .map(|(vr, s)| {
+                if !s.is_finite() {
+                    return Err(error(format!("{function}: seed {s} must be finite")));
+                }
+                Ok((self.real_role(*vr, function)?, *s))
+            })
+            .collect::<CallResult<Vec<_>>>()?;
+        let kind = self.clock.kind;
+        self.engine
+            .directional_derivative(&self.clock, kind, &unknown_roles, &known_roles, out)
+            .map_err(Self::engine_error(function))
+    }
+
     fn do_step(&mut self, t: f64, h: f64) -> CallResult {
         let function = "fmi2DoStep";
-        self.check_phase(Call::DoStep, function)?;
+        self.check_call(Call::DoStep, function)?;
         self.clock.check_step(function, t, h).map_err(error)?;
-        self.model
+        self.engine
             .step(&self.clock, h)
-            .map_err(|e| error(format!("{function}: {e}")))?;
+            .map_err(Self::engine_error(function))?;
         self.clock.advance(h);
         Ok(())
     }
 
     fn last_successful_time(&self) -> CallResult<f64> {
-        self.check_phase(Call::GetStatus, "fmi2GetRealStatus")?;
+        self.check_call(Call::GetStatus, "fmi2GetRealStatus")?;
         Ok(self.clock.last_successful_time)
     }
 
     fn terminated(&self) -> CallResult<bool> {
-        self.check_phase(Call::GetStatus, "fmi2GetBooleanStatus")?;
+        self.check_call(Call::GetStatus, "fmi2GetBooleanStatus")?;
         Ok(self.clock.terminated)
     }
 
+    fn set_time(&mut self, t: f64) -> CallResult {
+        let function = "fmi2SetTime";
+        self.check_call(Call::SetTime, function)?;
+        if t != self.clock.time {
+            self.clock.set_time(function, t).map_err(error)?;
+            self.engine.time_changed();
+        }
+        Ok(())
+    }
+
+    fn set_continuous_states(&mut self, x: &[f64]) -> CallResult {
+        let function = "fmi2SetContinuousStates";
+        self.check_call(Call::SetContinuousStates, function)?;
+        Self::check_state_count(function, "nx", x.len())?;
+        self.engine
+            .set_states(x)
+            .map_err(Self::engine_error(function))
+    }
+
+    fn get_continuous_states(&mut self, x: &mut [f64]) -> CallResult {
+        let function = "fmi2GetContinuousStates";
+        self.check_call(Call::GetContinuousStates, function)?;
+        Self::check_state_count(function, "nx", x.len())?;
+        self.engine
+            .states(&self.clock, x)
+            .map_err(Self::engine_error(function))
+    }
+
+    #[inline]
+    fn get_derivatives(&mut self, dx: &mut [f64]) -> CallResult {
+        let function = "fmi2GetDerivatives";
+        self.check_call(Call::GetDerivatives, function)?;
+        Self::check_state_count(function, "nx", dx.len())?;
+        self.engine
+            .derivatives(&self.clock, dx)
+            .map_err(Self::engine_error(function))
+    }
+
+    fn get_nominals(&mut self, x: &mut [f64]) -> CallResult {
+        let function = "fmi2GetNominalsOfContinuousStates";
+        self.check_call(Call::GetNominals, function)?;
+        Self::check_state_count(function, "nx", x.len())?;
+        self.engine
+            .nominals(&self.clock, x)
+            .map_err(Self::engine_error(function))
+    }
+
+    fn get_event_indicators(&mut self, ni: usize) -> CallResult {
+        let function = "fmi2GetEventIndicators";
+        self.check_call(Call::GetEventIndicators, function)?;
+        if ni != 0 {
+            return Err(error(format!(
+                "{function}: ni = {ni}, but this FMU has no event indicators \
+                 (numberOfEventIndicators = 0)"
+            )));
+        }
+        Ok(())
+    }
+
+    fn enter_event_mode(&mut self) -> CallResult {
+        self.check_call(Call::EnterEventMode, "fmi2EnterEventMode")?;
+        self.clock.phase = Phase::EventMode;
+        Ok(())
+    }
+
+    fn new_discrete_states(&mut self) -> CallResult<EventInfo> {
+        self.check_call(Call::NewDiscreteStates, "fmi2NewDiscreteStates")?;
+        let info = self.engine.new_discrete_states(&self.clock);
+        if self.logging[Category::Events as usize] {
+            let next = info
+                .next_time_event
+                .map_or("none".to_string(), |t| format!("{t} s"));
+            self.log(
+                Status::Ok,
+                Category::Events,
+                &format!(
+                    "fmi2NewDiscreteStates at {} s: next time event {next}",
+                    self.clock.time
+                ),
+            );
+        }
+        Ok(info)
+    }
+
+    fn enter_continuous_time_mode(&mut self) -> CallResult {
+        self.check_call(Call::EnterContinuousTimeMode, "fmi2EnterContinuousTimeMode")?;
+        self.clock.phase = Phase::ContinuousTimeMode;
+        Ok(())
+    }
+
+    fn completed_integrator_step(&mut self) -> CallResult<StepCompletion> {
+        self.check_call(Call::CompletedIntegratorStep, "fmi2CompletedIntegratorStep")?;
+        Ok(StepCompletion {
+            enter_event_mode: false,
+            terminate: false,
+        })
+    }
+
     fn save(&self) -> CallResult<Vec<u8>> {
-        self.check_phase(Call::SaveState, "fmi2GetFMUstate")?;
-        snapshot::encode::<M>(&self.clock, &self.model.save())
+        self.check_call(Call::SaveState, "fmi2GetFMUstate")?;
+        snapshot::encode::<E>(self.guid, &self.clock, &self.engine.save())
             .map_err(|e| error(format!("fmi2GetFMUstate: {e}")))
     }
 
     fn restore(&mut self, bytes: &[u8]) -> CallResult {
-        self.check_phase(Call::RestoreState, "fmi2SetFMUstate")?;
-        let (clock, model) =
-            validated_state::<M>(bytes).map_err(|e| error(format!("fmi2SetFMUstate: {e}")))?;
+        let function = "fmi2SetFMUstate";
+        self.check_call(Call::RestoreState, function)?;
+        let (clock, engine) = validated_state::<E>(self.guid, self.clock.kind, bytes)
+            .map_err(|e| error(format!("{function}: {e}")))?;
         self.clock = clock;
-        self.model = model;
+        self.engine = engine;
         Ok(())
     }
 
     fn check_state_bytes(&self, bytes: &[u8]) -> CallResult {
-        self.check_phase(Call::SaveState, "fmi2DeSerializeFMUstate")?;
-        validated_state::<M>(bytes)
+        self.check_call(Call::SaveState, "fmi2DeSerializeFMUstate")?;
+        validated_state::<E>(self.guid, self.clock.kind, bytes)
             .map(|_| ())
             .map_err(|e| error(format!("fmi2DeSerializeFMUstate: {e}")))
     }
@@ -531,9 +818,33 @@ fn phase_refusal(phase: Phase, function: &str) -> Refusal {
     }
 }
 
-/// Decodes FMU-state bytes of model `M` and rebuilds the model from them.
-fn validated_state<M: Binding>(bytes: &[u8]) -> Result<(Clock, M), String> {
-    let (clock, saved) = snapshot::decode::<M>(bytes)?;
-    let model = M::restore(saved, &clock)?;
-    Ok((clock, model))
+/// The refusal of a call of the other interface.
+#[cold]
+#[inline(never)]
+fn interface_refusal(function: &str, of: Kind, instance: Kind) -> Refusal {
+    error(format!(
+        "{function}: a {} function, and this instance was instantiated for {}",
+        of.name(),
+        instance.name()
+    ))
+}
+
+/// Decodes FMU-state bytes of the model `guid` for an instance of `kind`
+/// and rebuilds the engine from them.
+fn validated_state<E: Engine>(guid: &str, kind: Kind, bytes: &[u8]) -> Result<(Clock, E), String> {
+    let (clock, saved) = snapshot::decode::<E>(guid, bytes)?;
+    if clock.kind != kind {
+        return Err(format!(
+            "the FMU state is of a {} instance, not of this {} instance",
+            clock.kind.name(),
+            kind.name()
+        ));
+    }
+    let engine = E::restore(saved, &clock)?;
+    Ok((clock, engine))
+}
+
+/// The name of a variable of `E`'s table by role (for the engines' messages).
+pub fn variable_name<E: Engine>(role: Role<E::Value>) -> String {
+    name_of(E::interface(), role)
 }

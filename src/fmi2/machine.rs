@@ -1,5 +1,27 @@
-//! The FMI 2.0 Co-Simulation state machine as data: one mask of allowed
-//! phases per call, checked in one place.
+//! The FMI 2.0 state machines of Model Exchange and Co-Simulation as data:
+//! one mask of allowed phases per call, checked in one place. An instance
+//! lives in the phases of its interface only, so one mask per call serves
+//! both: the calls of the other interface are refused before their mask is
+//! looked at ([`Call::interface`]).
+
+/// Which FMI 2.0 interface an instance serves.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+pub enum Kind {
+    /// Model Exchange: the importer integrates the states.
+    ModelExchange,
+    /// Co-Simulation: the FMU steps itself.
+    CoSimulation,
+}
+
+impl Kind {
+    /// The interface's name in messages.
+    pub fn name(self) -> &'static str {
+        match self {
+            Kind::ModelExchange => "Model Exchange",
+            Kind::CoSimulation => "Co-Simulation",
+        }
+    }
+}
 
 /// Where an instance is in its life.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
@@ -8,9 +30,13 @@ pub enum Phase {
     Instantiated,
     /// Between `fmi2EnterInitializationMode` and `fmi2ExitInitializationMode`.
     InitializationMode,
-    /// Ready for `fmi2DoStep`.
+    /// Model Exchange: at an event (after initialisation or `fmi2EnterEventMode`).
+    EventMode,
+    /// Model Exchange: between events, while the importer integrates.
+    ContinuousTimeMode,
+    /// Co-Simulation: ready for `fmi2DoStep`.
     StepComplete,
-    /// A step failed part-way; values can be read.
+    /// Co-Simulation: a step failed part-way; values can be read.
     StepFailed,
     /// After `fmi2Terminate`.
     Terminated,
@@ -21,8 +47,8 @@ pub enum Phase {
 }
 
 impl Phase {
-    const fn bit(self) -> u8 {
-        1 << self as u8
+    const fn bit(self) -> u16 {
+        1 << self as u16
     }
 
     /// The phase's name in messages.
@@ -30,11 +56,30 @@ impl Phase {
         match self {
             Phase::Instantiated => "Instantiated",
             Phase::InitializationMode => "InitializationMode",
+            Phase::EventMode => "EventMode",
+            Phase::ContinuousTimeMode => "ContinuousTimeMode",
             Phase::StepComplete => "StepComplete",
             Phase::StepFailed => "StepFailed",
             Phase::Terminated => "Terminated",
             Phase::Error => "Error",
             Phase::Fatal => "Fatal",
+        }
+    }
+
+    /// The phase after `fmi2ExitInitializationMode` in `kind`.
+    pub fn running(kind: Kind) -> Phase {
+        match kind {
+            Kind::ModelExchange => Phase::EventMode,
+            Kind::CoSimulation => Phase::StepComplete,
+        }
+    }
+
+    /// Whether the phase belongs to instances of `kind`.
+    pub fn belongs_to(self, kind: Kind) -> bool {
+        match self {
+            Phase::EventMode | Phase::ContinuousTimeMode => kind == Kind::ModelExchange,
+            Phase::StepComplete | Phase::StepFailed => kind == Kind::CoSimulation,
+            _ => true,
         }
     }
 }
@@ -56,49 +101,105 @@ pub enum Call {
     Reset,
     /// `fmi2GetReal`, `fmi2GetInteger`, `fmi2GetBoolean`, `fmi2GetString`.
     GetValues,
-    /// `fmi2SetReal`, `fmi2SetInteger`, `fmi2SetBoolean`, `fmi2SetString`.
-    SetValues,
+    /// `fmi2SetReal`.
+    SetReal,
+    /// `fmi2SetInteger`, `fmi2SetBoolean`, `fmi2SetString`.
+    SetDiscrete,
     /// `fmi2GetFMUstate`, serialisation and freeing of states.
     SaveState,
     /// `fmi2SetFMUstate`.
     RestoreState,
-    /// `fmi2SetRealInputDerivatives`.
-    SetInputDerivatives,
-    /// `fmi2GetRealOutputDerivatives`.
-    GetOutputDerivatives,
     /// `fmi2GetDirectionalDerivative`.
     GetDirectionalDerivative,
-    /// `fmi2DoStep`.
+    /// `fmi2SetRealInputDerivatives` (Co-Simulation).
+    SetInputDerivatives,
+    /// `fmi2GetRealOutputDerivatives` (Co-Simulation).
+    GetOutputDerivatives,
+    /// `fmi2DoStep` (Co-Simulation).
     DoStep,
-    /// `fmi2CancelStep`.
+    /// `fmi2CancelStep` (Co-Simulation).
     CancelStep,
-    /// `fmi2GetStatus` and the typed status queries.
+    /// `fmi2GetStatus` and the typed status queries (Co-Simulation).
     GetStatus,
+    /// `fmi2EnterEventMode` (Model Exchange).
+    EnterEventMode,
+    /// `fmi2NewDiscreteStates` (Model Exchange).
+    NewDiscreteStates,
+    /// `fmi2EnterContinuousTimeMode` (Model Exchange).
+    EnterContinuousTimeMode,
+    /// `fmi2CompletedIntegratorStep` (Model Exchange).
+    CompletedIntegratorStep,
+    /// `fmi2SetTime` (Model Exchange).
+    SetTime,
+    /// `fmi2SetContinuousStates` (Model Exchange).
+    SetContinuousStates,
+    /// `fmi2GetEventIndicators` (Model Exchange).
+    GetEventIndicators,
+    /// `fmi2GetContinuousStates` (Model Exchange).
+    GetContinuousStates,
+    /// `fmi2GetDerivatives` (Model Exchange).
+    GetDerivatives,
+    /// `fmi2GetNominalsOfContinuousStates` (Model Exchange).
+    GetNominals,
 }
 
-const I: u8 = Phase::Instantiated.bit();
-const N: u8 = Phase::InitializationMode.bit();
-const C: u8 = Phase::StepComplete.bit();
-const F: u8 = Phase::StepFailed.bit();
-const T: u8 = Phase::Terminated.bit();
-const E: u8 = Phase::Error.bit();
+const I: u16 = Phase::Instantiated.bit();
+const N: u16 = Phase::InitializationMode.bit();
+const V: u16 = Phase::EventMode.bit();
+const M: u16 = Phase::ContinuousTimeMode.bit();
+const C: u16 = Phase::StepComplete.bit();
+const F: u16 = Phase::StepFailed.bit();
+const T: u16 = Phase::Terminated.bit();
+const E: u16 = Phase::Error.bit();
 
 impl Call {
-    /// Phases in which the call is legal (FMI 2.0, section 4.2.4).
-    pub fn allowed(self) -> u8 {
+    /// Phases in which the call is legal (FMI 2.0.5, the tables of sections
+    /// 3.2.3 and 4.2.4).
+    pub fn allowed(self) -> u16 {
         match self {
             Call::SetDebugLogging | Call::Reset | Call::SaveState | Call::RestoreState => {
-                I | N | C | F | T | E
+                I | N | V | M | C | F | T | E
             }
             Call::SetupExperiment | Call::EnterInitializationMode => I,
             Call::ExitInitializationMode => N,
-            Call::Terminate => C | F,
-            Call::GetValues | Call::GetDirectionalDerivative => N | C | F | T | E,
-            Call::SetValues | Call::SetInputDerivatives => I | N | C,
+            Call::Terminate => V | M | C | F,
+            Call::GetValues | Call::GetDirectionalDerivative => N | V | M | C | F | T | E,
+            Call::SetReal => I | N | V | M | C,
+            Call::SetDiscrete => I | N | V | C,
+            Call::SetInputDerivatives => I | N | C,
             Call::GetOutputDerivatives => C | F | T | E,
             Call::DoStep => C,
             Call::CancelStep => 0,
             Call::GetStatus => C | F | T,
+            Call::EnterEventMode => V | M,
+            Call::NewDiscreteStates | Call::EnterContinuousTimeMode => V,
+            Call::CompletedIntegratorStep | Call::SetTime | Call::SetContinuousStates => M,
+            Call::GetEventIndicators | Call::GetContinuousStates | Call::GetDerivatives => {
+                N | V | M | T | E
+            }
+            Call::GetNominals => I | N | V | M | T | E,
+        }
+    }
+
+    /// The interface a call belongs to (`None`: both).
+    pub fn interface(self) -> Option<Kind> {
+        match self {
+            Call::SetInputDerivatives
+            | Call::GetOutputDerivatives
+            | Call::DoStep
+            | Call::CancelStep
+            | Call::GetStatus => Some(Kind::CoSimulation),
+            Call::EnterEventMode
+            | Call::NewDiscreteStates
+            | Call::EnterContinuousTimeMode
+            | Call::CompletedIntegratorStep
+            | Call::SetTime
+            | Call::SetContinuousStates
+            | Call::GetEventIndicators
+            | Call::GetContinuousStates
+            | Call::GetDerivatives
+            | Call::GetNominals => Some(Kind::ModelExchange),
+            _ => None,
         }
     }
 
@@ -119,6 +220,7 @@ mod tests {
             Call::Reset,
             Call::GetValues,
             Call::DoStep,
+            Call::GetDerivatives,
         ] {
             assert!(!call.is_allowed_in(Phase::Fatal));
         }
@@ -126,5 +228,32 @@ mod tests {
         assert!(!Call::DoStep.is_allowed_in(Phase::InitializationMode));
         assert!(!Call::SetupExperiment.is_allowed_in(Phase::InitializationMode));
         assert!(Call::Reset.is_allowed_in(Phase::Error));
+    }
+
+    #[test]
+    fn every_phase_a_call_allows_belongs_to_the_calls_interface() {
+        let all = [
+            Phase::Instantiated,
+            Phase::InitializationMode,
+            Phase::EventMode,
+            Phase::ContinuousTimeMode,
+            Phase::StepComplete,
+            Phase::StepFailed,
+            Phase::Terminated,
+            Phase::Error,
+        ];
+        for call in [
+            Call::DoStep,
+            Call::GetStatus,
+            Call::SetTime,
+            Call::NewDiscreteStates,
+        ] {
+            let kind = call.interface().unwrap();
+            for phase in all {
+                if call.is_allowed_in(phase) {
+                    assert!(phase.belongs_to(kind), "{call:?} in {phase:?}");
+                }
+            }
+        }
     }
 }

@@ -1,32 +1,20 @@
-//! The FMI 2.0 Co-Simulation export: one generic layer and one binding per
-//! model, in one cdylib that serves every model (the GUID given to
-//! `fmi2Instantiate` selects it).
+//! The FMI 2.0 export, Model Exchange and Co-Simulation: one generic layer
+//! that serves the blocks of `compressor_physics::blocks`, in one cdylib for
+//! every model (the GUID given to `fmi2Instantiate` selects it).
 //!
-//! Generic: [`machine`] (state machine), [`table`] (variable-table types),
-//! [`clock`] (time), [`instance`] (values, set, step, states of any model),
-//! [`snapshot`] (FMU-state framing), [`status`], [`uri`], [`fingerprint`],
-//! `description.rs` (build script only: writes a model's description), and
-//! the C functions in `ffi`. Per model: [`models`] ([`binding::Binding`]
-//! implementations and their tables, and the registry).
+//! [`machine`] (the two state machines as data), [`clock`] (time),
+//! [`instance`] (values, set, get, step, events, states of any block),
+//! [`engine`] (a block's dynamics: the linear engine and the explicit one),
+//! [`snapshot`] (FMU-state framing), [`status`], [`uri`], [`registry`] (the
+//! models served) and the C functions in `ffi`.
 
-pub mod binding;
 pub mod clock;
-pub mod fingerprint;
+pub mod engine;
 pub mod instance;
 pub mod machine;
-pub mod models;
+pub mod registry;
 pub mod snapshot;
 pub mod status;
-pub mod table;
 pub mod uri;
 
 mod ffi;
-
-/// The CompressorSuspension variable table (its value references are frozen).
-pub use models::compressor_variables as variables;
-
-/// The generated `modelDescription.xml` of CompressorSuspension.
-pub const MODEL_DESCRIPTION: &str = crate::generated_description!("CompressorSuspension");
-
-/// The GUID of [`MODEL_DESCRIPTION`].
-pub const GUID: &str = crate::generated_guid!("CompressorSuspension");

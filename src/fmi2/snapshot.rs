@@ -10,14 +10,16 @@
 
 use sha2::{Digest, Sha256};
 
-use crate::fmi2::binding::Binding;
 use crate::fmi2::clock::Clock;
+use crate::fmi2::engine::Engine;
 
 const MAGIC: [u8; 8] = *b"CSFMUST2";
 /// Incremented whenever [`Clock`], a model's saved values or the layout
 /// change. 3: the clock and the model's values are framed separately; 4: the
-/// compressor keeps its shell inputs, every model its RMS integrals as lists.
-pub const FORMAT_VERSION: u32 = 4;
+/// compressor keeps its shell inputs, every model its RMS integrals as lists;
+/// 5: the clock holds the interface (Model Exchange or Co-Simulation), the
+/// engines their values, motion and modes.
+pub const FORMAT_VERSION: u32 = 5;
 /// Length of the trailing checksum.
 const CHECKSUM_BYTES: usize = 32;
 /// No state of these FMUs is longer (the compressor's takes about 600 bytes);
@@ -31,12 +33,13 @@ struct Header<'a> {
     guid: &'a str,
 }
 
-/// Bytes that restore `clock` and `saved` in any instance of model `M`.
-pub fn encode<M: Binding>(clock: &Clock, saved: &M::Saved) -> Result<Vec<u8>, String> {
+/// Bytes that restore `clock` and `saved` in any instance of the model of
+/// `guid` served by the engine `E`.
+pub fn encode<E: Engine>(guid: &str, clock: &Clock, saved: &E::Saved) -> Result<Vec<u8>, String> {
     let header = Header {
         magic: MAGIC,
         version: FORMAT_VERSION,
-        guid: M::GUID,
+        guid,
     };
     let mut bytes = postcard::to_allocvec(&(header, clock, saved))
         .map_err(|e| format!("cannot encode the state: {e}"))?;
@@ -51,8 +54,8 @@ pub fn encode<M: Binding>(clock: &Clock, saved: &M::Saved) -> Result<Vec<u8>, St
     Ok(bytes)
 }
 
-/// Reads bytes made by [`encode`] for model `M`, refusing anything else.
-pub fn decode<M: Binding>(bytes: &[u8]) -> Result<(Clock, M::Saved), String> {
+/// Reads bytes made by [`encode`] for the model of `guid`, refusing anything else.
+pub fn decode<E: Engine>(guid: &str, bytes: &[u8]) -> Result<(Clock, E::Saved), String> {
     if bytes.len() > MAX_STATE_BYTES {
         return Err(format!(
             "{} bytes are not an FMU state of this FMU (at most {MAX_STATE_BYTES})",
@@ -82,14 +85,13 @@ pub fn decode<M: Binding>(bytes: &[u8]) -> Result<(Clock, M::Saved), String> {
             header.version
         ));
     }
-    if header.guid != M::GUID {
+    if header.guid != guid {
         return Err(format!(
-            "FMU state of GUID {} does not belong to this FMU ({})",
-            header.guid,
-            M::GUID
+            "FMU state of GUID {} does not belong to this FMU ({guid})",
+            header.guid
         ));
     }
-    let (state, rest): ((Clock, M::Saved), &[u8]) =
+    let (state, rest): ((Clock, E::Saved), &[u8]) =
         postcard::take_from_bytes(rest).map_err(|e| format!("corrupted FMU state: {e}"))?;
     if !rest.is_empty() {
         return Err(format!(

@@ -36,7 +36,7 @@ pub fn error(message: impl Into<String>) -> Refusal {
     }
 }
 
-/// Log categories, in the order of `table::LOG_CATEGORIES`.
+/// Log categories, in the order of `compressor_physics::blocks::table::LOG_CATEGORIES`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Category {
     /// Errors.
@@ -45,7 +45,12 @@ pub enum Category {
     Warning = 1,
     /// Calls (debug).
     Calls = 2,
+    /// Model Exchange's events (debug).
+    Events = 3,
 }
+
+/// Number of log categories.
+pub const CATEGORIES: usize = 4;
 
 /// Receives `(status, category, message)`.
 pub type LogSink = Box<dyn Fn(Status, &str, &str)>;

@@ -15,9 +15,10 @@ use std::f64::consts::TAU;
 use std::path::{Path, PathBuf};
 use std::sync::{Mutex, OnceLock};
 
-use compressor_suspension::fmi2::models::{Entry, REGISTRY};
-use compressor_suspension::fmi2::table::{Causality, ValueType, Variable};
-use compressor_suspension::fmi2::variables::value_reference;
+use compressor_physics::blocks::compressor_suspension::CompressorSuspension;
+use compressor_physics::blocks::Block;
+use compressor_suspension::export::{Causality, ValueType, Variable};
+use compressor_suspension::export::{Entry, MODELS as REGISTRY};
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{Common, InstanceCS};
 
@@ -142,11 +143,14 @@ impl Model {
 
     /// The real inputs that start at 0 (shell motion, loads): the generic
     /// tests drive them so that a model without its own excitation moves.
+    /// Not the crank-speed rate: it is the rate of the crank-speed input,
+    /// which a test signal of its own would contradict.
     pub fn driven_inputs(&self) -> Vec<&'static str> {
         self.names_where(|v| {
             v.causality == Causality::Input
                 && v.value_type == ValueType::Real
                 && v.start == Some(0.0)
+                && v.name != "crank.speedRate"
         })
     }
 
@@ -291,7 +295,9 @@ pub fn import() -> Fmi2Import {
 
 /// Value reference of a CompressorSuspension variable by name.
 pub fn vr(name: &str) -> u32 {
-    value_reference(name).unwrap_or_else(|| panic!("no variable {name}"))
+    CompressorSuspension::interface()
+        .value_reference(name)
+        .unwrap_or_else(|| panic!("no variable {name}"))
 }
 
 /// A CompressorSuspension instance set up, initialised with `(name, value)`

@@ -60,12 +60,12 @@ def test_instantiate_refuses_null_and_wrong_arguments(library, any_fmu):
     assert library.fmi2Instantiate(None, 1, guid, None, cb, 0, 0) is None
     assert library.fmi2Instantiate(b"x", 1, None, None, cb, 0, 0) is None
     assert library.fmi2Instantiate(b"x", 1, guid, None, None, 0, 0) is None
-    assert library.fmi2Instantiate(b"me", 0, guid, None, cb, 0, 0) is None
+    assert library.fmi2Instantiate(b"neither", 2, guid, None, cb, 0, 0) is None
     assert library.fmi2Instantiate(b"wrong", 1, b"{nope}", None, cb, 0, 0) is None
     texts = [m[4] for m in logger.messages]
     assert any("instanceName is NULL" in t for t in texts)
     assert any("fmuGUID is NULL" in t for t in texts)
-    assert any("Co-Simulation only" in t for t in texts)
+    assert any("fmuType = 2 is neither fmi2ModelExchange (0) nor fmi2CoSimulation (1)" in t for t in texts)
     assert any("GUID {nope} does not match" in t for t in texts)
     # The environment pointer comes back unchanged with every message.
     assert all(m[0] == 0xC0FFEE for m in logger.messages)

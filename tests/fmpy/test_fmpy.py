@@ -44,9 +44,9 @@ def test_dump_lists_every_variable(any_fmu):
 def test_compressor_dump_shows_its_inputs_and_outputs(fmu):
     md = read_model_description(fmu)
     shown = [v for v in md.modelVariables if v.causality in ("input", "output")]
-    # crank.speed, the 12 shell-motion inputs when present, and 33 outputs.
+    # crank.speed, the 12 shell-motion inputs, crank.speedRate, and 33 outputs.
     inputs = [v.name for v in shown if v.causality == "input"]
-    assert inputs[0] == "crank.speed" and len(inputs) in (1, 13), inputs
+    assert inputs[0] == "crank.speed" and inputs[-1] == "crank.speedRate" and len(inputs) == 14, inputs
     assert len(shown) - len(inputs) == 33
 
 

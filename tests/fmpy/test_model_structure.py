@@ -1,7 +1,9 @@
-"""<ModelStructure> as FMPy reads it: every output listed with its direct
-dependencies, so that a master orders the coupling of the compressor and the
-shell correctly (base.* depend on the shell motion, the shell's motion on
-nothing)."""
+"""<ModelStructure> as FMPy reads it: every output listed with its
+dependencies on the knowns of an instant (inputs, continuous states, time),
+every state's derivative in <Derivatives>, so that a master orders the
+coupling of the compressor and the shell correctly (base.* depend on the
+shell motion at once, the shell's motion on nothing) and a Model Exchange
+importer knows the Jacobian's structure."""
 
 from fmpy import read_model_description
 
@@ -11,41 +13,60 @@ SHELL_MOTION = [f"shell.{c}" for c in ["x", "y", "z", "phi", "theta", "psi", "vx
 LOADS = [f"load.{c}" for c in ["Fx", "Fy", "Fz", "Mx", "My", "Mz"]]
 
 
-def dependencies(fmu):
+def structure(fmu):
+    """The description, each output's dependencies, the states and the inputs."""
     md = read_model_description(fmu)
-    return md, {u.variable.name: [d.name for d in u.dependencies] for u in md.outputs}
+    deps = {u.variable.name: [d.name for d in u.dependencies] for u in md.outputs}
+    states = [u.variable.derivative.name for u in md.derivatives]
+    inputs = [v.name for v in md.modelVariables if v.causality == "input"]
+    return md, deps, states, inputs
 
 
-def test_every_output_is_listed_and_depends_only_on_inputs(any_fmu):
-    md, deps = dependencies(any_fmu)
+def direct(deps, inputs):
+    """The direct feedthrough: each output's dependencies on inputs."""
+    return {name: [d for d in on if d in inputs] for name, on in deps.items()}
+
+
+def test_every_output_is_listed_and_depends_only_on_knowns(any_fmu):
+    md, deps, states, inputs = structure(any_fmu)
     outputs = [v.name for v in md.modelVariables if v.causality == "output"]
     assert [u.variable.name for u in md.outputs] == outputs
-    inputs = {v.name for v in md.modelVariables if v.causality == "input"}
+    knowns = set(inputs) | set(states) | {"time"}
     for name, on in deps.items():
-        assert set(on) <= inputs, (name, on)
+        assert set(on) <= knowns, (name, on)
+    # One derivative per state, each declaring the state it is the rate of.
+    assert len(md.derivatives) == len(set(states))
+    for u in md.derivatives:
+        assert u.variable.derivative is not None, u.variable.name
+        assert set(d.name for d in u.dependencies) <= set(inputs) | set(states), u.variable.name
 
 
 def test_the_compressor_base_load_depends_on_the_shell_motion():
-    _, deps = dependencies(require("CompressorSuspension"))
+    _, deps, states, inputs = structure(require("CompressorSuspension"))
+    feedthrough = direct(deps, inputs)
     for base in ["base.Fx", "base.Fy", "base.Fz", "base.Mx", "base.My", "base.Mz"]:
-        assert set(SHELL_MOTION) <= set(deps[base]), (base, deps[base])
-    # States do not follow any input at once.
+        assert set(SHELL_MOTION) <= set(feedthrough[base]), (base, deps[base])
+    # States do not follow any input at once; the RMS follow their integral and time.
     for state in ["cg.x", "cg.vx", "rms.objective", "crank.angle"]:
-        assert deps[state] == [], state
+        assert feedthrough[state] == [], state
+    assert deps["rms.x"] == ["time", "rms.integral.x"]
+    assert "cg.x" in states and "crank.rotation" in states and "rms.integral.z" in states
 
 
 def test_the_shell_motion_depends_on_nothing_and_its_acceleration_on_the_load():
-    _, deps = dependencies(require("CompressorShell"))
+    _, deps, _, inputs = structure(require("CompressorShell"))
+    feedthrough = direct(deps, inputs)
     for motion in SHELL_MOTION:
         assert deps[motion] == [], motion
     for axis in ["ax", "ay", "az"]:
-        assert deps[f"shellSensor.{axis}"] == LOADS
+        assert feedthrough[f"shellSensor.{axis}"] == LOADS
     for name in ["cabinet.Fx", "cabinet.Mz", "rms.cabinet.F"]:
-        assert deps[name] == [], name
+        assert feedthrough[name] == [], name
 
 
-def test_the_coupled_fmu_outputs_depend_at_most_on_the_crank_speed():
-    _, deps = dependencies(require("CompressorInShell"))
-    assert all(set(on) <= {"crank.speed"} for on in deps.values())
-    assert deps["sensor.ax"] == ["crank.speed"]
-    assert deps["shell.x"] == [] and deps["cabinet.Fz"] == []
+def test_the_coupled_fmu_outputs_depend_at_most_on_the_crank_inputs():
+    _, deps, _, inputs = structure(require("CompressorInShell"))
+    feedthrough = direct(deps, inputs)
+    assert inputs == ["crank.speed", "crank.speedRate"]
+    assert feedthrough["sensor.ax"] == ["crank.speed", "crank.speedRate"]
+    assert feedthrough["shell.x"] == [] and feedthrough["cabinet.Fz"] == []

@@ -56,7 +56,9 @@ def run(path, scenario):
     variables = {v.name: v for v in md.modelVariables}
     outputs = [v for v in md.modelVariables
                if v.type == "Real" and v.causality in ("output", "calculatedParameter")]
-    inputs = [v for v in md.modelVariables if v.causality == "input" and v.name != "crank.speed"]
+    # crank.speedRate came after the reference: it stays at its start, 0, as then.
+    inputs = [v for v in md.modelVariables
+              if v.causality == "input" and v.name not in ("crank.speed", "crank.speedRate")]
     slave = FMU2Slave(guid=md.guid, unzipDirectory=extract(path),
                       modelIdentifier=md.coSimulation.modelIdentifier, instanceName="reference")
     slave.instantiate()

@@ -1,8 +1,7 @@
 //! `documentation/index.html` of each model's FMU: the model's own page
 //! text around the rows generated from its variable table.
 
-use compressor_suspension::fmi2::models::Entry;
-use compressor_suspension::fmi2::table::ValueType;
+use compressor_suspension::export::{Entry, ValueType};
 
 use crate::MasterError;
 

@@ -10,14 +10,14 @@ pub mod ssp;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
-use compressor_suspension::fmi2::models::{self, Entry};
+use compressor_suspension::export::{self as models, Entry};
 use zip::write::SimpleFileOptions;
 use zip::{CompressionMethod, DateTime, ZipWriter};
 
 use crate::MasterError;
 
 /// File name of the FMU library cargo builds.
-pub const LIBRARY_FILE: &str = "libcompressor_suspension.so";
+pub use compressor_suspension::export::LIBRARY_FILE;
 
 /// The FMU library cargo put next to the running program (or one folder up,
 /// for test, bench and example programs under `deps/` and `examples/`).

@@ -16,10 +16,8 @@
 use std::io::Write;
 use std::path::Path;
 
-use compressor_suspension::fmi2::models::rows::{SPEED_RATE_UNIT, UNITS};
-use compressor_suspension::fmi2::models::{self, Entry};
-use compressor_suspension::fmi2::table::{
-    base_unit_attributes, Causality, UnitDefinition, ValueType, Variable,
+use compressor_suspension::export::{
+    self as models, base_unit_attributes, Causality, Entry, ValueType, Variable, UNITS,
 };
 use quick_xml::events::{BytesDecl, Event};
 use quick_xml::Writer;
@@ -476,10 +474,9 @@ fn write_units(w: &mut Xml, element: &str, names: &[&str]) -> std::io::Result<()
     if names.is_empty() {
         return Ok(());
     }
-    let all: Vec<UnitDefinition> = UNITS.iter().copied().chain([SPEED_RATE_UNIT]).collect();
     w.create_element(element).write_inner_content(|w| {
         for name in names {
-            let Some(unit) = all.iter().find(|u| u.0 == *name) else {
+            let Some(unit) = UNITS.iter().find(|u| u.0 == *name) else {
                 continue;
             };
             w.create_element("ssc:Unit")

@@ -22,7 +22,7 @@ use crate::model::error::ModelError;
 use crate::model::integrate::Outputs;
 use crate::model::linear::{
     harmonic_column, harmonic_rotation, mat_vec, second_order_system, side_by_side, LinearCore,
-    LinearSystem, PeriodicCoefficients,
+    LinearSystem, PeriodicCoefficients, SpeedLaw,
 };
 use crate::model::modes::modes;
 use crate::model::shell_integrate::ShellOutputs;
@@ -148,33 +148,51 @@ struct BodyRows {
     damping: SMatrix<f64, 6, COUPLED_DOF>,
 }
 
-impl CoupledIntegrator {
-    /// Prepares the first-order form `x' = A x + B_F F` of `coupled`.
-    pub fn new(coupled: &Coupled) -> Result<CoupledIntegrator, ModelError> {
-        let minv = coupled.mass.try_inverse().ok_or_else(|| {
-            ModelError::Inconsistent("the coupled mass matrix is singular".to_string())
-        })?;
-        let minv_stiffness = minv * coupled.stiffness;
-        let minv_damping = minv * coupled.damping;
-        let minv_force = minv * coupled.force_map;
-        let system: SMatrix<f64, 24, 24> = second_order_system(&minv_stiffness, &minv_damping);
-        let mut force_input = SMatrix::<f64, 24, 2>::zeros();
-        force_input.fixed_rows_mut::<12>(12).copy_from(&minv_force);
-        let highest_natural = modes(coupled)
-            .last()
-            .map_or(0.0, |m| m.frequency * std::f64::consts::TAU);
-        let mut output_state = SMatrix::<f64, SQUARED, 24>::zeros();
-        output_state
-            .fixed_rows_mut::<3>(0)
-            .copy_from(&(coupled.sensor_map * system.fixed_rows::<12>(12)));
-        let cabinet_rows =
-            side_by_side::<6, 12, 24>(&coupled.cabinet_stiffness, &coupled.cabinet_damping);
-        output_state.fixed_rows_mut::<6>(3).copy_from(&cabinet_rows);
-        let mut output_force = SMatrix::<f64, SQUARED, 2>::zeros();
-        output_force
-            .fixed_rows_mut::<3>(0)
-            .copy_from(&(coupled.sensor_map * minv_force));
-        let core = LinearCore::new(LinearSystem {
+/// The coupled system's first-order form `x' = A x + B_F F`, `x = [q; q_s;
+/// q'; q_s']`, with the compressor sensor acceleration (3) and the cabinet
+/// force and moment (6) as the square-integrated outputs, and the matrices
+/// its accelerations and cabinet load are made of.
+#[derive(Clone, Debug)]
+pub struct CoupledStateSpace {
+    /// The linear system.
+    pub system: LinearSystem<24, 0, SQUARED>,
+    /// `M_c^-1 K_c`.
+    pub minv_stiffness: Matrix12,
+    /// `M_c^-1 C_c`.
+    pub minv_damping: Matrix12,
+    /// `M_c^-1 F_map`.
+    pub minv_force: SMatrix<f64, COUPLED_DOF, 2>,
+    /// `[K_g, C_g]` on the state: the cabinet load.
+    pub cabinet_rows: SMatrix<f64, 6, 24>,
+}
+
+/// The first-order form of `coupled`; refuses a singular mass matrix.
+pub fn state_space(coupled: &Coupled) -> Result<CoupledStateSpace, ModelError> {
+    let minv = coupled.mass.try_inverse().ok_or_else(|| {
+        ModelError::Inconsistent("the coupled mass matrix is singular".to_string())
+    })?;
+    let minv_stiffness = minv * coupled.stiffness;
+    let minv_damping = minv * coupled.damping;
+    let minv_force = minv * coupled.force_map;
+    let system: SMatrix<f64, 24, 24> = second_order_system(&minv_stiffness, &minv_damping);
+    let mut force_input = SMatrix::<f64, 24, 2>::zeros();
+    force_input.fixed_rows_mut::<12>(12).copy_from(&minv_force);
+    let highest_natural = modes(coupled)
+        .last()
+        .map_or(0.0, |m| m.frequency * std::f64::consts::TAU);
+    let mut output_state = SMatrix::<f64, SQUARED, 24>::zeros();
+    output_state
+        .fixed_rows_mut::<3>(0)
+        .copy_from(&(coupled.sensor_map * system.fixed_rows::<12>(12)));
+    let cabinet_rows =
+        side_by_side::<6, 12, 24>(&coupled.cabinet_stiffness, &coupled.cabinet_damping);
+    output_state.fixed_rows_mut::<6>(3).copy_from(&cabinet_rows);
+    let mut output_force = SMatrix::<f64, SQUARED, 2>::zeros();
+    output_force
+        .fixed_rows_mut::<3>(0)
+        .copy_from(&(coupled.sensor_map * minv_force));
+    Ok(CoupledStateSpace {
+        system: LinearSystem {
             system,
             force_input,
             input: SMatrix::zeros(),
@@ -183,7 +201,25 @@ impl CoupledIntegrator {
             output_state,
             output_force,
             output_input: SMatrix::zeros(),
-        })?;
+        },
+        minv_stiffness,
+        minv_damping,
+        minv_force,
+        cabinet_rows,
+    })
+}
+
+impl CoupledIntegrator {
+    /// Prepares the first-order form `x' = A x + B_F F` of `coupled`.
+    pub fn new(coupled: &Coupled) -> Result<CoupledIntegrator, ModelError> {
+        let CoupledStateSpace {
+            system,
+            minv_stiffness,
+            minv_damping,
+            minv_force,
+            cabinet_rows,
+        } = state_space(coupled)?;
+        let core = LinearCore::new(system)?;
         let body_rows = [0, 6].map(|first| BodyRows {
             force: minv_force.fixed_rows::<6>(first).into_owned(),
             stiffness: minv_stiffness.fixed_rows::<6>(first).into_owned(),
@@ -250,8 +286,7 @@ impl CoupledIntegrator {
             &mut x,
             &mut state.angle,
             h,
-            omega,
-            alpha,
+            SpeedLaw::ramp(omega, alpha),
             None,
             integral,
             Some(&solver),

@@ -40,7 +40,7 @@ pub struct DriveCycle {
 }
 
 /// Which part of a cycle an instant is in.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub enum DrivePhase {
     /// The start ramp.
     Ramp,
@@ -48,6 +48,15 @@ pub enum DrivePhase {
     Running,
     /// Switched off, coasting down.
     Coasting,
+}
+
+/// A smooth piece of the speed history: a phase of one cycle.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+pub struct DrivePiece {
+    /// The cycle, from 0.
+    pub cycle: u32,
+    /// Its phase.
+    pub phase: DrivePhase,
 }
 
 impl DriveCycle {
@@ -94,26 +103,82 @@ impl DriveCycle {
         (k as u32, s - k * self.period())
     }
 
+    /// The phase at the time `u` since a cycle's start.
+    fn phase_of(&self, u: f64) -> DrivePhase {
+        if u < self.ramp_time.min(self.on_time) {
+            DrivePhase::Ramp
+        } else if u < self.on_time {
+            DrivePhase::Running
+        } else {
+            DrivePhase::Coasting
+        }
+    }
+
+    /// Crank speed [Hz] and rate [Hz/s] of `phase` of cycle `k` at the time
+    /// `u` since the cycle's start (the phase's closed form, also beyond it).
+    fn on_phase(&self, k: u32, phase: DrivePhase, u: f64) -> (f64, f64) {
+        let start = self.switch_on_speed(k);
+        let lift = self.nominal_speed - start;
+        match phase {
+            DrivePhase::Ramp => {
+                let rate = lift / self.ramp_time;
+                (start + rate * u, rate)
+            }
+            DrivePhase::Running => (self.nominal_speed, 0.0),
+            DrivePhase::Coasting => {
+                let off = start + lift * self.ramp_share();
+                let speed = off * (-(u - self.on_time) / self.coast_time_constant).exp();
+                (speed, -speed / self.coast_time_constant)
+            }
+        }
+    }
+
     /// Crank speed [Hz], its rate [Hz/s] and the phase at time `s` [s] from
     /// the start (before the start: the start).
     pub fn at(&self, s: f64) -> (f64, f64, DrivePhase) {
-        let (k, u) = self.locate(s);
-        let start = self.switch_on_speed(k);
-        let lift = self.nominal_speed - start;
-        if u < self.ramp_time.min(self.on_time) {
-            let rate = lift / self.ramp_time;
-            (start + rate * u, rate, DrivePhase::Ramp)
-        } else if u < self.on_time {
-            (self.nominal_speed, 0.0, DrivePhase::Running)
-        } else {
-            let off = start + lift * self.ramp_share();
-            let speed = off * (-(u - self.on_time) / self.coast_time_constant).exp();
-            (
-                speed,
-                -speed / self.coast_time_constant,
-                DrivePhase::Coasting,
-            )
+        let piece = self.piece_at(s);
+        let (speed, rate) = self.on_piece(s, piece);
+        (speed, rate, piece.phase)
+    }
+
+    /// The piece that holds the instant `s` [s] from the start.
+    pub fn piece_at(&self, s: f64) -> DrivePiece {
+        let (cycle, u) = self.locate(s);
+        DrivePiece {
+            cycle,
+            phase: self.phase_of(u),
         }
+    }
+
+    /// Speed [Hz] and rate [Hz/s] at `s` [s] from the start on `piece`: its
+    /// closed form continued to `s` (a phase frozen between switches, as an
+    /// integrator stepping up to a switch sees it).
+    pub fn on_piece(&self, s: f64, piece: DrivePiece) -> (f64, f64) {
+        let u = s.max(0.0) - f64::from(piece.cycle) * self.period();
+        self.on_phase(piece.cycle, piece.phase, u)
+    }
+
+    /// The switching times of cycle `k`: its switch-on (none for the first,
+    /// the run's start), the ramp's end when it ends before switch-off, and
+    /// switch-off [s].
+    fn switches(&self, k: u32) -> [Option<f64>; 3] {
+        let start = f64::from(k) * self.period();
+        [
+            (k > 0).then_some(start),
+            (self.ramp_time < self.on_time).then_some(start + self.ramp_time),
+            Some(start + self.on_time),
+        ]
+    }
+
+    /// The first switching time after `s` [s] (a later instant by more than
+    /// rounding), if any: the last switch-off is the last.
+    pub fn next_switch(&self, s: f64) -> Option<f64> {
+        let after = s + 1e-13 * s.abs().max(1.0);
+        let (k, _) = self.locate(s);
+        (k..self.cycles.min(k + 2))
+            .flat_map(|k| self.switches(k))
+            .flatten()
+            .find(|t| *t > after)
     }
 
     /// Crank speed [Hz] at time `s` [s] from the start.
@@ -212,6 +277,41 @@ mod tests {
         // After the last cycle the coast-down goes on.
         assert!((c.speed(6.0) - 50.0 * (-30.0f64).exp()).abs() < 1e-20);
         assert_eq!(c.last_switch_off(), 3.0);
+    }
+
+    #[test]
+    fn switches_are_found_in_order_and_pieces_freeze_their_phase() {
+        let c = cycle(0.2, 3.0, 2.0, 0.1, 2);
+        let mut s = 0.0;
+        let mut found = Vec::new();
+        while let Some(t) = c.next_switch(s) {
+            found.push(t);
+            s = t;
+        }
+        assert_eq!(found, vec![0.2, 3.0, 5.0, 5.2, 8.0]);
+        let running = c.piece_at(2.9);
+        assert_eq!(
+            running,
+            DrivePiece {
+                cycle: 0,
+                phase: DrivePhase::Running
+            }
+        );
+        assert_eq!(
+            c.piece_at(5.1),
+            DrivePiece {
+                cycle: 1,
+                phase: DrivePhase::Ramp
+            }
+        );
+        // Up to the switch-off the running piece holds its zero rate; past
+        // it the coast-down's closed form applies.
+        assert_eq!(c.on_piece(3.0, running).1, 0.0);
+        assert_eq!(c.at(3.0).1, -500.0);
+        // A ramp longer than the on time ends at switch-off: no ramp-end event.
+        let cut = cycle(2.0, 1.0, 0.5, 0.3, 1);
+        assert_eq!(cut.next_switch(0.0), Some(1.0));
+        assert_eq!(cut.next_switch(1.0), None);
     }
 
     #[test]

@@ -2,7 +2,7 @@
 //! plus the rotating unbalance, or the paper's quadrature verification force.
 //! Both act in the XY plane at the force point `(0, 0, l_z)`.
 
-use nalgebra::Vector2;
+use nalgebra::{SMatrix, Vector2};
 use num_complex::Complex64;
 
 /// A force law in terms of the crank angle, speed and angular acceleration.
@@ -67,6 +67,36 @@ impl Excitation {
                 )
             }
             Excitation::Quadrature { amplitude } => Vector2::new(amplitude * c1, amplitude * s1),
+        }
+    }
+
+    /// The force's derivatives `[dF/d angle, dF/d omega, dF/d alpha]` (rows
+    /// F_x, F_y) at the angle given by its sine and cosine, speed `omega`
+    /// [rad/s] and angular acceleration `alpha` [rad/s^2]: what the exact
+    /// directional derivatives of the models need.
+    pub fn force_jacobian(&self, s1: f64, c1: f64, omega: f64, alpha: f64) -> SMatrix<f64, 2, 3> {
+        match *self {
+            Excitation::Crank {
+                piston_mass,
+                radius,
+                lambda,
+                unbalance,
+            } => {
+                let (s2, c2) = (2.0 * s1 * c1, c1 * c1 - s1 * s1);
+                let (mp_r, w2) = (piston_mass * radius, omega * omega);
+                SMatrix::<f64, 2, 3>::new(
+                    mp_r * w2 * (-s1 - 2.0 * lambda * s2) + mp_r * alpha * (c1 + lambda * c2)
+                        - unbalance * (-w2 * s1 + alpha * c1),
+                    2.0 * omega * (mp_r * (c1 + lambda * c2) - unbalance * c1),
+                    mp_r * (s1 + 0.5 * lambda * s2) - unbalance * s1,
+                    -unbalance * (w2 * c1 + alpha * s1),
+                    -2.0 * omega * unbalance * s1,
+                    unbalance * c1,
+                )
+            }
+            Excitation::Quadrature { amplitude } => {
+                SMatrix::<f64, 2, 3>::new(-amplitude * s1, 0.0, 0.0, amplitude * c1, 0.0, 0.0)
+            }
         }
     }
 
@@ -144,6 +174,38 @@ mod tests {
                     sum += h.amplitude.map(|a| (a * phasor).re);
                 }
                 assert!((direct - sum).norm() < 1e-12 * direct.norm().max(1.0));
+            }
+        }
+    }
+
+    #[test]
+    fn force_jacobian_is_the_derivative_of_the_force() {
+        let (angle, omega, alpha): (f64, f64, f64) = (0.83, 290.0, -1700.0);
+        for excitation in [CRANK, Excitation::Quadrature { amplitude: 20.0 }] {
+            let (s, c) = angle.sin_cos();
+            let jacobian = excitation.force_jacobian(s, c, omega, alpha);
+            // The force scale per unit of angle, speed and acceleration.
+            let force = excitation.force(angle, omega, 0.0).norm().max(1.0);
+            let scales = [force, force / omega, force / (omega * omega)];
+            let steps = [1e-5, 1e-3, 1e-1];
+            for k in 0..3 {
+                let (mut plus, mut minus) = ([angle, omega, alpha], [angle, omega, alpha]);
+                plus[k] += steps[k];
+                minus[k] -= steps[k];
+                let numeric = (excitation.force(plus[0], plus[1], plus[2])
+                    - excitation.force(minus[0], minus[1], minus[2]))
+                    / (2.0 * steps[k]);
+                // Central differences err by h^2/6 times the third derivative
+                // (about 1e-10 of the scale here) plus rounding.
+                for row in 0..2 {
+                    let error = (numeric[row] - jacobian[(row, k)]).abs();
+                    assert!(
+                        error < 1e-7 * scales[k],
+                        "{excitation:?} d F{row} / d {k}: {} vs {}",
+                        numeric[row],
+                        jacobian[(row, k)]
+                    );
+                }
             }
         }
     }

@@ -33,7 +33,7 @@ use crate::model::compressor::Compressor;
 use crate::model::error::ModelError;
 use crate::model::linear::{
     harmonic_column, harmonic_rotation, mat_vec, second_order_system, InputRamp, LinearCore,
-    LinearSystem, PeriodicCoefficients,
+    LinearSystem, PeriodicCoefficients, SpeedLaw,
 };
 use crate::model::modes::modes;
 use crate::model::steady::PeriodicSolution;
@@ -170,40 +170,59 @@ pub struct Integrator {
     minv_coupling: [SMatrix<f64, 6, 6>; 2],
 }
 
-impl Integrator {
-    /// Prepares the state-space form `x' = A x + B_F F + B_s (q_s + beta q_s')` of `model`.
-    pub fn new(model: &Compressor) -> Result<Integrator, ModelError> {
-        let minv = model
-            .mass
-            .try_inverse()
-            .ok_or_else(|| ModelError::Inconsistent("the mass matrix is singular".to_string()))?;
-        let minv_stiffness = minv * model.stiffness;
-        let minv_damping = minv * model.damping;
-        let minv_force = minv * model.force_map;
-        let minv_coupling = [
-            minv * model.coupling_stiffness,
-            minv * model.coupling_damping,
-        ];
-        let system: Matrix12 = second_order_system(&minv_stiffness, &minv_damping);
-        let mut force_input = SMatrix::<f64, 12, 2>::zeros();
-        force_input
-            .fixed_view_mut::<6, 2>(6, 0)
-            .copy_from(&minv_force);
-        if model.coupling_damping != model.coupling_stiffness * model.beta {
-            return Err(ModelError::Inconsistent(
-                "the integrator needs mount dampers C_cs = beta K_cs between body and shell"
-                    .to_string(),
-            ));
-        }
-        let mut input = SMatrix::<f64, 12, 6>::zeros();
-        input
-            .fixed_view_mut::<6, 6>(6, 0)
-            .copy_from(&minv_coupling[0]);
-        let highest_natural = modes(model).last().map_or(0.0, |m| m.frequency * TAU);
-        let output_state = model.sensor_map * system.fixed_rows::<6>(6);
-        let output_force = model.sensor_map * minv_force;
-        let output_input = model.sensor_map * input.fixed_rows::<6>(6);
-        let core = LinearCore::new(LinearSystem {
+/// The compressor's state-space form `x' = A x + B_F F + B_s u`, `x = [q; q']`,
+/// `u = q_s + beta q_s'` (the shell motion the springs see), with the sensor
+/// acceleration as the square-integrated output, and the matrices its
+/// accelerations are made of.
+#[derive(Clone, Debug)]
+pub struct CompressorStateSpace {
+    /// The linear system.
+    pub system: LinearSystem<12, 6, 3>,
+    /// `M^-1 K`.
+    pub minv_stiffness: SMatrix<f64, 6, 6>,
+    /// `M^-1 C`.
+    pub minv_damping: SMatrix<f64, 6, 6>,
+    /// `M^-1 T_F^T` (the F_x, F_y columns).
+    pub minv_force: SMatrix<f64, 6, 2>,
+    /// `M^-1 K_cs` and `M^-1 C_cs`: CG acceleration per unit shell motion.
+    pub minv_coupling: [SMatrix<f64, 6, 6>; 2],
+}
+
+/// The state-space form of `model`; refuses a singular mass matrix and
+/// dampers between body and shell that are not `C_cs = beta K_cs`.
+pub fn state_space(model: &Compressor) -> Result<CompressorStateSpace, ModelError> {
+    let minv = model
+        .mass
+        .try_inverse()
+        .ok_or_else(|| ModelError::Inconsistent("the mass matrix is singular".to_string()))?;
+    let minv_stiffness = minv * model.stiffness;
+    let minv_damping = minv * model.damping;
+    let minv_force = minv * model.force_map;
+    let minv_coupling = [
+        minv * model.coupling_stiffness,
+        minv * model.coupling_damping,
+    ];
+    let system: Matrix12 = second_order_system(&minv_stiffness, &minv_damping);
+    let mut force_input = SMatrix::<f64, 12, 2>::zeros();
+    force_input
+        .fixed_view_mut::<6, 2>(6, 0)
+        .copy_from(&minv_force);
+    if model.coupling_damping != model.coupling_stiffness * model.beta {
+        return Err(ModelError::Inconsistent(
+            "the integrator needs mount dampers C_cs = beta K_cs between body and shell"
+                .to_string(),
+        ));
+    }
+    let mut input = SMatrix::<f64, 12, 6>::zeros();
+    input
+        .fixed_view_mut::<6, 6>(6, 0)
+        .copy_from(&minv_coupling[0]);
+    let highest_natural = modes(model).last().map_or(0.0, |m| m.frequency * TAU);
+    let output_state = model.sensor_map * system.fixed_rows::<6>(6);
+    let output_force = model.sensor_map * minv_force;
+    let output_input = model.sensor_map * input.fixed_rows::<6>(6);
+    Ok(CompressorStateSpace {
+        system: LinearSystem {
             system,
             force_input,
             input,
@@ -212,10 +231,27 @@ impl Integrator {
             output_state,
             output_force,
             output_input,
-        })?;
+        },
+        minv_stiffness,
+        minv_damping,
+        minv_force,
+        minv_coupling,
+    })
+}
+
+impl Integrator {
+    /// Prepares the state-space form `x' = A x + B_F F + B_s (q_s + beta q_s')` of `model`.
+    pub fn new(model: &Compressor) -> Result<Integrator, ModelError> {
+        let CompressorStateSpace {
+            system,
+            minv_stiffness,
+            minv_damping,
+            minv_force,
+            minv_coupling,
+        } = state_space(model)?;
         Ok(Integrator {
             model: model.clone(),
-            core,
+            core: LinearCore::new(system)?,
             minv_stiffness,
             minv_damping,
             minv_force,
@@ -303,8 +339,7 @@ impl Integrator {
             &mut x,
             &mut state.angle,
             h,
-            omega,
-            alpha,
+            SpeedLaw::ramp(omega, alpha),
             ramp.as_ref(),
             integral,
             Some(&solver),

@@ -85,7 +85,7 @@ const MAX_SUBSTEPS: f64 = 1e7;
 const MAX_PHASE_PER_SUBSTEP: f64 = 1.0;
 
 /// Highest force harmonic the constant-speed path represents.
-pub(crate) const MAX_ORDER: u32 = 2;
+pub const MAX_ORDER: u32 = 2;
 
 /// How many step lengths keep their transition matrices.
 const PROPAGATOR_CACHE: usize = 4;
@@ -105,6 +105,66 @@ pub struct InputRamp<const U: usize> {
     pub value: SVector<f64, U>,
     /// `du/ds`, constant over the step.
     pub rate: SVector<f64, U>,
+}
+
+/// The crank speed over one step, `omega + alpha s + jerk s^2 / 2` [rad/s]
+/// (s the time since the step's start).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SpeedLaw {
+    /// Speed at the step's start [rad/s].
+    pub omega: f64,
+    /// Acceleration at the step's start [rad/s^2].
+    pub alpha: f64,
+    /// Rate of the acceleration over the step [rad/s^3].
+    pub jerk: f64,
+}
+
+impl SpeedLaw {
+    /// A speed `omega` growing at `alpha`.
+    pub fn ramp(omega: f64, alpha: f64) -> SpeedLaw {
+        SpeedLaw {
+            omega,
+            alpha,
+            jerk: 0.0,
+        }
+    }
+
+    /// The angle turned, the speed and the acceleration at `s`.
+    pub fn at(&self, s: f64) -> (f64, f64, f64) {
+        let (w, a, j) = (self.omega, self.alpha, self.jerk);
+        (
+            s * (w + s * (0.5 * a + s * j / 6.0)),
+            w + s * (a + 0.5 * j * s),
+            a + j * s,
+        )
+    }
+
+    /// The law from `s` on.
+    pub fn after(&self, s: f64) -> SpeedLaw {
+        let (_, omega, alpha) = self.at(s);
+        SpeedLaw {
+            omega,
+            alpha,
+            jerk: self.jerk,
+        }
+    }
+
+    /// Whether the speed is constant.
+    pub fn is_constant(&self) -> bool {
+        self.alpha == 0.0 && self.jerk == 0.0
+    }
+
+    /// The largest |speed| over a step of `h`.
+    fn fastest(&self, h: f64) -> f64 {
+        let mut fastest = self.omega.abs().max(self.at(h).1.abs());
+        if self.jerk != 0.0 {
+            let turn = -self.alpha / self.jerk;
+            if turn > 0.0 && turn < h {
+                fastest = fastest.max(self.at(turn).1.abs());
+            }
+        }
+        fastest
+    }
 }
 
 /// The matrices of `x' = A x + B_F F + B_u u`, `y = H x + D_F F + D_u u`.
@@ -304,17 +364,15 @@ where
     }
 
     /// Advances `x` and the crank `angle` by `h` [s] with the crank speed
-    /// `omega + alpha s` [rad/s, rad/s^2] and the input `input` (`None`: no
-    /// input); adds nothing to, or writes, `integral` with the square integrals
-    /// of the outputs over the step.
+    /// `speed` and the input `input` (`None`: no input); adds nothing to, or
+    /// writes, `integral` with the square integrals of the outputs over the step.
     #[allow(clippy::too_many_arguments)]
     pub fn step(
         &mut self,
         x: &mut SVector<f64, N>,
         angle: &mut f64,
         h: f64,
-        omega: f64,
-        alpha: f64,
+        speed: SpeedLaw,
         input: Option<&InputRamp<U>>,
         integral: Option<&mut [f64; Y]>,
         solver: Option<PeriodicSolver<N, Y>>,
@@ -324,9 +382,10 @@ where
                 "step size h = {h} s must be positive and finite"
             )));
         }
-        if !omega.is_finite() || !alpha.is_finite() {
+        let SpeedLaw { omega, alpha, jerk } = speed;
+        if !(omega.is_finite() && alpha.is_finite() && jerk.is_finite()) {
             return Err(ModelError::InvalidRequest(format!(
-                "crank speed {omega} rad/s and acceleration {alpha} rad/s2 must be finite"
+                "crank speed {omega} rad/s, acceleration {alpha} rad/s2 and its rate {jerk} rad/s3 must be finite"
             )));
         }
         if let Some(ramp) = input {
@@ -345,9 +404,9 @@ where
         // undamped resonance there is none, and the quadrature path (which
         // integrates the growing response) takes over.
         if self.sys.excitation.is_some()
-            && (alpha != 0.0 || self.periodic_at(omega, solver).is_err())
+            && (!speed.is_constant() || self.periodic_at(omega, solver).is_err())
         {
-            self.step_varying(x, angle, h, omega, alpha, input, integral)
+            self.step_varying(x, angle, h, speed, input, integral)
         } else {
             self.step_constant(x, angle, h, omega, input, integral)
         }
@@ -600,15 +659,14 @@ where
         x: &mut SVector<f64, N>,
         angle: &mut f64,
         h: f64,
-        omega: f64,
-        alpha: f64,
+        speed: SpeedLaw,
         input: Option<&InputRamp<U>>,
         mut integral: Option<&mut [f64; Y]>,
     ) -> Result<(), ModelError> {
         let Some(excitation) = self.sys.excitation else {
             unreachable!("only a crank-driven system takes the varying-speed path");
         };
-        let fastest = omega.abs().max((omega + alpha * h).abs());
+        let fastest = speed.fastest(h);
         let phase_rate = f64::from(excitation.highest_order()) * fastest + self.sys.highest_natural;
         let substeps = (phase_rate * h / MAX_PHASE_PER_SUBSTEP).ceil().max(1.0);
         if substeps > MAX_SUBSTEPS {
@@ -624,16 +682,18 @@ where
             let (sys, h) = (&self.sys, self.propagators[p].h);
             self.propagators[p].nodes = Some(boxed_out_of_line(|| node_matrices(sys, h)));
         }
-        let force_at = |angle0: f64, w0: f64, s: f64| {
-            excitation.force(angle0 + w0 * s + 0.5 * alpha * s * s, w0 + alpha * s, alpha)
+        // The force at s into the substep whose law is `law`, from `angle0`.
+        let force_at = |angle0: f64, law: &SpeedLaw, s: f64| {
+            let (turned, w, a) = law.at(s);
+            excitation.force(angle0 + turned, w, a)
         };
         // The input at time s of the step.
         let input_at = |ramp: &InputRamp<U>, s: f64| ramp.value + ramp.rate * s;
         let mut state = *x;
         for n in 0..substeps {
             let s0 = n as f64 * sub;
-            let w0 = omega + alpha * s0;
-            let angle0 = *angle + omega * s0 + 0.5 * alpha * s0 * s0;
+            let law = speed.after(s0);
+            let angle0 = *angle + speed.at(s0).0;
             let propagator = &self.propagators[p];
             if let (Some(out), Some(nodes)) = (integral.as_deref_mut(), &propagator.nodes) {
                 for (k, node) in GAUSS_NODES.iter().enumerate() {
@@ -641,10 +701,10 @@ where
                     let mut at_node = &nodes.transition[k] * state;
                     for (j, inner) in GAUSS_NODES.iter().enumerate() {
                         at_node +=
-                            &nodes.gauss[k][j] * force_at(angle0, w0, 0.5 * s * (1.0 + inner));
+                            &nodes.gauss[k][j] * force_at(angle0, &law, 0.5 * s * (1.0 + inner));
                     }
                     let mut y = &self.sys.output_state * at_node
-                        + &self.sys.output_force * force_at(angle0, w0, s);
+                        + &self.sys.output_force * force_at(angle0, &law, s);
                     if let Some(ramp) = input {
                         let (value, rate) = &nodes.ramp[k];
                         y += &self.sys.output_state
@@ -659,7 +719,7 @@ where
             let mut forced = &propagator.transition * state;
             for (k, node) in GAUSS_NODES.iter().enumerate() {
                 let s = 0.5 * sub * (1.0 + node);
-                forced += &propagator.gauss[k] * force_at(angle0, w0, s);
+                forced += &propagator.gauss[k] * force_at(angle0, &law, s);
             }
             if let (Some(ramp), Some(maps)) = (input, &propagator.ramp) {
                 forced += &maps.value * input_at(ramp, s0) + &maps.rate * ramp.rate;
@@ -667,7 +727,7 @@ where
             state = forced;
         }
         *x = state;
-        *angle = wrap_angle(*angle + omega * h + 0.5 * alpha * h * h);
+        *angle = wrap_angle(*angle + speed.at(h).0);
         Ok(())
     }
 
@@ -820,7 +880,7 @@ where
 
 /// The first of the two columns of force harmonic `order` in
 /// [`PeriodicCoefficients`] (`[cos a, sin a, cos 2a, sin 2a]`).
-pub(crate) fn harmonic_column(order: u32) -> Result<usize, ModelError> {
+pub fn harmonic_column(order: u32) -> Result<usize, ModelError> {
     if order == 0 || order > MAX_ORDER {
         return Err(ModelError::InvalidRequest(format!(
             "force harmonic {order} is beyond the integrator's {MAX_ORDER}"
@@ -832,7 +892,7 @@ pub(crate) fn harmonic_column(order: u32) -> Result<usize, ModelError> {
 /// `d/dt [cos a, sin a, cos 2a, sin 2a] = [...] R` at the crank speed `omega`
 /// (a row vector times `R`): a periodic velocity's coefficients times `R` are
 /// its acceleration's.
-pub(crate) fn harmonic_rotation(omega: f64) -> SMatrix<f64, 4, 4> {
+pub fn harmonic_rotation(omega: f64) -> SMatrix<f64, 4, 4> {
     SMatrix::<f64, 4, 4>::new(
         0.0,
         -omega,
@@ -855,7 +915,7 @@ pub(crate) fn harmonic_rotation(omega: f64) -> SMatrix<f64, 4, 4> {
 
 /// `[[0, I], [-M^-1 K, -M^-1 C]]` of a second-order system of `D` coordinates
 /// (`S = 2 D` states).
-pub(crate) fn second_order_system<const D: usize, const S: usize>(
+pub fn second_order_system<const D: usize, const S: usize>(
     minv_stiffness: &SMatrix<f64, D, D>,
     minv_damping: &SMatrix<f64, D, D>,
 ) -> SMatrix<f64, S, S> {
@@ -878,7 +938,7 @@ fn assert_doubled<const D: usize, const S: usize>() {
 }
 
 /// `[a, b]`: an output of the displacements `a` and of the velocities `b`.
-pub(crate) fn side_by_side<const R: usize, const D: usize, const S: usize>(
+pub fn side_by_side<const R: usize, const D: usize, const S: usize>(
     a: &SMatrix<f64, R, D>,
     b: &SMatrix<f64, R, D>,
 ) -> SMatrix<f64, R, S> {
@@ -951,7 +1011,7 @@ fn ramp_integrals<const N: usize>(system: &Square<N>, h: f64) -> (Square<N>, Squ
 /// by column (`y = a_0 x_0`, then `y += a_j x_j`), and so its bits;
 /// inlined into the caller, without the out-of-line product's copies.
 #[inline(always)]
-pub(crate) fn mat_vec<const R: usize, const C: usize>(
+pub fn mat_vec<const R: usize, const C: usize>(
     a: &SMatrix<f64, R, C>,
     x: &SVector<f64, C>,
 ) -> SVector<f64, R> {

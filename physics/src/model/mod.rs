@@ -31,7 +31,7 @@ pub use choices::{Arrangement, DampingModel, ExcitationType, Material, SpringMod
 pub use compressor::Compressor;
 pub use coupled::Coupled;
 pub use coupled_integrate::{CoupledIntegrator, CoupledOutputs, CoupledSquares, CoupledState};
-pub use drive::{DriveCycle, DrivePhase};
+pub use drive::{DriveCycle, DrivePhase, DrivePiece};
 pub use error::ModelError;
 pub use integrate::{Integrator, Outputs, ShellMotion, State};
 pub use modes::{modes, Mode};

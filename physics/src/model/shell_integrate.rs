@@ -16,7 +16,7 @@ use nalgebra::{Matrix6, SMatrix, SVector, Vector3, Vector6};
 
 use crate::model::error::ModelError;
 use crate::model::linear::{
-    second_order_system, side_by_side, InputRamp, LinearCore, LinearSystem,
+    second_order_system, side_by_side, InputRamp, LinearCore, LinearSystem, SpeedLaw,
 };
 use crate::model::shell::Shell;
 
@@ -86,18 +86,29 @@ pub struct ShellIntegrator {
     minv: [Matrix6<f64>; 3],
 }
 
-impl ShellIntegrator {
-    /// Prepares `x' = A x + B f_B` of `shell`, with the cabinet load as the
-    /// square-integrated output.
-    pub fn new(shell: &Shell) -> Result<ShellIntegrator, ModelError> {
-        let minv = shell.mass.try_inverse().ok_or_else(|| {
-            ModelError::Inconsistent("the shell mass matrix is singular".to_string())
-        })?;
-        let minv = [minv, minv * shell.stiffness, minv * shell.damping];
-        let system = second_order_system(&minv[1], &minv[2]);
-        let mut input = SMatrix::<f64, 12, 6>::zeros();
-        input.fixed_rows_mut::<6>(6).copy_from(&minv[0]);
-        let core = LinearCore::new(LinearSystem {
+/// The shell's state-space form `x' = A x + B f_B`, `x = [q_s; q_s']`, with
+/// the cabinet load as the square-integrated output, and `M_s^-1`,
+/// `M_s^-1 K_g`, `M_s^-1 C_g`.
+#[derive(Clone, Debug)]
+pub struct ShellStateSpace {
+    /// The linear system.
+    pub system: LinearSystem<12, 6, 6>,
+    /// `M_s^-1`, `M_s^-1 K_g`, `M_s^-1 C_g`.
+    pub minv: [Matrix6<f64>; 3],
+}
+
+/// The state-space form of `shell`; refuses a singular mass matrix.
+pub fn state_space(shell: &Shell) -> Result<ShellStateSpace, ModelError> {
+    let minv = shell
+        .mass
+        .try_inverse()
+        .ok_or_else(|| ModelError::Inconsistent("the shell mass matrix is singular".to_string()))?;
+    let minv = [minv, minv * shell.stiffness, minv * shell.damping];
+    let system = second_order_system(&minv[1], &minv[2]);
+    let mut input = SMatrix::<f64, 12, 6>::zeros();
+    input.fixed_rows_mut::<6>(6).copy_from(&minv[0]);
+    Ok(ShellStateSpace {
+        system: LinearSystem {
             system,
             force_input: SMatrix::zeros(),
             input,
@@ -106,10 +117,19 @@ impl ShellIntegrator {
             output_state: side_by_side(&shell.stiffness, &shell.damping),
             output_force: SMatrix::zeros(),
             output_input: SMatrix::zeros(),
-        })?;
+        },
+        minv,
+    })
+}
+
+impl ShellIntegrator {
+    /// Prepares `x' = A x + B f_B` of `shell`, with the cabinet load as the
+    /// square-integrated output.
+    pub fn new(shell: &Shell) -> Result<ShellIntegrator, ModelError> {
+        let ShellStateSpace { system, minv } = state_space(shell)?;
         Ok(ShellIntegrator {
             shell: shell.clone(),
-            core,
+            core: LinearCore::new(system)?,
             minv,
         })
     }
@@ -156,8 +176,15 @@ impl ShellIntegrator {
         let mut x = pack(&state.q, &state.v);
         // No crank drives the shell: angle and speed stay zero.
         let mut angle = 0.0;
-        self.core
-            .step(&mut x, &mut angle, h, 0.0, 0.0, Some(&ramp), integral, None)?;
+        self.core.step(
+            &mut x,
+            &mut angle,
+            h,
+            SpeedLaw::ramp(0.0, 0.0),
+            Some(&ramp),
+            integral,
+            None,
+        )?;
         state.q = x.fixed_rows::<6>(0).into_owned();
         state.v = x.fixed_rows::<6>(6).into_owned();
         state.time += h;

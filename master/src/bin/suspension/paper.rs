@@ -42,9 +42,9 @@ struct Row {
 /// The FMU to run: `path` as given, or the documented output of the build
 /// (built there when missing or stale). A file the user names is only read.
 fn ensure_fmu(path: &Path) -> CliResult<()> {
-    let fresh = Fmu::open(path)
-        .ok()
-        .is_some_and(|f| f.info.guid == compressor_suspension::fmi2::GUID);
+    let fresh = Fmu::open(path).ok().is_some_and(|f| {
+        package::model(package::DEFAULT_MODEL).is_ok_and(|m| f.info.guid == m.guid)
+    });
     if fresh {
         return Ok(());
     }

@@ -1,7 +1,9 @@
-//! The exported FMI 2.0 C functions: thin shims that check pointers, catch
-//! panics and hand over to the instance's [`Fmu`] methods (one dynamic call
-//! per FMI call; the model was chosen by its GUID in `fmi2Instantiate`). Each export's signature is checked at
-//! compile time against the `fmi-sys` function type of the same name.
+//! The exported FMI 2.0 C functions, Model Exchange and Co-Simulation: thin
+//! shims that check pointers, catch panics and hand over to the instance's
+//! [`Fmu`] methods (one dynamic call per FMI call; the model was chosen by
+//! its GUID and the interface by `fmuType` in `fmi2Instantiate`). Each
+//! export's signature is checked at compile time against the `fmi-sys`
+//! function type of the same name.
 //!
 //! This is the only module with `unsafe` code.
 
@@ -15,11 +17,12 @@ use std::sync::Once;
 
 use fmi_sys::fmi2::*;
 
-use crate::fmi2::instance::{CallResult, Category, Fmu, LogSink, Refusal, Status};
-use crate::fmi2::machine::Call;
-use crate::fmi2::models;
+use compressor_physics::blocks::table::LOG_CATEGORIES;
+
+use crate::fmi2::instance::{CallKind, CallResult, Category, Fmu, LogSink, Refusal, Status};
+use crate::fmi2::machine::{Call, Kind};
+use crate::fmi2::registry as models;
 use crate::fmi2::snapshot::MAX_STATE_BYTES;
-use crate::fmi2::table::{CallKind, LOG_CATEGORIES};
 use crate::fmi2::uri;
 
 fn status_code(status: Status) -> fmi2Status {
@@ -259,10 +262,16 @@ pub unsafe extern "C" fn fmi2Instantiate(
                 return None;
             }
         };
-        if fmuType != fmi2Type_fmi2CoSimulation {
-            log_early("fmi2Instantiate: this FMU supports Co-Simulation only, not Model Exchange");
-            return None;
-        }
+        let kind = match fmuType {
+            t if t == fmi2Type_fmi2ModelExchange => Kind::ModelExchange,
+            t if t == fmi2Type_fmi2CoSimulation => Kind::CoSimulation,
+            other => {
+                log_early(&format!(
+                    "fmi2Instantiate: fmuType = {other} is neither fmi2ModelExchange ({fmi2Type_fmi2ModelExchange}) nor fmi2CoSimulation ({fmi2Type_fmi2CoSimulation})"
+                ));
+                return None;
+            }
+        };
         let instance_name = c_text(&name);
         let sink: LogSink = Box::new(move |status, category, message| {
             let category = c_text(category);
@@ -280,7 +289,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
                 )
             };
         });
-        let instance = (model.instantiate)(&name, sink, loggingOn != 0);
+        let instance = model.instantiate(&name, kind, sink, loggingOn != 0);
         if instance.logs_calls() {
             let location =
                 resources
@@ -829,22 +838,32 @@ const _: fmi2DeSerializeFMUstateTYPE = Some(fmi2DeSerializeFMUstate);
 // ---------------------------------------------------------------- derivatives
 
 /// # Safety
-/// Arrays as in the standard.
+/// Arrays hold `nUnknown` and `nKnown` elements as in the standard.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     c: fmi2Component,
-    _vUnknown_ref: *const fmi2ValueReference,
-    _nUnknown: usize,
-    _vKnown_ref: *const fmi2ValueReference,
-    _nKnown: usize,
-    _dvKnown: *const fmi2Real,
-    _dvUnknown: *mut fmi2Real,
+    vUnknown_ref: *const fmi2ValueReference,
+    nUnknown: usize,
+    vKnown_ref: *const fmi2ValueReference,
+    nKnown: usize,
+    dvKnown: *const fmi2Real,
+    dvUnknown: *mut fmi2Real,
 ) -> fmi2Status {
-    call(c, "fmi2GetDirectionalDerivative", |inst| {
-        Err(inst.unsupported(
-            "fmi2GetDirectionalDerivative",
-            "providesDirectionalDerivative is false",
-        ))
+    let function = "fmi2GetDirectionalDerivative";
+    call(c, function, |inst| {
+        let count = inst.variable_count();
+        check_count(function, "nUnknown", nUnknown, count, "variables")?;
+        check_count(function, "nKnown", nKnown, count, "variables")?;
+        // SAFETY: the arrays hold nUnknown and nKnown elements per the standard.
+        let (unknowns, knowns, seed, out) = unsafe {
+            (
+                input(vUnknown_ref, nUnknown)?,
+                input(vKnown_ref, nKnown)?,
+                input(dvKnown, nKnown)?,
+                output(dvUnknown, nUnknown)?,
+            )
+        };
+        inst.directional_derivative(unknowns, knowns, seed, out)
     })
 }
 const _: fmi2GetDirectionalDerivativeTYPE = Some(fmi2GetDirectionalDerivative);
@@ -1017,609 +1036,213 @@ pub unsafe extern "C" fn fmi2GetStringStatus(
 }
 const _: fmi2GetStringStatusTYPE = Some(fmi2GetStringStatus);
 
-#[cfg(test)]
-mod tests {
-    //! The exported functions called through their C signatures, in-process.
+// ---------------------------------------------------------------- Model Exchange
 
-    use std::ffi::CString;
-    use std::sync::{Mutex, Once};
-
-    use rand::{Rng, SeedableRng};
-    use rand_chacha::ChaCha8Rng;
-
-    use super::*;
-    use crate::fmi2::machine::Phase;
-    use crate::fmi2::variables::{self, Causality, ValueType};
-
-    static MESSAGES: Mutex<Vec<(String, String)>> = Mutex::new(Vec::new());
-
-    struct Capture;
-
-    impl log::Log for Capture {
-        fn enabled(&self, _: &log::Metadata) -> bool {
-            true
-        }
-        fn log(&self, record: &log::Record) {
-            if let Ok(mut m) = MESSAGES.lock() {
-                m.push((record.target().to_string(), record.args().to_string()));
-            }
-        }
-        fn flush(&self) {}
-    }
-
-    fn messages_of(name: &str) -> Vec<String> {
-        MESSAGES
-            .lock()
-            .unwrap()
-            .iter()
-            .filter(|(n, _)| n == name)
-            .map(|(_, m)| m.clone())
-            .collect()
-    }
-
-    fn instantiate(name: &str) -> fmi2Component {
-        static LOGGER: Once = Once::new();
-        LOGGER.call_once(|| {
-            let _ = log::set_logger(&Capture);
-            log::set_max_level(log::LevelFilter::Trace);
-        });
-        let callbacks = Box::leak(Box::new(fmi2CallbackFunctions {
-            logger: Some(fmi_sys::fmi2::logger::callback_logger_handler),
-            allocateMemory: None,
-            freeMemory: None,
-            stepFinished: None,
-            componentEnvironment: ptr::null_mut(),
-        }));
-        let name = CString::new(name).unwrap();
-        let guid = CString::new(crate::fmi2::GUID).unwrap();
-        // SAFETY: NUL-terminated strings; the callbacks are leaked, so they outlive the instance.
-        let c = unsafe {
-            fmi2Instantiate(
-                name.as_ptr(),
-                fmi2Type_fmi2CoSimulation,
-                guid.as_ptr(),
-                ptr::null(),
-                callbacks,
-                0,
-                0,
-            )
-        };
-        assert!(!c.is_null());
-        // fmi2Instantiate silenced panic messages process-wide: restore them
-        // for the test harness.
-        static HOOK: Once = Once::new();
-        HOOK.call_once(|| drop(std::panic::take_hook()));
-        c
-    }
-
-    fn started(name: &str) -> fmi2Component {
-        let c = instantiate(name);
-        // SAFETY: c is a live instance.
-        unsafe {
-            assert_eq!(
-                fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0),
-                fmi2Status_fmi2OK
-            );
-            assert_eq!(fmi2EnterInitializationMode(c), fmi2Status_fmi2OK);
-            assert_eq!(fmi2ExitInitializationMode(c), fmi2Status_fmi2OK);
-        }
-        c
-    }
-
-    #[test]
-    fn caller_counts_are_checked_before_any_array_is_touched() {
-        let c = started("counts");
-        let vr = [1u32];
-        let mut out = [0.0f64];
-        let ints = [8];
-        let mut bytes = [0u8; 8];
-        let mut state: fmi2FMUstate = ptr::null_mut();
-        for n in [variables::table().len() + 1, 1 << 32, usize::MAX] {
-            // SAFETY: the arrays hold one element; the count is refused before they are read.
-            unsafe {
-                assert_eq!(
-                    fmi2GetReal(c, vr.as_ptr(), n, out.as_mut_ptr()),
-                    fmi2Status_fmi2Error
-                );
-                assert_eq!(
-                    fmi2SetReal(c, vr.as_ptr(), n, out.as_ptr()),
-                    fmi2Status_fmi2Error
-                );
-                assert_eq!(
-                    fmi2SetInteger(c, vr.as_ptr(), n, ints.as_ptr()),
-                    fmi2Status_fmi2Error
-                );
-                assert_eq!(
-                    fmi2SetRealInputDerivatives(c, vr.as_ptr(), n, ints.as_ptr(), out.as_ptr()),
-                    fmi2Status_fmi2Error
-                );
-                assert_eq!(
-                    fmi2SetDebugLogging(c, 1, n, ptr::null()),
-                    fmi2Status_fmi2Error
-                );
-                assert_eq!(
-                    fmi2DeSerializeFMUstate(c, bytes.as_mut_ptr().cast(), n, &mut state),
-                    fmi2Status_fmi2Error
-                );
-            }
-        }
-        assert!(state.is_null());
-        let messages = messages_of("counts");
-        assert!(
-            messages
-                .iter()
-                .any(|m| m.contains("fmi2GetReal: nvr = 4294967296 exceeds the")),
-            "{messages:?}"
-        );
-        assert!(messages
-            .iter()
-            .any(|m| m.contains("fmi2DeSerializeFMUstate: size = ")));
-        // Still usable: the largest legal count works.
-        let all: Vec<u32> = (0..variables::table().len() as u32).collect();
-        let mut values = vec![0.0; all.len()];
-        let reals: Vec<u32> = all
-            .iter()
-            .copied()
-            .filter(|vr| variables::table()[*vr as usize].value_type == ValueType::Real)
-            .collect();
-        // SAFETY: both arrays hold reals.len() elements.
-        let status = unsafe { fmi2GetReal(c, reals.as_ptr(), reals.len(), values.as_mut_ptr()) };
-        assert_eq!(status, fmi2Status_fmi2OK);
-        // SAFETY: c is live and freed once.
-        unsafe { fmi2FreeInstance(c) };
-    }
-
-    /// The FMI 2.0 Co-Simulation state table (section 4.2.4), written out per
-    /// function for the phases this FMU can be in; `i n c f t e x` mark
-    /// Instantiated, InitializationMode, StepComplete, StepFailed, Terminated,
-    /// Error and Fatal.
-    const STANDARD: &[(&str, &str)] = &[
-        ("fmi2SetDebugLogging", "incfte"),
-        ("fmi2SetupExperiment", "i"),
-        ("fmi2EnterInitializationMode", "i"),
-        ("fmi2ExitInitializationMode", "n"),
-        ("fmi2Terminate", "cf"),
-        ("fmi2Reset", "incfte"),
-        ("fmi2GetReal", "ncfte"),
-        ("fmi2GetInteger", "ncfte"),
-        ("fmi2GetBoolean", "ncfte"),
-        ("fmi2GetString", "ncfte"),
-        ("fmi2SetReal", "inc"),
-        ("fmi2SetInteger", "inc"),
-        ("fmi2SetBoolean", "inc"),
-        ("fmi2SetString", "inc"),
-        ("fmi2GetFMUstate", "incfte"),
-        ("fmi2SetFMUstate", "incfte"),
-        ("fmi2FreeFMUstate", "incfte"),
-        ("fmi2SerializedFMUstateSize", "incfte"),
-        ("fmi2SerializeFMUstate", "incfte"),
-        ("fmi2DeSerializeFMUstate", "incfte"),
-        ("fmi2GetDirectionalDerivative", "ncfte"),
-        ("fmi2SetRealInputDerivatives", "inc"),
-        ("fmi2GetRealOutputDerivatives", "cfte"),
-        ("fmi2DoStep", "c"),
-        // Only in StepInProgress, which a synchronous FMU never enters.
-        ("fmi2CancelStep", ""),
-        ("fmi2GetStatus", "cft"),
-        ("fmi2GetRealStatus", "cft"),
-        ("fmi2GetIntegerStatus", "cft"),
-        ("fmi2GetBooleanStatus", "cft"),
-        ("fmi2GetStringStatus", "cft"),
-    ];
-
-    const PHASES: [(char, Phase); 7] = [
-        ('i', Phase::Instantiated),
-        ('n', Phase::InitializationMode),
-        ('c', Phase::StepComplete),
-        ('f', Phase::StepFailed),
-        ('t', Phase::Terminated),
-        ('e', Phase::Error),
-        ('x', Phase::Fatal),
-    ];
-
-    fn call_of(function: &str) -> Call {
-        match function {
-            "fmi2SetDebugLogging" => Call::SetDebugLogging,
-            "fmi2SetupExperiment" => Call::SetupExperiment,
-            "fmi2EnterInitializationMode" => Call::EnterInitializationMode,
-            "fmi2ExitInitializationMode" => Call::ExitInitializationMode,
-            "fmi2Terminate" => Call::Terminate,
-            "fmi2Reset" => Call::Reset,
-            f if f.starts_with("fmi2Get")
-                && ["Real", "Integer", "Boolean", "String"]
-                    .iter()
-                    .any(|t| f.ends_with(t))
-                && !f.contains("Status") =>
-            {
-                Call::GetValues
-            }
-            f if f.starts_with("fmi2Set")
-                && ["Real", "Integer", "Boolean", "String"]
-                    .iter()
-                    .any(|t| f.ends_with(t)) =>
-            {
-                Call::SetValues
-            }
-            "fmi2SetFMUstate" => Call::RestoreState,
-            f if f.contains("FMUstate") => Call::SaveState,
-            "fmi2GetDirectionalDerivative" => Call::GetDirectionalDerivative,
-            "fmi2SetRealInputDerivatives" => Call::SetInputDerivatives,
-            "fmi2GetRealOutputDerivatives" => Call::GetOutputDerivatives,
-            "fmi2DoStep" => Call::DoStep,
-            "fmi2CancelStep" => Call::CancelStep,
-            _ => Call::GetStatus,
-        }
-    }
-
-    fn standard_allows(function: &str, phase: Phase) -> bool {
-        let (_, cells) = STANDARD
-            .iter()
-            .find(|(f, _)| *f == function)
-            .unwrap_or_else(|| panic!("{function} not in the table"));
-        PHASES
-            .iter()
-            .any(|(mark, p)| *p == phase && cells.contains(*mark))
-    }
-
-    #[test]
-    fn every_function_and_phase_cell_follows_the_standard() {
-        let mut cells = 0;
-        for (function, _) in STANDARD {
-            for (_, phase) in PHASES {
-                assert_eq!(
-                    call_of(function).is_allowed_in(phase),
-                    standard_allows(function, phase),
-                    "{function} in {}",
-                    phase.name()
-                );
-                cells += 1;
-            }
-        }
-        assert_eq!(cells, STANDARD.len() * PHASES.len());
-    }
-
-    /// Calls `function` with harmless valid arguments; returns its status.
-    fn call_with_valid_arguments(c: fmi2Component, function: &str) -> fmi2Status {
-        let speed = variables::value_reference("crank.speed").unwrap();
-        let sensor = variables::value_reference("sensor.ax").unwrap();
-        let coils = variables::value_reference("spring.Na").unwrap();
-        let gravity = variables::value_reference("mount.gravityStiffness").unwrap();
-        let (mut real, mut int, mut boolean) = (0.0, 0, 0);
-        let mut text: fmi2String = ptr::null();
-        let mut status_out = 0;
-        let mut size = 0usize;
-        let mut state: fmi2FMUstate = ptr::null_mut();
-        let order = 1;
-        let category = c"logCalls".as_ptr();
-        // SAFETY: every pointer is to a live local of the right type and count.
-        unsafe {
-            match function {
-                "fmi2SetDebugLogging" => fmi2SetDebugLogging(c, 0, 1, &category),
-                "fmi2SetupExperiment" => fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0),
-                "fmi2EnterInitializationMode" => fmi2EnterInitializationMode(c),
-                "fmi2ExitInitializationMode" => fmi2ExitInitializationMode(c),
-                "fmi2Terminate" => fmi2Terminate(c),
-                "fmi2Reset" => fmi2Reset(c),
-                "fmi2GetReal" => fmi2GetReal(c, &sensor, 1, &mut real),
-                "fmi2GetInteger" => fmi2GetInteger(c, &coils, 1, &mut int),
-                "fmi2GetBoolean" => fmi2GetBoolean(c, &gravity, 1, &mut boolean),
-                "fmi2GetString" => fmi2GetString(c, &sensor, 0, &mut text),
-                "fmi2SetReal" => fmi2SetReal(c, &speed, 1, &50.0),
-                "fmi2SetInteger" => fmi2SetInteger(c, &coils, 1, &8),
-                "fmi2SetBoolean" => fmi2SetBoolean(c, &gravity, 0, &0),
-                "fmi2SetString" => fmi2SetString(c, &speed, 0, &text),
-                "fmi2GetFMUstate"
-                | "fmi2SetFMUstate"
-                | "fmi2FreeFMUstate"
-                | "fmi2SerializedFMUstateSize"
-                | "fmi2SerializeFMUstate"
-                | "fmi2DeSerializeFMUstate" => {
-                    let s = fmi2GetFMUstate(c, &mut state);
-                    if s != fmi2Status_fmi2OK {
-                        return s;
-                    }
-                    let mut buffer = [0u8; MAX_STATE_BYTES];
-                    let s = match function {
-                        "fmi2SetFMUstate" => fmi2SetFMUstate(c, state),
-                        "fmi2SerializedFMUstateSize" => {
-                            fmi2SerializedFMUstateSize(c, state, &mut size)
-                        }
-                        "fmi2SerializeFMUstate" => fmi2SerializeFMUstate(
-                            c,
-                            state,
-                            buffer.as_mut_ptr().cast(),
-                            buffer.len(),
-                        ),
-                        "fmi2DeSerializeFMUstate" => {
-                            fmi2SerializedFMUstateSize(c, state, &mut size);
-                            fmi2SerializeFMUstate(c, state, buffer.as_mut_ptr().cast(), size);
-                            fmi2DeSerializeFMUstate(c, buffer.as_ptr().cast(), size, &mut state)
-                        }
-                        _ => fmi2Status_fmi2OK,
-                    };
-                    fmi2FreeFMUstate(c, &mut state);
-                    s
-                }
-                "fmi2GetDirectionalDerivative" => {
-                    fmi2GetDirectionalDerivative(c, &sensor, 1, &speed, 1, &1.0, &mut real)
-                }
-                "fmi2SetRealInputDerivatives" => {
-                    fmi2SetRealInputDerivatives(c, &speed, 1, &order, &0.0)
-                }
-                "fmi2GetRealOutputDerivatives" => {
-                    fmi2GetRealOutputDerivatives(c, &sensor, 1, &order, &mut real)
-                }
-                "fmi2DoStep" => {
-                    let mut now = 0.0;
-                    fmi2GetRealStatus(c, fmi2StatusKind_fmi2LastSuccessfulTime, &mut now);
-                    fmi2DoStep(c, now, 1e-3, 1)
-                }
-                "fmi2CancelStep" => fmi2CancelStep(c),
-                "fmi2GetStatus" => {
-                    fmi2GetStatus(c, fmi2StatusKind_fmi2DoStepStatus, &mut status_out)
-                }
-                "fmi2GetRealStatus" => {
-                    fmi2GetRealStatus(c, fmi2StatusKind_fmi2LastSuccessfulTime, &mut real)
-                }
-                "fmi2GetIntegerStatus" => {
-                    fmi2GetIntegerStatus(c, fmi2StatusKind_fmi2DoStepStatus, &mut int)
-                }
-                "fmi2GetBooleanStatus" => {
-                    fmi2GetBooleanStatus(c, fmi2StatusKind_fmi2Terminated, &mut boolean)
-                }
-                "fmi2GetStringStatus" => {
-                    fmi2GetStringStatus(c, fmi2StatusKind_fmi2PendingStatus, &mut text)
-                }
-                other => panic!("no call for {other}"),
-            }
-        }
-    }
-
-    /// An instance brought to `phase` through the C functions.
-    fn in_phase(name: &str, phase: Phase) -> fmi2Component {
-        let c = instantiate(name);
-        // SAFETY: c is a live instance.
-        unsafe {
-            if phase != Phase::Instantiated {
-                fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0);
-                fmi2EnterInitializationMode(c);
-            }
-            if matches!(phase, Phase::StepComplete | Phase::Terminated) {
-                fmi2ExitInitializationMode(c);
-            }
-            if phase == Phase::Terminated {
-                fmi2Terminate(c);
-            }
-        }
-        c
-    }
-
-    #[test]
-    fn every_function_is_refused_exactly_where_the_standard_forbids_it() {
-        let reachable = [
-            Phase::Instantiated,
-            Phase::InitializationMode,
-            Phase::StepComplete,
-            Phase::Terminated,
-        ];
-        for (function, _) in STANDARD {
-            for phase in reachable {
-                let name = format!("cell-{function}-{}", phase.name());
-                let c = in_phase(&name, phase);
-                let status = call_with_valid_arguments(c, function);
-                let illegal = messages_of(&name)
-                    .iter()
-                    .any(|m| m.contains("illegal call sequence"));
-                if standard_allows(function, phase) {
-                    assert!(!illegal, "{function} refused in {}", phase.name());
-                } else {
-                    assert_eq!(
-                        status,
-                        fmi2Status_fmi2Error,
-                        "{function} in {}",
-                        phase.name()
-                    );
-                    // Functions the FMU does not provide say so instead.
-                    let unsupported = messages_of(&name)
-                        .iter()
-                        .any(|m| m.contains("not supported"));
-                    assert!(illegal || unsupported, "{function} in {}", phase.name());
-                }
-                // SAFETY: c is live and freed once.
-                unsafe { fmi2FreeInstance(c) };
-            }
-        }
-    }
-
-    /// Every real output and calculated parameter, read in one call.
-    fn observed() -> Vec<u32> {
-        variables::table()
-            .iter()
-            .enumerate()
-            .filter(|(_, v)| {
-                v.value_type == ValueType::Real
-                    && matches!(
-                        v.causality,
-                        Causality::Output | Causality::CalculatedParameter
-                    )
-            })
-            .map(|(vr, _)| vr as u32)
-            .collect()
-    }
-
-    #[test]
-    #[ignore = "a million calls: run with --release -- --ignored"]
-    fn a_million_random_calls_never_crash_and_never_accept_an_illegal_call() {
-        let mut rng = ChaCha8Rng::seed_from_u64(12);
-        let c = instantiate("random");
-        let table = variables::table();
-        let watched = observed();
-        let mut phase = Phase::Instantiated;
-        let mut saved: Option<(fmi2FMUstate, Phase)> = None;
-        let functions: Vec<&str> = STANDARD.iter().map(|(f, _)| *f).collect();
-        let mut time = 0.0;
-        let mut calls = 0u64;
-        let mut accepted = 0u64;
-        while calls < 1_000_000 {
-            let function = if rng.random_bool(0.3) {
-                [
-                    "fmi2DoStep",
-                    "fmi2SetReal",
-                    "fmi2GetReal",
-                    "corrupted state",
-                ][rng.random_range(0..4)]
-            } else {
-                functions[rng.random_range(0..functions.len())]
-            };
-            let vr = rng.random_range(0..table.len() as u32 + 3);
-            let value = match rng.random_range(0..8) {
-                0 => f64::NAN,
-                1 => f64::INFINITY,
-                2 => -1e300,
-                3 => table
-                    .get(vr as usize)
-                    .and_then(|v| v.range)
-                    .map_or(1.0, |r| r.0),
-                4 => table
-                    .get(vr as usize)
-                    .and_then(|v| v.range)
-                    .map_or(1.0, |r| r.1),
-                5 => table.get(vr as usize).and_then(|v| v.start).unwrap_or(0.0),
-                _ => rng.random_range(0.0..60.0),
-            };
-            let h = [1e-3, 2.5e-4, 1e-16, 0.0, -1e-3, f64::NAN, 0.37][rng.random_range(0..7)];
-            let t = if rng.random_bool(0.9) {
-                time
-            } else {
-                time + rng.random_range(-1.0..1.0)
-            };
-            let mut real = 0.0;
-            let mut int = 0;
-            // SAFETY: every pointer is to a live local of the right type and count.
-            let status = unsafe {
-                match function {
-                    "fmi2DoStep" => fmi2DoStep(c, t, h, 1),
-                    "fmi2SetReal" => fmi2SetReal(c, &vr, 1, &value),
-                    "fmi2SetInteger" => fmi2SetInteger(c, &vr, 1, &(value as i32)),
-                    "fmi2SetBoolean" => fmi2SetBoolean(c, &vr, 1, &i32::from(value > 30.0)),
-                    "fmi2GetReal" => fmi2GetReal(c, &vr, 1, &mut real),
-                    "fmi2GetInteger" => fmi2GetInteger(c, &vr, 1, &mut int),
-                    "fmi2SetRealInputDerivatives" => {
-                        fmi2SetRealInputDerivatives(c, &vr, 1, &1, &(value - 30.0))
-                    }
-                    "fmi2SetupExperiment" => {
-                        fmi2SetupExperiment(c, 0, 0.0, value.clamp(-1e3, 1e3), 0, 0.0)
-                    }
-                    "fmi2GetFMUstate" => {
-                        let mut state = saved.map_or(ptr::null_mut(), |(s, _)| s);
-                        let s = fmi2GetFMUstate(c, &mut state);
-                        if s == fmi2Status_fmi2OK {
-                            saved = Some((state, phase));
-                        }
-                        s
-                    }
-                    "fmi2SetFMUstate" => match saved {
-                        Some((state, _)) => fmi2SetFMUstate(c, state),
-                        None => fmi2SetFMUstate(c, ptr::null_mut()),
-                    },
-                    "fmi2FreeFMUstate" => {
-                        let mut state = saved.take().map_or(ptr::null_mut(), |(s, _)| s);
-                        fmi2FreeFMUstate(c, &mut state)
-                    }
-                    "corrupted state" => {
-                        // A state of this instance with one random bit flipped.
-                        let mut state: fmi2FMUstate = ptr::null_mut();
-                        let mut buffer = [0u8; MAX_STATE_BYTES];
-                        let mut size = 0;
-                        if fmi2GetFMUstate(c, &mut state) == fmi2Status_fmi2OK {
-                            fmi2SerializedFMUstateSize(c, state, &mut size);
-                            fmi2SerializeFMUstate(c, state, buffer.as_mut_ptr().cast(), size);
-                            fmi2FreeFMUstate(c, &mut state);
-                        }
-                        let bit = rng.random_range(0..size.max(1) * 8);
-                        buffer[bit / 8] ^= 1 << (bit % 8);
-                        let s =
-                            fmi2DeSerializeFMUstate(c, buffer.as_ptr().cast(), size, &mut state);
-                        fmi2FreeFMUstate(c, &mut state);
-                        assert_ne!(s, fmi2Status_fmi2OK, "call {calls}: a flipped bit restored");
-                        s
-                    }
-                    other => call_with_valid_arguments(c, other),
-                }
-            };
-            calls += 1;
-            assert!(
-                [
-                    fmi2Status_fmi2OK,
-                    fmi2Status_fmi2Warning,
-                    fmi2Status_fmi2Error
-                ]
-                .contains(&status),
-                "call {calls}: {function} returned {status}"
-            );
-            let bad_value = match function {
-                "fmi2SetReal" => !value.is_finite(),
-                "fmi2DoStep" => {
-                    h.is_nan() || h <= 0.0 || (t - time).abs() > 1e-9 * time.abs().max(1.0)
-                }
-                _ => false,
-            };
-            if bad_value {
-                assert_eq!(
-                    status, fmi2Status_fmi2Error,
-                    "call {calls}: {function} {value} {t} {h}"
-                );
-            }
-            if function != "corrupted state" && !standard_allows(function, phase) {
-                assert_eq!(
-                    status,
-                    fmi2Status_fmi2Error,
-                    "call {calls}: {function} in {}",
-                    phase.name()
-                );
-            }
-            if status != fmi2Status_fmi2OK {
-                continue;
-            }
-            accepted += 1;
-            phase = match function {
-                "fmi2EnterInitializationMode" => Phase::InitializationMode,
-                "fmi2ExitInitializationMode" => Phase::StepComplete,
-                "fmi2Terminate" => Phase::Terminated,
-                "fmi2Reset" => Phase::Instantiated,
-                "fmi2SetFMUstate" => saved.map_or(phase, |(_, p)| p),
-                _ => phase,
-            };
-            let mut now = time;
-            // SAFETY: now is a live f64.
-            if unsafe { fmi2GetRealStatus(c, fmi2StatusKind_fmi2LastSuccessfulTime, &mut now) }
-                == fmi2Status_fmi2OK
-            {
-                time = now;
-            }
-            if matches!(phase, Phase::StepComplete | Phase::Terminated) {
-                let mut values = vec![0.0; watched.len()];
-                // SAFETY: both arrays hold watched.len() elements.
-                let s =
-                    unsafe { fmi2GetReal(c, watched.as_ptr(), watched.len(), values.as_mut_ptr()) };
-                calls += 1;
-                assert_eq!(
-                    s, fmi2Status_fmi2OK,
-                    "call {calls}: outputs after {function}"
-                );
-                assert!(
-                    values.iter().all(|x| x.is_finite()),
-                    "call {calls}: {function}: {values:?}"
-                );
-            }
-        }
-        assert!(accepted > 100_000, "only {accepted} calls accepted");
-        // SAFETY: c is live and freed once; the saved state is freed first.
-        unsafe {
-            if let Some((mut state, _)) = saved {
-                fmi2FreeFMUstate(c, &mut state);
-            }
-            fmi2FreeInstance(c);
-        }
-    }
+/// # Safety
+/// `c` is an instance from `fmi2Instantiate`.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetTime(c: fmi2Component, time: fmi2Real) -> fmi2Status {
+    call(c, "fmi2SetTime", |inst| inst.set_time(time))
 }
+const _: fmi2SetTimeTYPE = Some(fmi2SetTime);
+
+/// The `nx` states at `x`, after the count is checked against the FMU's.
+///
+/// # Safety
+/// `x` holds `nx` readable values.
+unsafe fn with_states<'a>(
+    function: &str,
+    inst: &dyn Fmu,
+    x: *const fmi2Real,
+    nx: usize,
+) -> CallResult<&'a [f64]> {
+    check_count(function, "nx", nx, inst.state_count(), "continuous states")?;
+    // SAFETY: x holds nx values per the standard (nx checked above).
+    unsafe { input(x, nx) }
+}
+
+/// # Safety
+/// `x` holds `nx` readable values.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetContinuousStates(
+    c: fmi2Component,
+    x: *const fmi2Real,
+    nx: usize,
+) -> fmi2Status {
+    let function = "fmi2SetContinuousStates";
+    call(c, function, |inst| {
+        // SAFETY: x holds nx values per the standard.
+        let values = unsafe { with_states(function, inst, x, nx) }?;
+        inst.set_continuous_states(values)
+    })
+}
+const _: fmi2SetContinuousStatesTYPE = Some(fmi2SetContinuousStates);
+
+/// Runs `body` on the `nx` writable values at `out`, after the count is
+/// checked against `limit`.
+fn with_output(
+    c: fmi2Component,
+    function: &'static str,
+    out: *mut fmi2Real,
+    n: usize,
+    name: &'static str,
+    limit: impl Fn(&dyn Fmu) -> usize,
+    body: impl FnOnce(&mut dyn Fmu, &mut [f64]) -> CallResult,
+) -> fmi2Status {
+    call(c, function, |inst| {
+        check_count(function, name, n, limit(inst), "continuous states")?;
+        // SAFETY: out holds n writable values per the standard (n checked above).
+        let values = unsafe { output(out, n) }?;
+        body(inst, values)
+    })
+}
+
+/// # Safety
+/// `x` has room for `nx` values.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetContinuousStates(
+    c: fmi2Component,
+    x: *mut fmi2Real,
+    nx: usize,
+) -> fmi2Status {
+    with_output(
+        c,
+        "fmi2GetContinuousStates",
+        x,
+        nx,
+        "nx",
+        |i| i.state_count(),
+        |i, v| i.get_continuous_states(v),
+    )
+}
+const _: fmi2GetContinuousStatesTYPE = Some(fmi2GetContinuousStates);
+
+/// # Safety
+/// `derivatives` has room for `nx` values.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetDerivatives(
+    c: fmi2Component,
+    derivatives: *mut fmi2Real,
+    nx: usize,
+) -> fmi2Status {
+    with_output(
+        c,
+        "fmi2GetDerivatives",
+        derivatives,
+        nx,
+        "nx",
+        |i| i.state_count(),
+        |i, v| i.get_derivatives(v),
+    )
+}
+const _: fmi2GetDerivativesTYPE = Some(fmi2GetDerivatives);
+
+/// # Safety
+/// `x_nominal` has room for `nx` values.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(
+    c: fmi2Component,
+    x_nominal: *mut fmi2Real,
+    nx: usize,
+) -> fmi2Status {
+    with_output(
+        c,
+        "fmi2GetNominalsOfContinuousStates",
+        x_nominal,
+        nx,
+        "nx",
+        |i| i.state_count(),
+        |i, v| i.get_nominals(v),
+    )
+}
+const _: fmi2GetNominalsOfContinuousStatesTYPE = Some(fmi2GetNominalsOfContinuousStates);
+
+/// # Safety
+/// `eventIndicators` has room for `ni` values.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetEventIndicators(
+    c: fmi2Component,
+    _eventIndicators: *mut fmi2Real,
+    ni: usize,
+) -> fmi2Status {
+    // No block of this library has event indicators: nothing is written,
+    // and a count above 0 is refused by the instance.
+    call(c, "fmi2GetEventIndicators", |inst| {
+        inst.get_event_indicators(ni)
+    })
+}
+const _: fmi2GetEventIndicatorsTYPE = Some(fmi2GetEventIndicators);
+
+/// # Safety
+/// `c` is an instance from `fmi2Instantiate`.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2EnterEventMode(c: fmi2Component) -> fmi2Status {
+    call(c, "fmi2EnterEventMode", |inst| inst.enter_event_mode())
+}
+const _: fmi2EnterEventModeTYPE = Some(fmi2EnterEventMode);
+
+/// # Safety
+/// `fmi2eventInfo` points to a writable `fmi2EventInfo`.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2NewDiscreteStates(
+    c: fmi2Component,
+    fmi2eventInfo: *mut fmi2EventInfo,
+) -> fmi2Status {
+    call(c, "fmi2NewDiscreteStates", |inst| {
+        // SAFETY: a valid out-pointer per the standard.
+        let slot = unsafe { fmi2eventInfo.as_mut() }.ok_or_else(|| Refusal {
+            status: Status::Error,
+            message: "fmi2NewDiscreteStates: fmi2eventInfo is NULL".to_string(),
+        })?;
+        let info = inst.new_discrete_states()?;
+        *slot = fmi2EventInfo {
+            newDiscreteStatesNeeded: 0,
+            terminateSimulation: 0,
+            nominalsOfContinuousStatesChanged: 0,
+            valuesOfContinuousStatesChanged: 0,
+            nextEventTimeDefined: fmi2Boolean::from(info.next_time_event.is_some()),
+            nextEventTime: info.next_time_event.unwrap_or(0.0),
+        };
+        Ok(())
+    })
+}
+const _: fmi2NewDiscreteStatesTYPE = Some(fmi2NewDiscreteStates);
+
+/// # Safety
+/// `c` is an instance from `fmi2Instantiate`.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2EnterContinuousTimeMode(c: fmi2Component) -> fmi2Status {
+    call(c, "fmi2EnterContinuousTimeMode", |inst| {
+        inst.enter_continuous_time_mode()
+    })
+}
+const _: fmi2EnterContinuousTimeModeTYPE = Some(fmi2EnterContinuousTimeMode);
+
+/// # Safety
+/// `enterEventMode` and `terminateSimulation` are writable.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
+    c: fmi2Component,
+    _noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
+    enterEventMode: *mut fmi2Boolean,
+    terminateSimulation: *mut fmi2Boolean,
+) -> fmi2Status {
+    call(c, "fmi2CompletedIntegratorStep", |inst| {
+        let null = |name: &str| Refusal {
+            status: Status::Error,
+            message: format!("fmi2CompletedIntegratorStep: {name} is NULL"),
+        };
+        // SAFETY: valid out-pointers per the standard.
+        let (event, terminate) = unsafe { (enterEventMode.as_mut(), terminateSimulation.as_mut()) };
+        let event = event.ok_or_else(|| null("enterEventMode"))?;
+        let terminate = terminate.ok_or_else(|| null("terminateSimulation"))?;
+        let completion = inst.completed_integrator_step()?;
+        *event = fmi2Boolean::from(completion.enter_event_mode);
+        *terminate = fmi2Boolean::from(completion.terminate);
+        Ok(())
+    })
+}
+const _: fmi2CompletedIntegratorStepTYPE = Some(fmi2CompletedIntegratorStep);
+
+#[cfg(test)]
+mod tests;

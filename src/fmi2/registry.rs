@@ -1,0 +1,174 @@
+//! The models this FMU library serves, one engine over one block each, and
+//! the registry `fmi2Instantiate` picks from by GUID. Adding a model: its
+//! block in `compressor_physics::blocks`, one line in `build.rs` and one in
+//! [`REGISTRY`].
+
+use compressor_physics::blocks::compressor_drive::CompressorDrive;
+use compressor_physics::blocks::compressor_in_shell::CompressorInShell;
+use compressor_physics::blocks::compressor_shell::CompressorShell;
+use compressor_physics::blocks::compressor_suspension::CompressorSuspension;
+use compressor_physics::blocks::{UnitDefinition, Variable};
+
+use crate::fmi2::engine::explicit::ExplicitEngine;
+use crate::fmi2::engine::linear::LinearEngine;
+use crate::fmi2::engine::Engine;
+use crate::fmi2::instance::{Fmu, Instance, LogSink};
+use crate::fmi2::machine::Kind;
+
+/// The description `build.rs` generated for model `$identifier`.
+macro_rules! generated_description {
+    ($identifier:literal) => {
+        include_str!(concat!(env!("OUT_DIR"), "/", $identifier, ".xml"))
+    };
+}
+
+/// The GUID `build.rs` computed for model `$identifier`.
+macro_rules! generated_guid {
+    ($identifier:literal) => {
+        include_str!(concat!(env!("OUT_DIR"), "/", $identifier, ".guid"))
+    };
+}
+
+/// CompressorSuspension's engine: 12 states, 6 plant inputs from 12 raw
+/// inputs (the shell motion), 3 squared outputs.
+pub type CompressorSuspensionEngine = LinearEngine<CompressorSuspension, 12, 6, 3, 12>;
+/// CompressorShell's engine: 12 states, the 6 loads, 6 squared outputs.
+pub type CompressorShellEngine = LinearEngine<CompressorShell, 12, 6, 6, 6>;
+/// CompressorInShell's engine: 24 states, no plant input, 9 squared outputs.
+pub type CompressorInShellEngine = LinearEngine<CompressorInShell, 24, 0, 9, 0>;
+/// CompressorDrive's engine: closed forms of time.
+pub type CompressorDriveEngine = ExplicitEngine<CompressorDrive>;
+
+/// One model of the registry: its identity and how to make an instance.
+pub struct Entry {
+    /// Model identifier (library and archive name).
+    pub identifier: &'static str,
+    /// GUID that selects it in `fmi2Instantiate`.
+    pub guid: &'static str,
+    /// The generated `modelDescription.xml`.
+    pub description: &'static str,
+    /// The variable table without the model's roles (for documentation).
+    pub variables: fn() -> Vec<Variable<()>>,
+    /// The units the variables use.
+    pub units: fn() -> Vec<UnitDefinition>,
+    /// The number of continuous states (Model Exchange).
+    pub states: fn() -> usize,
+    instantiate: fn(&str, &'static str, Kind, LogSink, bool) -> Box<dyn Fmu>,
+}
+
+fn instantiate<E: Engine>(
+    name: &str,
+    guid: &'static str,
+    kind: Kind,
+    log: LogSink,
+    logging_on: bool,
+) -> Box<dyn Fmu> {
+    Box::new(Instance::<E>::new(name, guid, kind, log, logging_on))
+}
+
+fn variables<E: Engine>() -> Vec<Variable<()>> {
+    E::interface()
+        .variables
+        .iter()
+        .map(Variable::erased)
+        .collect()
+}
+
+fn units<E: Engine>() -> Vec<UnitDefinition> {
+    E::interface().units.clone()
+}
+
+impl Entry {
+    /// The entry of the model served by `E`, with its generated description.
+    const fn of<E: Engine>(guid: &'static str, description: &'static str) -> Entry {
+        Entry {
+            identifier: E::IDENTIFIER,
+            guid,
+            description,
+            variables: variables::<E>,
+            units: units::<E>,
+            states: E::state_count,
+            instantiate: instantiate::<E>,
+        }
+    }
+
+    /// A freshly instantiated instance for `kind`: name, logger, debug logging on.
+    pub fn instantiate(
+        &self,
+        name: &str,
+        kind: Kind,
+        log: LogSink,
+        logging_on: bool,
+    ) -> Box<dyn Fmu> {
+        (self.instantiate)(name, self.guid, kind, log, logging_on)
+    }
+
+    /// Checks that the committed copy `<dir>/<identifier>.xml` is this
+    /// build's description; the error says how to regenerate it.
+    pub fn check_committed_description(&self, dir: &std::path::Path) -> Result<(), String> {
+        let path = dir.join(format!("{}.xml", self.identifier));
+        let committed = std::fs::read_to_string(&path).unwrap_or_default();
+        if committed == self.description {
+            return Ok(());
+        }
+        Err(format!(
+            "{} is missing or stale: run `cargo run --release -- build-fmu --model {id} \
+             --output fmu/{id}.fmu --write-description {}`",
+            path.display(),
+            path.display(),
+            id = self.identifier
+        ))
+    }
+}
+
+/// Every model the library serves.
+pub static REGISTRY: &[Entry] = &[
+    Entry::of::<CompressorSuspensionEngine>(
+        generated_guid!("CompressorSuspension"),
+        generated_description!("CompressorSuspension"),
+    ),
+    Entry::of::<CompressorShellEngine>(
+        generated_guid!("CompressorShell"),
+        generated_description!("CompressorShell"),
+    ),
+    Entry::of::<CompressorInShellEngine>(
+        generated_guid!("CompressorInShell"),
+        generated_description!("CompressorInShell"),
+    ),
+    Entry::of::<CompressorDriveEngine>(
+        generated_guid!("CompressorDrive"),
+        generated_description!("CompressorDrive"),
+    ),
+];
+
+/// The model whose GUID is `guid`.
+pub fn by_guid(guid: &str) -> Option<&'static Entry> {
+    REGISTRY.iter().find(|e| e.guid == guid)
+}
+
+/// The model whose identifier is `identifier`, or an error listing them.
+pub fn by_identifier(identifier: &str) -> Result<&'static Entry, String> {
+    REGISTRY
+        .iter()
+        .find(|e| e.identifier == identifier)
+        .ok_or_else(|| {
+            format!(
+                "unknown model '{identifier}'; this library serves {}",
+                identifiers().join(", ")
+            )
+        })
+}
+
+/// The identifiers of every model, in registry order.
+pub fn identifiers() -> Vec<&'static str> {
+    REGISTRY.iter().map(|e| e.identifier).collect()
+}
+
+/// The GUIDs this library serves, with their models, for messages.
+pub fn served_guids() -> String {
+    REGISTRY
+        .iter()
+        .map(|e| format!("{} ({})", e.guid, e.identifier))
+        .collect::<Vec<_>>()
+        .join(", ")
+}
