@@ -317,7 +317,16 @@ fn the_base_load_feeds_through_from_the_shell_inputs_before_the_next_step() {
     }
     // The accelerations see the moving spring bottoms too; back at zero, all is as before.
     assert_ne!(read(&mut s, &sensor), sensor_before);
+    // (Back on the periodic solution's own formula or through the general
+    // one: the same to rounding.)
     s.set_reals(&refs(&fmu, &SHELL_MOTION), &[0.0; 12]).unwrap();
-    assert_eq!(bits(&read(&mut s, &base)), bits(&before));
-    assert_eq!(bits(&read(&mut s, &sensor)), bits(&sensor_before));
+    for (now, then) in [
+        (read(&mut s, &base), before),
+        (read(&mut s, &sensor), sensor_before),
+    ] {
+        let peak = then.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        for (a, b) in now.iter().zip(&then) {
+            assert!((a - b).abs() <= 1e-13 * peak, "{a} vs {b}");
+        }
+    }
 }

@@ -165,26 +165,45 @@ fn declared_dependencies_are_the_observed_direct_feedthrough() {
         }
         let outputs = model.names_where(|v| v.causality == Causality::Output);
         let inputs = model.names_where(|v| v.causality == Causality::Input);
-        let before = model.bits(&mut inst, &outputs);
+        let before = model.get(&mut inst, &outputs);
+        // Rounding is no change: 1e-13 of the largest output of the unit
+        // (the periodic solution's formula and the general one may differ
+        // in the last bits).
+        let scale: Vec<f64> = outputs
+            .iter()
+            .map(|name| {
+                let unit = model.variable(name).unit;
+                outputs
+                    .iter()
+                    .zip(&before)
+                    .filter(|(other, _)| model.variable(other).unit == unit)
+                    .map(|(_, v)| v.abs())
+                    .fold(0.0, f64::max)
+            })
+            .collect();
+        let moved = |k: usize, a: f64, b: f64| (a - b).abs() > 1e-13 * scale[k];
         let mut observed: Vec<BTreeSet<&str>> = vec![BTreeSet::new(); outputs.len()];
         for input in &inputs {
             let vr = model.vr(input);
             let mut now = [0.0];
             inst.get_real(&[vr], &mut now).unwrap();
             inst.set_real(&[vr], &[perturbation(model, input)]).unwrap();
-            let after = model.bits(&mut inst, &outputs);
+            let after = model.get(&mut inst, &outputs);
             for (k, (a, b)) in before.iter().zip(&after).enumerate() {
-                if a != b {
+                if moved(k, *a, *b) {
                     observed[k].insert(*input);
                 }
             }
             inst.set_real(&[vr], &now).unwrap();
-            assert_eq!(
-                model.bits(&mut inst, &outputs),
-                before,
-                "{}: {input} back",
-                model.id()
-            );
+            let back = model.get(&mut inst, &outputs);
+            for (k, (a, b)) in back.iter().zip(&before).enumerate() {
+                assert!(
+                    !moved(k, *a, *b),
+                    "{}: {} after {input} back: {a} vs {b}",
+                    model.id(),
+                    outputs[k]
+                );
+            }
         }
         // Nothing hidden: every observed feedthrough is declared. A declared
         // one may be structurally zero here (the crank force has no Y part,

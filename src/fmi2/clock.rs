@@ -94,28 +94,35 @@ impl Clock {
 
     /// Checks a step from `t` over `h` against the clock; the message names
     /// the values and what is valid.
+    #[inline]
     pub fn check_step(&self, function: &str, t: f64, h: f64) -> Result<(), String> {
+        let ends_in_time = match self.stop_time {
+            Some(stop) => self.time + h <= stop + 1e3 * f64::EPSILON * stop.abs().max(1.0),
+            None => true,
+        };
+        if h > 0.0 && h.is_finite() && (t - self.time).abs() <= self.tolerance(t) && ends_in_time {
+            return Ok(());
+        }
+        Err(self.step_refusal(function, t, h))
+    }
+
+    /// Why a step from `t` over `h` is refused.
+    #[cold]
+    #[inline(never)]
+    fn step_refusal(&self, function: &str, t: f64, h: f64) -> String {
         if !(h > 0.0 && h.is_finite()) {
-            return Err(format!(
-                "{function}: communicationStepSize = {h} must be positive and finite"
-            ));
+            return format!("{function}: communicationStepSize = {h} must be positive and finite");
         }
         let now = self.time;
         let tolerance = self.tolerance(t);
         if !(t.is_finite() && (t - now).abs() <= tolerance) {
-            return Err(format!(
+            return format!(
                 "{function}: currentCommunicationPoint = {t} s does not match the FMU's time {now} s \
                  (the rounding of a master's time allows {tolerance:e} s)"
-            ));
+            );
         }
-        if let Some(stop) = self.stop_time {
-            if now + h > stop + 1e3 * f64::EPSILON * stop.abs().max(1.0) {
-                return Err(format!(
-                    "{function}: a step from {now} by {h} ends past stopTime = {stop}"
-                ));
-            }
-        }
-        Ok(())
+        let stop = self.stop_time.unwrap_or(f64::INFINITY);
+        format!("{function}: a step from {now} by {h} ends past stopTime = {stop}")
     }
 
     /// Advances the time by `h` with compensated summation, so that start +

@@ -76,6 +76,9 @@ pub struct StepCompletion {
 pub struct Instance<E: Engine> {
     name: String,
     guid: &'static str,
+    /// The block's variable table (held: its lazily built static is not
+    /// looked up on every call).
+    table: &'static [Row<E>],
     log: LogSink,
     logging: [bool; CATEGORIES],
     initial_logging: [bool; CATEGORIES],
@@ -98,6 +101,7 @@ impl<E: Engine> Instance<E> {
         Instance {
             name: name.to_string(),
             guid,
+            table: &E::interface().variables,
             log,
             logging,
             initial_logging: logging,
@@ -116,19 +120,21 @@ impl<E: Engine> Instance<E> {
         &self.clock
     }
 
-    fn table() -> &'static [Row<E>] {
-        &E::interface().variables
-    }
-
     #[inline(always)]
     fn variable(&self, vr: u32, function: &str) -> CallResult<&'static Row<E>> {
-        let table = Self::table();
-        table.get(vr as usize).ok_or_else(|| {
-            error(format!(
-                "{function}: value reference {vr} is not a variable of this FMU (valid: 0 to {})",
-                table.len() - 1
-            ))
-        })
+        match self.table.get(vr as usize) {
+            Some(v) => Ok(v),
+            None => Err(self.unknown_reference(vr, function)),
+        }
+    }
+
+    #[cold]
+    #[inline(never)]
+    fn unknown_reference(&self, vr: u32, function: &str) -> Refusal {
+        error(format!(
+            "{function}: value reference {vr} is not a variable of this FMU (valid: 0 to {})",
+            self.table.len() - 1
+        ))
     }
 
     #[inline(always)]
@@ -138,16 +144,23 @@ impl<E: Engine> Instance<E> {
         function: &str,
         kind: CallKind,
     ) -> CallResult<&'static Row<E>> {
-        let v = self.variable(vr, function)?;
-        if kind.accepts(v.value_type) {
-            Ok(v)
-        } else {
-            Err(error(format!(
+        match self.table.get(vr as usize) {
+            Some(v) if kind.accepts(v.value_type) => Ok(v),
+            _ => Err(self.mistyped(vr, function, kind)),
+        }
+    }
+
+    #[cold]
+    #[inline(never)]
+    fn mistyped(&self, vr: u32, function: &str, kind: CallKind) -> Refusal {
+        match self.table.get(vr as usize) {
+            Some(v) => error(format!(
                 "{function}: value reference {vr} ({}) is of type {}, not {}",
                 v.name,
                 v.value_type.name(),
                 kind.name()
-            )))
+            )),
+            None => self.unknown_reference(vr, function),
         }
     }
 
@@ -399,7 +412,7 @@ impl<E: Engine> Fmu for Instance<E> {
     }
 
     fn variable_count(&self) -> usize {
-        Self::table().len()
+        self.table.len()
     }
 
     fn state_count(&self) -> usize {
@@ -508,10 +521,10 @@ impl<E: Engine> Fmu for Instance<E> {
         self.check_call(Call::GetValues, function)?;
         for (vr, value) in vrs.iter().zip(values.iter_mut()) {
             let v = self.typed_variable(*vr, function, kind)?;
-            *value = self
-                .engine
-                .read(&self.clock, v.role)
-                .map_err(|e| error(format!("{function}: {}: {e}", v.name)))?;
+            match self.engine.read(&self.clock, v.role) {
+                Ok(read) => *value = read,
+                Err(e) => return Err(unreadable(function, v.name, e)),
+            }
         }
         Ok(())
     }
@@ -816,6 +829,13 @@ fn phase_refusal(phase: Phase, function: &str) -> Refusal {
             phase.name()
         ))
     }
+}
+
+/// The refusal of a read the engine could not serve.
+#[cold]
+#[inline(never)]
+fn unreadable(function: &str, name: &str, why: String) -> Refusal {
+    error(format!("{function}: {name}: {why}"))
 }
 
 /// The refusal of a call of the other interface.

@@ -104,7 +104,9 @@ impl<const N: usize, const U: usize> OutputGroup<N, U> {
     }
 
     /// Its rows at the state `x`, crank force `force` and plant input `u`
-    /// (`None`: zero); rows beyond [`OutputGroup::rows`] are zero.
+    /// (`None`: zero); rows beyond [`OutputGroup::rows`] are zero. Every
+    /// row is computed (the zero rows too): fixed loops the compiler unrolls
+    /// beat a loop over the live rows.
     #[inline]
     pub fn at(
         &self,
@@ -112,29 +114,14 @@ impl<const N: usize, const U: usize> OutputGroup<N, U> {
         force: Option<&SVector<f64, 2>>,
         u: Option<&SVector<f64, U>>,
     ) -> [f64; GROUP_ROWS] {
-        let mut y = [0.0; GROUP_ROWS];
-        let rows = self.rows;
-        for j in 0..N {
-            let xj = x[j];
-            for (i, out) in y.iter_mut().enumerate().take(rows) {
-                *out += self.state[(i, j)] * xj;
-            }
-        }
+        let mut y = mat_vec(&self.state, x);
         if let Some(f) = force {
-            for j in 0..2 {
-                for (i, out) in y.iter_mut().enumerate().take(rows) {
-                    *out += self.force[(i, j)] * f[j];
-                }
-            }
+            y += mat_vec(&self.force, f);
         }
         if let Some(u) = u {
-            for j in 0..U {
-                for (i, out) in y.iter_mut().enumerate().take(rows) {
-                    *out += self.input[(i, j)] * u[j];
-                }
-            }
+            y += mat_vec(&self.input, u);
         }
-        y
+        y.into()
     }
 }
 

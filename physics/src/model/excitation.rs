@@ -49,6 +49,7 @@ impl Excitation {
     }
 
     /// [`Excitation::force`] with the angle given by its sine and cosine.
+    #[inline]
     pub fn force_trig(&self, s1: f64, c1: f64, omega: f64, alpha: f64) -> Vector2<f64> {
         match *self {
             Excitation::Crank {

@@ -87,6 +87,11 @@ const MAX_PHASE_PER_SUBSTEP: f64 = 1.0;
 /// Highest force harmonic the constant-speed path represents.
 pub const MAX_ORDER: u32 = 2;
 
+/// Most steps on the periodic solution that rotate the crank's sine and
+/// cosine before exact ones are taken again: each rotation rounds by an ulp
+/// or two, so 32 keep them within 1e-14 of exact.
+const ROTATIONS: u32 = 32;
+
 /// How many step lengths keep their transition matrices.
 const PROPAGATOR_CACHE: usize = 4;
 
@@ -121,6 +126,7 @@ pub struct SpeedLaw {
 
 impl SpeedLaw {
     /// A speed `omega` growing at `alpha`.
+    #[inline]
     pub fn ramp(omega: f64, alpha: f64) -> SpeedLaw {
         SpeedLaw {
             omega,
@@ -130,6 +136,7 @@ impl SpeedLaw {
     }
 
     /// The angle turned, the speed and the acceleration at `s`.
+    #[inline]
     pub fn at(&self, s: f64) -> (f64, f64, f64) {
         let (w, a, j) = (self.omega, self.alpha, self.jerk);
         (
@@ -140,6 +147,7 @@ impl SpeedLaw {
     }
 
     /// The law from `s` on.
+    #[inline]
     pub fn after(&self, s: f64) -> SpeedLaw {
         let (_, omega, alpha) = self.at(s);
         SpeedLaw {
@@ -150,6 +158,7 @@ impl SpeedLaw {
     }
 
     /// Whether the speed is constant.
+    #[inline]
     pub fn is_constant(&self) -> bool {
         self.alpha == 0.0 && self.jerk == 0.0
     }
@@ -264,6 +273,28 @@ struct PeriodicSquare<const N: usize, const Y: usize> {
     moments: [[Complex64; 2]; 2],
 }
 
+impl<const N: usize, const Y: usize> PeriodicSquare<N, Y> {
+    /// The periodic part's square integral of output `axis` over the step
+    /// from the angle `a0`, given `z = e^{i a0}` and its powers.
+    #[inline(always)]
+    fn periodic_part(
+        &self,
+        axis: usize,
+        z: Complex64,
+        z2: Complex64,
+        z3: Complex64,
+        z4: Complex64,
+    ) -> f64 {
+        let (constant, [c1, c2, c3, c4]) = self.periodic_terms[axis];
+        // Re(c1 conj(z) + c2 z^2 + c3 z^3 + c4 z^4), the real parts alone.
+        constant
+            + (c1.re * z.re + c1.im * z.im)
+            + (c2.re * z2.re - c2.im * z2.im)
+            + (c3.re * z3.re - c3.im * z3.im)
+            + (c4.re * z4.re - c4.im * z4.im)
+    }
+}
+
 /// The periodic solution at one speed: `x_p = C [cos a, sin a, cos 2a, sin 2a]`.
 #[derive(Clone, Debug)]
 struct Periodic<const N: usize, const Y: usize> {
@@ -305,6 +336,11 @@ pub struct LinearCore<const N: usize, const U: usize, const Y: usize> {
     periodic: Option<Periodic<N, Y>>,
     /// `(angle, sin, cos)` of the last step's end, for the outputs.
     trig: Cell<(f64, f64, f64)>,
+    /// Steps on the periodic solution whose end's sine and cosine came from
+    /// rotating the start's by the step's angle since the last exact ones.
+    rotated: u32,
+    /// `(omega h, sin, cos)` of the last step angle rotated by.
+    rotation: (f64, f64, f64),
 }
 
 impl<const N: usize, const U: usize, const Y: usize> LinearCore<N, U, Y>
@@ -330,6 +366,8 @@ where
             propagators: Vec::new(),
             periodic: None,
             trig: Cell::new((0.0, 0.0, 1.0)),
+            rotated: 0,
+            rotation: (0.0, 0.0, 1.0),
         })
     }
 
@@ -361,6 +399,137 @@ where
         };
         let (sin, cos) = angle.sin_cos();
         Ok(periodic.state(sin, cos))
+    }
+
+    /// The periodic state at the crank angle `angle` of the solution at
+    /// `omega` the last steps used (`None` when there is none at `omega`):
+    /// the bits [`LinearCore::step`] gives a state that starts on it.
+    pub fn periodic_state_at(&self, omega: f64, angle: f64) -> Option<SVector<f64, N>> {
+        let periodic = self.periodic.as_ref().filter(|p| p.omega == omega)?;
+        let (sin, cos) = self.sin_cos(angle);
+        Some(periodic.state(sin, cos))
+    }
+
+    /// The square-integrated outputs `rows` of the periodic solution at
+    /// `omega` at the crank angle `angle`, from their own coefficients, into
+    /// `out` (false when there is no solution at `omega`): what
+    /// `H x_p + D_F F` gives, to rounding.
+    #[inline]
+    pub fn periodic_output_at(
+        &self,
+        omega: f64,
+        angle: f64,
+        rows: std::ops::Range<usize>,
+        out: &mut [f64],
+    ) -> bool {
+        let Some(periodic) = self.periodic.as_ref().filter(|p| p.omega == omega) else {
+            return false;
+        };
+        let (sin, cos) = self.sin_cos(angle);
+        let (cos2, sin2) = (cos * cos - sin * sin, 2.0 * sin * cos);
+        // Re(P1 e^{i a} + P2 e^{2 i a}) with P = c - i s for the coefficients
+        // c, s of cos and sin.
+        for (slot, k) in out.iter_mut().zip(rows) {
+            let [p1, p2] = periodic.output[k];
+            *slot = p1.re * cos - p1.im * sin + p2.re * cos2 - p2.im * sin2;
+        }
+        true
+    }
+
+    /// Advances a state that lies exactly on the periodic solution at
+    /// `omega` by `h` [s] at that constant speed, with no input: the state
+    /// stays on it, so only the crank `angle` moves (the state at the end is
+    /// [`LinearCore::periodic_state_at`] the new angle, the bits a full
+    /// [`LinearCore::step`] gives), and `integral`, when given, receives the
+    /// square integrals of the outputs over the step (its periodic part: the
+    /// transient is zero).
+    pub fn step_on_periodic(
+        &mut self,
+        angle: &mut f64,
+        h: f64,
+        omega: f64,
+        integral: Option<&mut [f64; Y]>,
+        solver: Option<PeriodicSolver<N, Y>>,
+    ) -> Result<(), ModelError> {
+        if !(h > 0.0 && h.is_finite() && omega.is_finite()) || self.sys.excitation.is_none() {
+            return Err(ModelError::InvalidRequest(format!(
+                "a step of {h} s on the periodic solution at {omega} rad/s needs a positive step, \
+                 a finite speed and a crank"
+            )));
+        }
+        self.periodic_at(omega, solver)?;
+        let propagator = self.propagator(h, false);
+        let next_angle = wrap_angle(*angle + omega * h);
+        if let Some(out) = integral {
+            // The transient is zero: the closed form's periodic part alone,
+            // as `constant_square_integral` sums it.
+            let square = self.periodic_square(propagator)?;
+            let (sin, cos) = self.sin_cos(*angle);
+            let Some(periodic) = self.periodic.as_ref() else {
+                unreachable!("periodic_square makes a periodic solution");
+            };
+            let square = &periodic.squares[square];
+            let z = Complex64::new(cos, sin);
+            let z2 = z * z;
+            let (z3, z4) = (z2 * z, z2 * z2);
+            for (axis, total) in out.iter_mut().enumerate() {
+                // The integral of a square: only rounding can make it negative.
+                *total = square.periodic_part(axis, z, z2, z3, z4).max(0.0);
+            }
+        }
+        let (sin, cos) = self.sin_cos_after(*angle, omega * h, next_angle);
+        if let Some(periodic) = self.periodic.as_mut() {
+            periodic.last = None;
+        }
+        self.trig.set((next_angle, sin, cos));
+        *angle = next_angle;
+        Ok(())
+    }
+
+    /// The sine and cosine of `next`, the angle `start + turn` wrapped: the
+    /// start's (when they are the cached ones) rotated by `turn`, exact ones
+    /// every [`ROTATIONS`] steps, so that the rotations' rounding never
+    /// gathers beyond a few dozen ulps.
+    #[inline]
+    fn sin_cos_after(&mut self, start: f64, turn: f64, next: f64) -> (f64, f64) {
+        let (cached, s0, c0) = self.trig.get();
+        if cached != start || self.rotated >= ROTATIONS {
+            self.rotated = 0;
+            return next.sin_cos();
+        }
+        if self.rotation.0 != turn {
+            let (s, c) = turn.sin_cos();
+            self.rotation = (turn, s, c);
+        }
+        let (_, s, c) = self.rotation;
+        self.rotated += 1;
+        (s0 * c + c0 * s, c0 * c - s0 * s)
+    }
+
+    /// The crank's trigonometric state: the last step's end angle, its sine
+    /// and cosine, and the rotations since exact ones (what an FMU state
+    /// keeps, so that a restored run continues bit for bit).
+    pub fn trig_state(&self) -> (f64, f64, f64, u32) {
+        let (angle, sin, cos) = self.trig.get();
+        (angle, sin, cos, self.rotated)
+    }
+
+    /// Takes a trigonometric state from [`LinearCore::trig_state`]; the sine
+    /// and cosine must be those of the angle to rounding (checked).
+    pub fn restore_trig(
+        &mut self,
+        (angle, sin, cos, rotated): (f64, f64, f64, u32),
+    ) -> Result<(), ModelError> {
+        let (s, c) = angle.sin_cos();
+        let close = (sin - s).abs() <= 1e-12 && (cos - c).abs() <= 1e-12;
+        if !(close && rotated <= ROTATIONS) {
+            return Err(ModelError::InvalidRequest(format!(
+                "the crank's sine {sin} and cosine {cos} are not those of its angle {angle} rad"
+            )));
+        }
+        self.trig.set((angle, sin, cos));
+        self.rotated = rotated;
+        Ok(())
     }
 
     /// Advances `x` and the crank `angle` by `h` [s] with the crank speed
@@ -456,6 +625,7 @@ where
             self.constant_square_integral(propagator, *angle, &transient, input, out)?;
         }
         self.trig.set((next_angle, sin, cos));
+        self.rotated = 0;
         *x = x1;
         *angle = next_angle;
         Ok(())
@@ -513,8 +683,7 @@ where
         }
         let propagator = &self.propagators[p];
         for (axis, total) in out.iter_mut().enumerate() {
-            let (constant, [c1, c2, c3, c4]) = square.periodic_terms[axis];
-            let mut value = constant + (c1 * z.conj() + c2 * z2 + c3 * z3 + c4 * z4).re;
+            let mut value = square.periodic_part(axis, z, z2, z3, z4);
             if let (true, Some(g)) = (size > 0.0, &propagator.gramians) {
                 let bound = g.norms[axis] * size * size + 2.0 * square.cross_norms[axis] * size;
                 if bound > NEGLIGIBLE_SHARE * value.abs() {
@@ -1016,6 +1185,9 @@ pub fn mat_vec<const R: usize, const C: usize>(
     x: &SVector<f64, C>,
 ) -> SVector<f64, R> {
     let mut y = SVector::<f64, R>::zeros();
+    if C == 0 {
+        return y;
+    }
     for i in 0..R {
         y[i] = a[(i, 0)] * x[0];
     }
@@ -1140,6 +1312,7 @@ where
 }
 
 /// `h` rounded to 40 mantissa bits (12 dropped): relative change below 2^-41.
+#[inline]
 fn quantized(h: f64) -> f64 {
     const DROPPED: u32 = 12;
     let bits = h.to_bits();
@@ -1148,6 +1321,7 @@ fn quantized(h: f64) -> f64 {
 }
 
 /// Reduces an angle to [0, 2 pi).
+#[inline]
 fn wrap_angle(angle: f64) -> f64 {
     if (0.0..TAU).contains(&angle) {
         return angle;

@@ -5,12 +5,20 @@
 //! rotation; square integrals]`, its derivatives and nominals, the RMS start
 //! as a time event), the output groups computed alone when first read and
 //! kept until a value changes, exact directional derivatives, FMU states.
+//!
+//! On the periodic steady state at constant speed with no input (the
+//! Co-Simulation start by default) a step moves only the crank angle and
+//! adds the periodic square integrals; the state, when read, is the periodic
+//! solution at that angle and the square-integrated outputs come from their
+//! own periodic coefficients: the bits of the full step, at a fraction of
+//! its work.
 
 use std::f64::consts::TAU;
 use std::marker::PhantomData;
 
 use compressor_physics::blocks::{Interface, LinearBlock, LinearPlant, Role, Setting};
-use compressor_physics::model::linear::{mat_vec, InputRamp, LinearCore, PeriodicCoefficients};
+use compressor_physics::model::excitation::Excitation;
+use compressor_physics::model::linear::{InputRamp, LinearCore, PeriodicCoefficients};
 use compressor_physics::model::{ModelError, StartMode};
 use nalgebra::{Const, DimMin, SMatrix, SVector};
 use num_complex::Complex64;
@@ -18,7 +26,7 @@ use num_complex::Complex64;
 use crate::fmi2::clock::{Clock, BEFORE_INITIALISATION};
 use crate::fmi2::engine::squares::{rms_begin, rms_duration, uncounted, RunningSquares};
 use crate::fmi2::engine::values::{check_parameter_changes, Values};
-use crate::fmi2::engine::{bounded, name_of, Engine, EventInfo};
+use crate::fmi2::engine::{bounded, name_of, Engine, EventInfo, STATE_LIMIT};
 use crate::fmi2::machine::Kind;
 
 /// The plant for the current parameters and its integrator.
@@ -49,37 +57,34 @@ pub struct LinearState {
     pub squares: RunningSquares,
     /// Model Exchange: whether the square integrals count now.
     pub counting: bool,
+    /// Co-Simulation: the crank speed [rad/s] of the periodic solution the
+    /// state lies on exactly, when it does.
+    pub periodic: Option<f64>,
+    /// The crank's trigonometric state (the integration core's).
+    pub trig: (f64, f64, f64, u32),
 }
 
 /// What one instant's reads have computed, each kept until a value changes.
 #[derive(Clone, Debug)]
 struct Reads<const N: usize> {
-    /// Before initialisation: the state the run starts from.
-    initial: Option<SVector<f64, N>>,
+    /// The state when it is not kept: before initialisation the state the
+    /// run starts from, on the periodic solution the solution's.
+    state: Option<SVector<f64, N>>,
     /// The output groups.
     groups: Vec<Option<[f64; 6]>>,
 }
 
 impl<const N: usize> Reads<N> {
-    fn new(groups: usize) -> Reads<N> {
-        Reads {
-            initial: None,
-            groups: vec![None; groups],
-        }
-    }
-
-    /// Drops every group (each one's tag only).
+    /// Drops everything.
     #[inline]
     fn clear(&mut self) {
-        self.initial = None;
-        for g in &mut self.groups {
-            *g = None;
-        }
+        self.state = None;
+        self.outputs_changed();
     }
 
-    /// Drops what depends on the state or time, keeping the initial state.
+    /// Drops the output groups (an input changed, not the state).
     #[inline]
-    fn moved(&mut self) {
+    fn outputs_changed(&mut self) {
         for g in &mut self.groups {
             *g = None;
         }
@@ -92,7 +97,15 @@ where
     B: LinearBlock<N, U, Y, R>,
 {
     values: Values,
-    motion: Motion,
+    /// The plant state (not kept while `periodic` is set).
+    x: SVector<f64, N>,
+    /// The crank angle in [0, 2 pi) (Co-Simulation) [rad].
+    angle: f64,
+    /// The crank angle turned since the start [rad].
+    rotation: f64,
+    /// Co-Simulation: the crank speed [rad/s] of the periodic solution the
+    /// state lies on exactly, when it does.
+    periodic: Option<f64>,
     squares: RunningSquares,
     counting: bool,
     built: Option<Box<Built<B::Model, N, U, Y, R>>>,
@@ -100,8 +113,6 @@ where
     /// Whether every raw input and its derivative is zero (the plant input
     /// then takes the path without one).
     still: bool,
-    /// Whether a crank drives the block (its table has the crank rotation).
-    crank: bool,
     block: PhantomData<B>,
 }
 
@@ -118,17 +129,30 @@ fn input_name<
     name_of(B::interface(), Role::Input(k as u8))
 }
 
+/// Whether a crank drives the block: its force enters an output group (and
+/// its table has the crank rotation among the states).
+fn has_crank<
+    B: LinearBlock<N, U, Y, R>,
+    const N: usize,
+    const U: usize,
+    const Y: usize,
+    const R: usize,
+>() -> bool {
+    B::GROUPS.iter().any(|g| g.crank)
+}
+
 impl<B, const N: usize, const U: usize, const Y: usize, const R: usize> LinearEngine<B, N, U, Y, R>
 where
     B: LinearBlock<N, U, Y, R>,
     Const<N>: DimMin<Const<N>, Output = Const<N>>,
 {
     /// The number of Model Exchange states before the square integrals.
-    fn crank_states(&self) -> usize {
-        usize::from(self.crank)
+    fn crank_states() -> usize {
+        usize::from(has_crank::<B, N, U, Y, R>())
     }
 
     /// The plant and its integrator for the current parameters, built when missing.
+    #[inline]
     fn built(&mut self) -> Result<&mut Built<B::Model, N, U, Y, R>, ModelError> {
         match self.built {
             Some(ref mut built) => Ok(built),
@@ -145,10 +169,22 @@ where
         Ok(self.built.insert(Box::new(Built { plant, core })))
     }
 
-    /// Forgets everything computed from the parameters.
-    fn parameters_changed(&mut self) {
-        self.built = None;
-        self.reads.clear();
+    /// Keeps the state explicitly again (the periodic solution it lies on
+    /// gives it), before anything changes that solution.
+    fn materialize(&mut self) -> Result<(), ModelError> {
+        let Some(omega) = self.periodic.take() else {
+            return Ok(());
+        };
+        let angle = self.angle;
+        let x = self
+            .built
+            .as_ref()
+            .and_then(|b| b.core.periodic_state_at(omega, angle))
+            .ok_or_else(|| {
+                ModelError::InvalidRequest("the periodic solution of the state is gone".to_string())
+            })?;
+        self.x = x;
+        Ok(())
     }
 
     fn omega(&self) -> f64 {
@@ -165,10 +201,9 @@ where
     fn initial_state(&mut self) -> Result<SVector<f64, N>, ModelError> {
         let omega = self.omega();
         let mode = self.values.start_mode;
-        let crank = self.crank;
         let Built { plant, core } = self.built()?;
         match mode {
-            StartMode::Periodic if crank => {
+            StartMode::Periodic if has_crank::<B, N, U, Y, R>() => {
                 let solver = |omega: f64| plant.periodic_coefficients(omega);
                 core.periodic_state(omega, 0.0, Some(&solver))
             }
@@ -176,30 +211,53 @@ where
         }
     }
 
-    /// The plant state now; before initialisation the initial state, kept
-    /// until a value changes.
+    /// The plant state now; before initialisation the initial state, on the
+    /// periodic solution the solution's, kept until a value changes.
+    #[inline]
     fn state(&mut self, clock: &Clock) -> Result<SVector<f64, N>, ModelError> {
-        if clock.is_initialised() {
-            return Ok(SVector::from_column_slice(&self.motion.x));
+        if clock.is_initialised() && self.periodic.is_none() {
+            return Ok(self.x);
         }
-        if let Some(x) = self.reads.initial {
-            return Ok(x);
+        match self.reads.state {
+            Some(x) => Ok(x),
+            None => self.state_not_kept(clock),
         }
-        let x = self.initial_state()?;
-        self.reads.initial = Some(x);
+    }
+
+    #[cold]
+    #[inline(never)]
+    fn state_not_kept(&mut self, clock: &Clock) -> Result<SVector<f64, N>, ModelError> {
+        let x = match self.periodic {
+            Some(omega) if clock.is_initialised() => {
+                let angle = self.angle;
+                self.built()?
+                    .core
+                    .periodic_state_at(omega, angle)
+                    .ok_or_else(|| {
+                        ModelError::InvalidRequest(
+                            "the periodic solution of the state is gone".to_string(),
+                        )
+                    })?
+            }
+            _ => self.initial_state()?,
+        };
+        self.reads.state = Some(x);
         Ok(x)
     }
 
-    /// The crank angle now (the start's before initialisation).
-    fn angle(&self, clock: &Clock) -> f64 {
-        if clock.is_initialised() {
-            self.motion.angle
-        } else {
-            0.0
+    /// The crank angle the force sees now [rad]: Co-Simulation's, Model
+    /// Exchange's rotation (the start's before initialisation).
+    #[inline]
+    fn crank_angle(&self, clock: &Clock) -> f64 {
+        match (clock.is_initialised(), clock.kind) {
+            (false, _) => 0.0,
+            (true, Kind::CoSimulation) => self.angle,
+            (true, Kind::ModelExchange) => self.rotation,
         }
     }
 
     /// The plant input now, `None` while every raw input is zero.
+    #[inline]
     fn plant_input(&mut self) -> Result<Option<SVector<f64, U>>, ModelError> {
         if self.still {
             return Ok(None);
@@ -209,10 +267,13 @@ where
     }
 
     /// The crank force now (zero without a crank).
+    #[inline]
     fn force(&mut self, clock: &Clock) -> Result<SVector<f64, 2>, ModelError> {
-        let (sin, cos) = self.angle(clock).sin_cos();
+        let angle = self.crank_angle(clock);
         let (omega, alpha) = (self.omega(), self.alpha());
-        Ok(self.built()?.plant.force(sin, cos, omega, alpha))
+        let built = self.built()?;
+        let (sin, cos) = built.core.sin_cos(angle);
+        Ok(built.plant.force(sin, cos, omega, alpha))
     }
 
     /// Output group `g` now, kept until a value changes.
@@ -228,8 +289,34 @@ where
         }
     }
 
+    /// The first square-integrated output of group `g`, when its rows are.
+    fn squared_offset(g: usize) -> Option<usize> {
+        let first: usize = B::GROUPS[..g].iter().map(|s| usize::from(s.rows)).sum();
+        (first + usize::from(B::GROUPS[g].rows) <= Y).then_some(first)
+    }
+
     #[inline(never)]
     fn compute_group(&mut self, clock: &Clock, g: usize) -> Result<[f64; 6], ModelError> {
+        // On the periodic solution with no input and no crank acceleration,
+        // a square-integrated group's rows come from their coefficients.
+        if let (Some(omega), true, true, Some(first)) = (
+            self.periodic,
+            self.still,
+            self.values.crank.rate_now == 0.0,
+            Self::squared_offset(g),
+        ) {
+            let angle = self.angle;
+            let mut values = [0.0; 6];
+            let rows = first..first + usize::from(B::GROUPS[g].rows);
+            if self
+                .built()?
+                .core
+                .periodic_output_at(omega, angle, rows, &mut values)
+            {
+                self.reads.groups[g] = Some(values);
+                return Ok(values);
+            }
+        }
         let x = self.state(clock)?;
         let force = self.force(clock)?;
         let u = self.plant_input()?;
@@ -248,34 +335,37 @@ where
         if let Some(value) = self.values.read(role) {
             return Ok(value);
         }
-        let squared = usize::from;
+        let index = usize::from;
         Ok(match role {
             Role::Time => clock.time,
-            Role::State(k) => self.state(clock)?[usize::from(k)],
-            Role::Output(g, r) => self.group(clock, usize::from(g))?[usize::from(r)],
-            Role::CrankAngle => self.angle(clock),
+            Role::State(k) => self.state(clock)?[index(k)],
+            Role::Output(g, r) => self.group(clock, index(g))?[index(r)],
+            Role::CrankAngle => match clock.kind {
+                Kind::CoSimulation => self.crank_angle(clock),
+                Kind::ModelExchange => wrapped(self.crank_angle(clock)),
+            },
             Role::CrankRotation => {
                 if clock.is_initialised() {
-                    self.motion.rotation
+                    self.rotation
                 } else {
                     0.0
                 }
             }
             Role::CrankRotationRate => self.omega(),
-            Role::SquareIntegral(k) => self.squares.integral[squared(k)],
+            Role::SquareIntegral(k) => self.squares.integral[index(k)],
             Role::SquareRate(k) => {
                 if self.counts(clock) {
-                    let (g, row) = Self::squared_row(squared(k));
+                    let (g, row) = Self::squared_row(index(k));
                     self.group(clock, g)?[row].powi(2)
                 } else {
                     0.0
                 }
             }
-            Role::Rms(k) => self.squares.rms(squared(k), self.duration(clock)),
+            Role::Rms(k) => self.squares.rms(index(k), self.duration(clock)),
             Role::CombinedRms(first, count) => {
-                let first = usize::from(first);
+                let first = index(first);
                 self.squares
-                    .combined(first..first + usize::from(count), self.duration(clock))
+                    .combined(first..first + index(count), self.duration(clock))
             }
             Role::Value(value) => {
                 let x = self.state(clock)?;
@@ -312,32 +402,6 @@ where
         }
     }
 
-    /// The squared outputs `y = H x + D_F F + D_u u` at `x`.
-    fn squared_outputs(
-        plant: &LinearPlant<B::Model, N, U, Y, R>,
-        x: &SVector<f64, N>,
-        force: &SVector<f64, 2>,
-        u: Option<&SVector<f64, U>>,
-    ) -> SVector<f64, Y> {
-        let sys = &plant.system;
-        let mut y = mat_vec(&sys.output_state, x) + mat_vec(&sys.output_force, force);
-        if let Some(u) = u {
-            y += mat_vec(&sys.output_input, u);
-        }
-        y
-    }
-
-    /// The state after a Model Exchange state vector check: finite, bounded.
-    fn check_me_states(values: &[f64]) -> Result<(), String> {
-        if !bounded(values) {
-            return Err(format!(
-                "a continuous state is not finite or exceeds {:e}",
-                crate::fmi2::engine::STATE_LIMIT
-            ));
-        }
-        Ok(())
-    }
-
     /// `d x_p(0) / d omega` at `omega`: the periodic start's derivative by
     /// the start speed, from `(i m w - A) dX_m = -i m X_m + B_F dF_m`.
     fn periodic_start_tangent(&mut self) -> Result<SVector<f64, N>, ModelError> {
@@ -358,9 +422,7 @@ where
             };
             // The crank's harmonics grow as omega^2; the quadrature force's not.
             let rate = match excitation {
-                compressor_physics::model::excitation::Excitation::Crank { .. } if omega != 0.0 => {
-                    2.0 / omega
-                }
+                Excitation::Crank { .. } if omega != 0.0 => 2.0 / omega,
                 _ => 0.0,
             };
             let dynamic =
@@ -377,6 +439,106 @@ where
             tangent += dx.map(|c| c.re);
         }
         Ok(tangent)
+    }
+
+    /// The general Co-Simulation step: the core's exact step of the state
+    /// from `x`, split at the RMS start.
+    fn step_general(
+        &mut self,
+        clock: &Clock,
+        h: f64,
+        law: compressor_physics::model::linear::SpeedLaw,
+        integral: &mut [f64; Y],
+    ) -> Result<(SVector<f64, N>, f64), String> {
+        self.materialize().map_err(|e| e.to_string())?;
+        let inputs = &self.values.inputs;
+        let raw = (!self.still).then(|| {
+            (
+                SVector::<f64, R>::from_column_slice(&inputs.value),
+                SVector::<f64, R>::from_column_slice(&inputs.rate),
+            )
+        });
+        let uncounted = uncounted(self.values.rms_start, clock, h);
+        let (mut x, mut angle) = (self.x, self.angle);
+        let Built { plant, core } = self.built().map_err(|e| e.to_string())?;
+        let ramp = raw.map(|(value, rate)| InputRamp {
+            value: plant.input(&value),
+            rate: plant.input(&rate),
+        });
+        let solver = |omega: f64| -> Result<PeriodicCoefficients<N, Y>, ModelError> {
+            plant.periodic_coefficients(omega)
+        };
+        if uncounted > 0.0 {
+            core.step(
+                &mut x,
+                &mut angle,
+                uncounted,
+                law,
+                ramp.as_ref(),
+                None,
+                Some(&solver),
+            )
+            .map_err(|e| e.to_string())?;
+        }
+        if uncounted < h {
+            let ramp = ramp.map(|r| InputRamp {
+                value: r.value + r.rate * uncounted,
+                rate: r.rate,
+            });
+            core.step(
+                &mut x,
+                &mut angle,
+                h - uncounted,
+                law.after(uncounted),
+                ramp.as_ref(),
+                Some(integral),
+                Some(&solver),
+            )
+            .map_err(|e| e.to_string())?;
+        }
+        Ok((x, angle))
+    }
+
+    /// The Co-Simulation step on the periodic solution at `omega`: only the
+    /// angle moves, split at the RMS start.
+    fn step_periodic(
+        &mut self,
+        clock: &Clock,
+        h: f64,
+        omega: f64,
+        integral: &mut [f64; Y],
+    ) -> Result<f64, String> {
+        let uncounted = uncounted(self.values.rms_start, clock, h);
+        let mut angle = self.angle;
+        let Built { plant, core } = self.built().map_err(|e| e.to_string())?;
+        let solver = |omega: f64| -> Result<PeriodicCoefficients<N, Y>, ModelError> {
+            plant.periodic_coefficients(omega)
+        };
+        if uncounted > 0.0 {
+            core.step_on_periodic(&mut angle, uncounted, omega, None, Some(&solver))
+                .map_err(|e| e.to_string())?;
+        }
+        if uncounted < h {
+            core.step_on_periodic(
+                &mut angle,
+                h - uncounted,
+                omega,
+                Some(integral),
+                Some(&solver),
+            )
+            .map_err(|e| e.to_string())?;
+        }
+        Ok(angle)
+    }
+}
+
+/// An angle in [0, 2 pi).
+fn wrapped(angle: f64) -> f64 {
+    let wrapped = angle.rem_euclid(TAU);
+    if wrapped >= TAU {
+        0.0
+    } else {
+        wrapped
     }
 }
 
@@ -396,32 +558,34 @@ where
     }
 
     fn fresh() -> Self {
-        let interface = B::interface();
         LinearEngine {
             values: Values::fresh(R),
-            motion: Motion {
-                x: vec![0.0; N],
-                angle: 0.0,
-                rotation: 0.0,
-            },
+            x: SVector::zeros(),
+            angle: 0.0,
+            rotation: 0.0,
+            periodic: None,
             squares: RunningSquares::zero(Y),
             counting: false,
             built: None,
-            reads: Reads::new(B::GROUPS.len()),
+            reads: Reads {
+                state: None,
+                groups: vec![None; B::GROUPS.len()],
+            },
             still: true,
-            crank: interface.reference_of(&Role::CrankRotation).is_some(),
             block: PhantomData,
         }
     }
 
     #[inline]
     fn read(&mut self, clock: &Clock, role: Role<B::Value>) -> Result<f64, String> {
-        if let Role::Output(g, r) = role {
-            if let Some(Some(values)) = self.reads.groups.get(usize::from(g)) {
-                return Ok(values[usize::from(r)]);
-            }
-        }
-        self.compute(clock, role).map_err(|e| e.to_string())
+        let result = match role {
+            Role::Output(g, r) => match self.reads.groups.get(usize::from(g)) {
+                Some(Some(values)) => return Ok(values[usize::from(r)]),
+                _ => self.group(clock, usize::from(g)).map(|v| v[usize::from(r)]),
+            },
+            _ => self.compute(clock, role),
+        };
+        result.map_err(|e| e.to_string())
     }
 
     fn check_combination(&self, changes: &[(Role<B::Value>, f64)]) -> Result<(), String> {
@@ -429,12 +593,23 @@ where
     }
 
     fn write(&mut self, role: Role<B::Value>, value: f64) -> Result<(), String> {
+        let state_depends = match role {
+            Role::Parameter(p) => self.values.params[p] != value,
+            Role::CrankSpeed => self.values.speed() != value,
+            Role::Setting(Setting::StartMode) => true,
+            _ => false,
+        };
+        if state_depends {
+            // The state is kept explicitly before its periodic solution moves.
+            self.materialize().map_err(|e| e.to_string())?;
+        }
         if self.values.write(role, value)? {
-            self.parameters_changed();
-        } else if matches!(role, Role::Setting(Setting::StartMode) | Role::CrankSpeed) {
+            self.built = None;
+        }
+        if state_depends {
             self.reads.clear();
         } else {
-            self.reads.moved();
+            self.reads.outputs_changed();
         }
         if let Role::Input(_) = role {
             self.still &= value == 0.0;
@@ -451,7 +626,7 @@ where
         if let Role::Input(_) = role {
             self.still &= value == 0.0;
         }
-        self.reads.moved();
+        self.reads.outputs_changed();
         Ok(())
     }
 
@@ -463,12 +638,15 @@ where
     /// the periodic steady state of the start speed.
     fn initialize(&mut self, clock: &Clock, kind: Kind) -> Result<(), String> {
         self.reads.clear();
-        let x = self.initial_state().map_err(|e| e.to_string())?;
-        self.motion = Motion {
-            x: x.as_slice().to_vec(),
-            angle: 0.0,
-            rotation: 0.0,
-        };
+        self.periodic = None;
+        self.x = self.initial_state().map_err(|e| e.to_string())?;
+        self.angle = 0.0;
+        self.rotation = 0.0;
+        let periodic =
+            self.values.start_mode == StartMode::Periodic && has_crank::<B, N, U, Y, R>();
+        if periodic && kind == Kind::CoSimulation {
+            self.periodic = Some(self.omega());
+        }
         self.squares = RunningSquares::zero(Y);
         let begin = rms_begin(self.values.rms_start, clock);
         self.counting = kind == Kind::ModelExchange && clock.start_time >= begin;
@@ -477,113 +655,78 @@ where
     }
 
     /// A step that would leave the state (and so the outputs, see
-    /// [`crate::fmi2::engine::STATE_LIMIT`]) non-finite is refused and changes nothing.
+    /// [`STATE_LIMIT`]) non-finite is refused and changes nothing.
     fn step(&mut self, clock: &Clock, h: f64) -> Result<(), String> {
-        let now = clock.time;
         let crank = self.values.crank_step(h)?;
-        let inputs = &self.values.inputs;
-        inputs.check_step(h, input_name::<B, N, U, Y, R>)?;
-        let still = self.still;
-        let raw = (!still).then(|| {
-            (
-                SVector::<f64, R>::from_column_slice(&inputs.value),
-                SVector::<f64, R>::from_column_slice(&inputs.rate),
-            )
-        });
-        // The part of the step before rms.startTime is not counted.
-        let uncounted = uncounted(self.values.rms_start, clock, h);
-        let mut x = SVector::<f64, N>::from_column_slice(&self.motion.x);
-        let mut angle = self.motion.angle;
-        let Built { plant, core } = self.built().map_err(|e| e.to_string())?;
-        let ramp = raw.map(|(value, rate)| InputRamp {
-            value: plant.input(&value),
-            rate: plant.input(&rate),
-        });
-        let solver = |omega: f64| -> Result<PeriodicCoefficients<N, Y>, ModelError> {
-            plant.periodic_coefficients(omega)
-        };
+        if !self.still {
+            self.values
+                .inputs
+                .check_step(h, input_name::<B, N, U, Y, R>)?;
+        }
         let mut integral = [0.0; Y];
-        if uncounted > 0.0 {
-            core.step(
-                &mut x,
-                &mut angle,
-                uncounted,
-                crank.law,
-                ramp.as_ref(),
-                None,
-                Some(&solver),
-            )
-            .map_err(|e| e.to_string())?;
+        let on_periodic = self
+            .periodic
+            .filter(|omega| *omega == crank.law.omega && crank.law.is_constant() && self.still);
+        match on_periodic {
+            Some(omega) => self.angle = self.step_periodic(clock, h, omega, &mut integral)?,
+            None => {
+                let (x, angle) = self.step_general(clock, h, crank.law, &mut integral)?;
+                if !(bounded(x.iter()) && integral.iter().all(|v| v.is_finite())) {
+                    return Err(format!(
+                        "the step from {} s by {h} s gives a state that is not finite; \
+                         nothing was changed",
+                        clock.time
+                    ));
+                }
+                self.x = x;
+                self.angle = angle;
+            }
         }
-        if uncounted < h {
-            let law = crank.law.after(uncounted);
-            let ramp = ramp.map(|r| InputRamp {
-                value: r.value + r.rate * uncounted,
-                rate: r.rate,
-            });
-            core.step(
-                &mut x,
-                &mut angle,
-                h - uncounted,
-                law,
-                ramp.as_ref(),
-                Some(&mut integral),
-                Some(&solver),
-            )
-            .map_err(|e| e.to_string())?;
+        self.values.advance(&crank, h, !self.still)?;
+        if !self.still {
+            self.still = self.values.inputs.is_still();
         }
-        if !(bounded(x.iter()) && integral.iter().all(|v| v.is_finite())) {
-            return Err(format!(
-                "the step from {now} s by {h} s gives a state that is not finite; \
-                 nothing was changed"
-            ));
-        }
-        self.values.advance(&crank, h)?;
-        self.still = self.values.inputs.is_still();
-        self.motion.x.copy_from_slice(x.as_slice());
-        self.motion.angle = angle;
-        self.motion.rotation += crank.law.at(h).0;
+        self.rotation += crank.law.at(h).0;
         self.squares.add(&integral);
-        self.reads.moved();
+        self.reads.clear();
         Ok(())
     }
 
     fn state_count() -> usize {
-        let crank = usize::from(B::interface().reference_of(&Role::CrankRotation).is_some());
-        N + crank + Y
+        N + Self::crank_states() + Y
     }
 
     fn states(&mut self, clock: &Clock, out: &mut [f64]) -> Result<(), String> {
         let x = self.state(clock).map_err(|e| e.to_string())?;
-        let c = self.crank_states();
+        let c = Self::crank_states();
         out[..N].copy_from_slice(x.as_slice());
-        if self.crank {
-            out[N] = if clock.is_initialised() {
-                self.motion.rotation
-            } else {
-                0.0
-            };
+        if c == 1 {
+            out[N] = self.crank_angle(clock);
         }
         out[N + c..].copy_from_slice(&self.squares.integral);
         Ok(())
     }
 
+    #[inline]
     fn set_states(&mut self, values: &[f64]) -> Result<(), String> {
-        Self::check_me_states(values)?;
-        let c = self.crank_states();
-        self.motion.x.copy_from_slice(&values[..N]);
-        if self.crank {
-            self.motion.rotation = values[N];
-            self.motion.angle = values[N].rem_euclid(TAU);
-            if self.motion.angle >= TAU {
-                self.motion.angle = 0.0;
-            }
+        if !bounded(values) {
+            return Err(format!(
+                "a continuous state is not finite or exceeds {STATE_LIMIT:e}"
+            ));
+        }
+        let c = Self::crank_states();
+        self.periodic = None;
+        self.x.copy_from_slice(&values[..N]);
+        if c == 1 {
+            self.rotation = values[N];
         }
         self.squares.set(&values[N + c..]);
-        self.reads.moved();
+        self.reads.clear();
         Ok(())
     }
 
+    /// The plant's state is displacements, then velocities: the first half
+    /// of its rates are the velocities, the second the acceleration groups.
     #[inline]
     fn derivatives(&mut self, clock: &Clock, out: &mut [f64]) -> Result<(), String> {
         let x = self.state(clock).map_err(|e| e.to_string())?;
@@ -591,22 +734,32 @@ where
         let u = self.plant_input().map_err(|e| e.to_string())?;
         let counting = self.counts(clock);
         let omega = self.omega();
-        let (crank, c) = (self.crank, self.crank_states());
+        let c = Self::crank_states();
         let plant = &self.built().map_err(|e| e.to_string())?.plant;
-        let sys = &plant.system;
-        let mut dx = mat_vec(&sys.system, &x) + mat_vec(&sys.force_input, &force);
-        if let Some(u) = &u {
-            dx += mat_vec(&sys.input, u);
+        let half = N / 2;
+        out[..half].copy_from_slice(&x.as_slice()[half..]);
+        for (g, first) in B::ACCELERATIONS {
+            let (g, first) = (usize::from(*g), usize::from(*first));
+            let rows = usize::from(B::GROUPS[g].rows);
+            let acceleration = plant.groups[g].at(&x, Some(&force), u.as_ref());
+            out[first..first + rows].copy_from_slice(&acceleration[..rows]);
         }
-        out[..N].copy_from_slice(dx.as_slice());
-        if crank {
+        if c == 1 {
             out[N] = omega;
         }
         let squares = &mut out[N + c..];
         if counting {
-            let y = Self::squared_outputs(plant, &x, &force, u.as_ref());
-            for (rate, y) in squares.iter_mut().zip(y.iter()) {
-                *rate = y * y;
+            let mut first = 0;
+            for (g, spec) in B::GROUPS.iter().enumerate() {
+                if first >= Y {
+                    break;
+                }
+                let rows = usize::from(spec.rows);
+                let y = plant.groups[g].at(&x, Some(&force), u.as_ref());
+                for (rate, y) in squares[first..first + rows].iter_mut().zip(&y[..rows]) {
+                    *rate = y * y;
+                }
+                first += rows;
             }
         } else {
             squares.iter_mut().for_each(|r| *r = 0.0);
@@ -615,11 +768,11 @@ where
     }
 
     fn nominals(&mut self, _: &Clock, out: &mut [f64]) -> Result<(), String> {
-        let (crank, c) = (self.crank, self.crank_states());
+        let c = Self::crank_states();
         let plant = &self.built().map_err(|e| e.to_string())?.plant;
         out[..N].copy_from_slice(plant.nominal.as_slice());
-        if crank {
-            // One radian: the crank turns continuously, its error matters in radians.
+        if c == 1 {
+            // One radian: the crank turns on, its error matters in radians.
             out[N] = 1.0;
         }
         out[N + c..].copy_from_slice(&plant.square_nominal);
@@ -627,7 +780,7 @@ where
     }
 
     fn time_changed(&mut self) {
-        self.reads.moved();
+        self.reads.outputs_changed();
     }
 
     fn new_discrete_states(&mut self, clock: &Clock) -> EventInfo {
@@ -637,7 +790,7 @@ where
         if clock.time >= begin - tolerance {
             self.counting = true;
         }
-        self.reads.moved();
+        self.reads.outputs_changed();
         EventInfo {
             next_time_event: (!self.counting).then_some(begin),
         }
@@ -657,8 +810,8 @@ where
         let mut dsquares = [0.0; Y];
         let mut dr = SVector::<f64, R>::zeros();
         let interface = B::interface();
+        let state_known = kind == Kind::ModelExchange && !initialising;
         for (role, seed) in knowns {
-            let state_known = kind == Kind::ModelExchange && !initialising;
             match role {
                 Role::CrankSpeed => dspeed += seed,
                 Role::CrankSpeedRate => drate += seed,
@@ -679,17 +832,22 @@ where
                 }
             }
         }
-        if initialising && self.values.start_mode == StartMode::Periodic && self.crank {
+        if initialising
+            && self.values.start_mode == StartMode::Periodic
+            && has_crank::<B, N, U, Y, R>()
+        {
             dx += self.periodic_start_tangent().map_err(|e| e.to_string())? * (TAU * dspeed);
         }
         let x = self.state(clock).map_err(|e| e.to_string())?;
-        let (sin, cos) = self.angle(clock).sin_cos();
+        let angle = self.crank_angle(clock);
         let (omega, alpha) = (self.omega(), self.alpha());
         let u = self.plant_input().map_err(|e| e.to_string())?;
         let counting = self.counts(clock);
         let duration = self.duration(clock);
         let squares = self.squares.clone();
-        let plant = &self.built().map_err(|e| e.to_string())?.plant;
+        let built = self.built().map_err(|e| e.to_string())?;
+        let (sin, cos) = built.core.sin_cos(angle);
+        let plant = &built.plant;
         let (force, dforce) = match &plant.system.excitation {
             Some(excitation) => {
                 let jacobian = excitation.force_jacobian(sin, cos, omega, alpha);
@@ -712,8 +870,7 @@ where
                 Role::SquareIntegral(k) => dsquares[usize::from(*k)],
                 Role::SquareRate(k) => {
                     if counting {
-                        let k = usize::from(*k);
-                        let (g, row) = Self::squared_row(k);
+                        let (g, row) = Self::squared_row(usize::from(*k));
                         let y = plant.groups[g].at(&x, Some(&force), u.as_ref())[row];
                         2.0 * y * group_tangent(g)[row]
                     } else {
@@ -752,11 +909,30 @@ where
     }
 
     fn save(&self) -> LinearState {
+        // On the periodic solution the state is the solution's at the angle.
+        let x = match self.periodic {
+            Some(omega) => self
+                .built
+                .as_ref()
+                .and_then(|b| b.core.periodic_state_at(omega, self.angle))
+                .unwrap_or(self.x),
+            None => self.x,
+        };
+        let trig = self
+            .built
+            .as_ref()
+            .map_or((0.0, 0.0, 1.0, 0), |b| b.core.trig_state());
         LinearState {
             values: self.values.clone(),
-            motion: self.motion.clone(),
+            motion: Motion {
+                x: x.as_slice().to_vec(),
+                angle: self.angle,
+                rotation: self.rotation,
+            },
             squares: self.squares.clone(),
             counting: self.counting,
+            periodic: self.periodic,
+            trig,
         }
     }
 
@@ -784,16 +960,39 @@ where
         }
         let mut engine = Self::fresh();
         engine.still = saved.values.inputs.is_still();
+        engine.x = SVector::from_column_slice(&saved.motion.x);
+        engine.angle = saved.motion.angle;
+        engine.rotation = saved.motion.rotation;
         engine.values = saved.values;
-        engine.motion = saved.motion;
         engine.squares = saved.squares;
         engine.counting = saved.counting;
         if !clock.is_initialised() {
+            if saved.periodic.is_some() {
+                return Err(corrupted(BEFORE_INITIALISATION.to_string()));
+            }
             return Ok(engine);
         }
-        engine
+        let omega = engine.omega();
+        let x = engine.x;
+        let Built { plant, core } = engine
             .built()
             .map_err(|e| format!("the saved parameters are refused: {e}"))?;
+        core.restore_trig(saved.trig)
+            .map_err(|e| corrupted(e.to_string()))?;
+        if let Some(periodic) = saved.periodic {
+            // The state lies on the periodic solution at the crank speed.
+            let solver = |w: f64| plant.periodic_coefficients(w);
+            let on = periodic == omega
+                && core
+                    .periodic_state(omega, saved.motion.angle, Some(&solver))
+                    .is_ok_and(|p| (p - x).norm() <= 1e-12 * p.norm().max(f64::MIN_POSITIVE));
+            if !on {
+                return Err(corrupted(
+                    "the state is not on the periodic solution it is said to lie on".to_string(),
+                ));
+            }
+            engine.periodic = Some(periodic);
+        }
         for g in 0..B::GROUPS.len() {
             let values = engine.group(clock, g).map_err(|e| e.to_string())?;
             if !values.iter().all(|v| v.is_finite()) {

@@ -282,7 +282,26 @@ impl Values {
     /// derivative of `crank.speed` when one is set for the step, else at
     /// `crank.speedRate`, whose own derivative (when set) ramps the rate. A
     /// law that leaves the declared ranges is refused.
+    #[inline]
     pub fn crank_step(&self, h: f64) -> Result<CrankStep, String> {
+        let speed = self.speed();
+        let held = self.crank.speed_derivative.is_none()
+            && self.crank.rate == 0.0
+            && self.crank.rate_derivative == 0.0;
+        if held {
+            return Ok(CrankStep {
+                law: SpeedLaw::ramp(TAU * speed, 0.0),
+                end_speed: speed,
+                end_rate: 0.0,
+                end_rate_now: 0.0,
+            });
+        }
+        self.ramping_crank_step(h)
+    }
+
+    /// [`Values::crank_step`] while the speed or its rate changes.
+    #[inline(never)]
+    fn ramping_crank_step(&self, h: f64) -> Result<CrankStep, String> {
         let speed = self.speed();
         let alpha = self.crank.speed_derivative.unwrap_or(self.crank.rate);
         let jerk = self.crank.rate_derivative;
@@ -324,18 +343,29 @@ impl Values {
         })
     }
 
-    /// After a Co-Simulation step: the inputs at their ramps' ends, held.
-    pub fn advance(&mut self, crank: &CrankStep, h: f64) -> Result<(), String> {
+    /// After a Co-Simulation step: the inputs at their ramps' ends, held
+    /// (`inputs_moving` false: every raw input is known to be zero and held).
+    pub fn advance(
+        &mut self,
+        crank: &CrankStep,
+        h: f64,
+        inputs_moving: bool,
+    ) -> Result<(), String> {
         if !crank.law.is_constant() {
             self.params
                 .set(Param::CrankSpeed, crank.end_speed)
                 .map_err(|e| e.to_string())?;
         }
-        self.crank.rate = crank.end_rate;
+        // A held step after a ramp ends the ramp's rate too.
         self.crank.rate_now = crank.end_rate_now;
-        self.crank.speed_derivative = None;
-        self.crank.rate_derivative = 0.0;
-        self.inputs.advance(h);
+        if self.crank.speed_derivative.is_some() || self.crank.rate_derivative != 0.0 {
+            self.crank.rate = crank.end_rate;
+            self.crank.speed_derivative = None;
+            self.crank.rate_derivative = 0.0;
+        }
+        if inputs_moving {
+            self.inputs.advance(h);
+        }
         Ok(())
     }
 
