@@ -279,11 +279,13 @@ fn check_assembly(model: &Compressor) -> Result<(), ModelError> {
         mounts: "springs",
         body: "body",
         assembly: "suspension",
-        damping: format!(
-            "damping.alpha = {}, damping.beta = {} s",
-            model.params[Param::DampingAlpha],
-            model.params[Param::DampingBeta]
-        ),
+        damping: &|| {
+            format!(
+                "damping.alpha = {}, damping.beta = {} s",
+                model.params[Param::DampingAlpha],
+                model.params[Param::DampingBeta]
+            )
+        },
     };
     conditioning::check_matrices(
         &model.mass,

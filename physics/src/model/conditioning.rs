@@ -29,15 +29,16 @@ pub const MAX_MASS_CONDITION: f64 = 1e12;
 pub const MAX_DAMPING_RATE: f64 = 1e6;
 
 /// What the refusal messages call the parts of the system checked.
-pub struct Wording {
+pub struct Wording<'a> {
     /// The elastic elements, e.g. `springs`.
     pub mounts: &'static str,
     /// The moving body, e.g. `body`.
     pub body: &'static str,
     /// The whole, e.g. `suspension`.
     pub assembly: &'static str,
-    /// The damping parameters with their values.
-    pub damping: String,
+    /// The damping parameters with their values (formatted only for a
+    /// refusal: the check runs once per design, often millions of times).
+    pub damping: &'a dyn Fn() -> String,
 }
 
 /// The conditioning checks on `(M, K, C)` of any dimension; `refuse` turns
@@ -46,7 +47,7 @@ pub fn check_matrices<const N: usize>(
     mass: &SMatrix<f64, N, N>,
     stiffness: &SMatrix<f64, N, N>,
     damping: &SMatrix<f64, N, N>,
-    wording: &Wording,
+    wording: &Wording<'_>,
     refuse: impl Fn(&str) -> ModelError,
 ) -> Result<(), ModelError>
 where
@@ -132,7 +133,7 @@ where
     if fastest.is_nan() || fastest > MAX_DAMPING_RATE {
         return Err(refuse(&format!(
             "the fastest modal damping rate is {fastest:e} 1/s, above {MAX_DAMPING_RATE:e} 1/s ({})",
-            wording.damping
+            (wording.damping)()
         )));
     }
     Ok(())

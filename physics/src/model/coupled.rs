@@ -201,12 +201,14 @@ fn check_assembly(coupled: &Coupled) -> Result<(), ModelError> {
         mounts: "springs and grommets",
         body: "compressor and shell",
         assembly: "compressor in its shell",
-        damping: format!(
-            "damping.alpha = {}, damping.beta = {} s, grommet.beta = {} s",
-            p[Param::DampingAlpha],
-            p[Param::DampingBeta],
-            p[Param::GrommetBeta]
-        ),
+        damping: &|| {
+            format!(
+                "damping.alpha = {}, damping.beta = {} s, grommet.beta = {} s",
+                p[Param::DampingAlpha],
+                p[Param::DampingBeta],
+                p[Param::GrommetBeta]
+            )
+        },
     };
     conditioning::check_matrices(
         &coupled.mass,

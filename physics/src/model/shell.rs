@@ -132,7 +132,7 @@ fn check_assembly(shell: &Shell, params: &Parameters) -> Result<(), ModelError> 
         mounts: "grommets",
         body: "shell",
         assembly: "shell on its grommets",
-        damping: format!("grommet.beta = {} s", params[Param::GrommetBeta]),
+        damping: &|| format!("grommet.beta = {} s", params[Param::GrommetBeta]),
     };
     conditioning::check_matrices(
         &shell.mass,
