@@ -94,6 +94,21 @@ const SET_INLINE: usize = 16;
 type Row<E> = Variable<Role<<E as Engine>::Value>>;
 
 impl<E: Engine> Instance<E> {
+    /// An ME call that fills one value per continuous state: the phase and
+    /// the count checked, then the engine's `fill`.
+    #[inline]
+    fn state_vector(
+        &mut self,
+        call: Call,
+        function: &'static str,
+        out: &mut [f64],
+        fill: fn(&mut E, &Clock, &mut [f64]) -> Result<(), String>,
+    ) -> CallResult {
+        self.check_call(call, function)?;
+        Self::check_state_count(function, "nx", out.len())?;
+        fill(&mut self.engine, &self.clock, out).map_err(Self::engine_error(function))
+    }
+
     /// A freshly instantiated instance of the model `guid` for `kind`;
     /// `logging_on` enables the debug categories.
     pub fn new(name: &str, guid: &'static str, kind: Kind, log: LogSink, logging_on: bool) -> Self {
@@ -699,31 +714,31 @@ impl<E: Engine> Fmu for Instance<E> {
     }
 
     fn get_continuous_states(&mut self, x: &mut [f64]) -> CallResult {
-        let function = "fmi2GetContinuousStates";
-        self.check_call(Call::GetContinuousStates, function)?;
-        Self::check_state_count(function, "nx", x.len())?;
-        self.engine
-            .states(&self.clock, x)
-            .map_err(Self::engine_error(function))
+        self.state_vector(
+            Call::GetContinuousStates,
+            "fmi2GetContinuousStates",
+            x,
+            E::states,
+        )
     }
 
     #[inline]
     fn get_derivatives(&mut self, dx: &mut [f64]) -> CallResult {
-        let function = "fmi2GetDerivatives";
-        self.check_call(Call::GetDerivatives, function)?;
-        Self::check_state_count(function, "nx", dx.len())?;
-        self.engine
-            .derivatives(&self.clock, dx)
-            .map_err(Self::engine_error(function))
+        self.state_vector(
+            Call::GetDerivatives,
+            "fmi2GetDerivatives",
+            dx,
+            E::derivatives,
+        )
     }
 
     fn get_nominals(&mut self, x: &mut [f64]) -> CallResult {
-        let function = "fmi2GetNominalsOfContinuousStates";
-        self.check_call(Call::GetNominals, function)?;
-        Self::check_state_count(function, "nx", x.len())?;
-        self.engine
-            .nominals(&self.clock, x)
-            .map_err(Self::engine_error(function))
+        self.state_vector(
+            Call::GetNominals,
+            "fmi2GetNominalsOfContinuousStates",
+            x,
+            E::nominals,
+        )
     }
 
     fn get_event_indicators(&mut self, ni: usize) -> CallResult {
