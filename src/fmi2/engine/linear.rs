@@ -953,7 +953,12 @@ where
         let duration = rms_duration(saved.values.rms_start, clock);
         saved
             .squares
-            .check(Y, duration, clock.is_initialised())
+            .check(
+                Y,
+                duration,
+                clock.is_initialised(),
+                clock.kind == Kind::ModelExchange,
+            )
             .map_err(corrupted)?;
         if !clock.is_initialised() && (m.x.iter().any(|v| *v != 0.0) || m.rotation != 0.0) {
             return Err(corrupted(BEFORE_INITIALISATION.to_string()));

@@ -2,6 +2,7 @@
 //! sums over Co-Simulation steps, or Model Exchange's continuous states, from
 //! `max(rms.startTime, startTime)` on; and the time-average RMS they give.
 
+use super::{bounded, STATE_LIMIT};
 use crate::fmi2::clock::{Clock, BEFORE_INITIALISATION};
 
 /// Integrals of squared outputs since the RMS start, each a compensated sum.
@@ -64,9 +65,29 @@ impl RunningSquares {
     /// Every integral finite, non-negative and within its rounding, none
     /// before any time counted and none before initialisation: what a
     /// restored state must satisfy.
-    pub fn check(&self, n: usize, duration: f64, initialised: bool) -> Result<(), String> {
+    /// In Model Exchange the integrals are continuous states that the
+    /// importer's solver sets (`solver_set`): any bounded values, as
+    /// `fmi2SetContinuousStates` takes them, with no compensation.
+    pub fn check(
+        &self,
+        n: usize,
+        duration: f64,
+        initialised: bool,
+        solver_set: bool,
+    ) -> Result<(), String> {
         if self.integral.len() != n || self.error.len() != n {
             return Err(format!("the RMS integrals are not {n} values"));
+        }
+        if solver_set {
+            if !(bounded(self.integral.iter()) && self.error.iter().all(|e| *e == 0.0)) {
+                return Err(format!(
+                    "an RMS integral is not finite or exceeds {STATE_LIMIT:e}, or carries a compensation"
+                ));
+            }
+            if !initialised && !self.is_zero() {
+                return Err(BEFORE_INITIALISATION.to_string());
+            }
+            return Ok(());
         }
         for (integral, error) in self.integral.iter().zip(&self.error) {
             if !(integral.is_finite() && *integral >= 0.0 && error.is_finite()) {
