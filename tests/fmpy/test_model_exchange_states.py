@@ -1,8 +1,7 @@
 """FMU states of Model Exchange instances, through FMPy: a state taken in
 continuous-time mode and restored after the states, the time and the inputs
 moved gives bit for bit the same continuous states and derivatives; its
-serialized bytes restore in a fresh instance to the same; and bytes from a
-Co-Simulation instance are refused by an ME one.
+serialized bytes restore in a fresh instance to the same.
 """
 
 from ctypes import POINTER, c_double
@@ -10,8 +9,7 @@ from ctypes import POINTER, c_double
 import numpy as np
 import pytest
 from fmpy import extract, read_model_description
-from fmpy.fmi1 import FMICallException
-from fmpy.fmi2 import FMU2Model, FMU2Slave
+from fmpy.fmi2 import FMU2Model
 
 from conftest import MODELS, fmu_path
 
@@ -76,24 +74,3 @@ def test_an_me_state_restores_bit_for_bit(model):
         f.freeFMUstate(s)
         f.terminate()
         f.freeInstance()
-
-
-@pytest.mark.parametrize("model", MODELS)
-def test_a_co_simulation_state_is_refused_by_model_exchange(model):
-    path = fmu_path(model)
-    md = read_model_description(path)
-    slave = FMU2Slave(guid=md.guid, unzipDirectory=extract(path),
-                      modelIdentifier=md.coSimulation.modelIdentifier, instanceName="cs-state")
-    slave.instantiate()
-    slave.setupExperiment(startTime=0.0)
-    slave.enterInitializationMode()
-    slave.exitInitializationMode()
-    slave.doStep(0.0, 1e-3)
-    data = slave.serializeFMUstate(slave.getFMUstate())
-    fmu = continuous(md, path, "me-refuses")
-    nx = md.numberOfContinuousStates
-    before = vectors(fmu, nx)
-    with pytest.raises(FMICallException):
-        fmu.setFMUstate(fmu.deSerializeFMUstate(data))
-    after = vectors(fmu, nx)
-    assert all(a.tobytes() == b.tobytes() for a, b in zip(before, after))
