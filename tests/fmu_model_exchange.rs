@@ -10,7 +10,7 @@
 mod common;
 
 use compressor_suspension::export::{Causality, ValueType};
-use fmi::fmi2::instance::{CoSimulation, Common, InstanceME, ModelExchange};
+use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS, InstanceME, ModelExchange};
 use fmi::traits::FmiImport;
 use fmi::EventFlags;
 
@@ -53,16 +53,8 @@ fn derivative(inst: &mut InstanceME, t: f64, x: &[f64]) -> Vec<f64> {
 }
 
 fn model_exchange_run(model: &common::Model) -> Vec<Vec<f64>> {
-    let import = model.import();
-    let mut inst = import
-        .instantiate_me(&model.name("me-import"), false, true)
-        .unwrap();
-    inst.setup_experiment(None, 0.0, None).unwrap();
-    inst.enter_initialization_mode().unwrap();
-    inst.exit_initialization_mode().unwrap();
-    let mut next_event = settle(&mut inst);
-    inst.enter_continuous_time_mode().unwrap();
-    let nx = import.model_description().num_states();
+    let (mut inst, mut next_event) = continuous_me(model, "me-import", false);
+    let nx = model.import().model_description().num_states();
     let vrs: Vec<u32> = outputs(model).iter().map(|o| o.0).collect();
     let mut x = vec![0.0; nx];
     inst.get_continuous_states(&mut x).unwrap();
@@ -107,13 +99,7 @@ fn model_exchange_run(model: &common::Model) -> Vec<Vec<f64>> {
 }
 
 fn co_simulation_run(model: &common::Model) -> Vec<Vec<f64>> {
-    let import = model.import();
-    let mut inst = import
-        .instantiate_cs(&model.name("cs-import"), false, true)
-        .unwrap();
-    inst.setup_experiment(None, 0.0, None).unwrap();
-    inst.enter_initialization_mode().unwrap();
-    inst.exit_initialization_mode().unwrap();
+    let mut inst = started_cs(model, "cs-import", false);
     let vrs: Vec<u32> = outputs(model).iter().map(|o| o.0).collect();
     let h = STRIDE as f64 * H;
     (0..STRIDES)
@@ -163,21 +149,37 @@ fn every_model_as_model_exchange_through_the_fmi_crate_equals_its_co_simulation(
     }
 }
 
-/// One ME instance of `model`, initialised (with `start.mode` = rest where
-/// it has one) and in continuous-time mode.
-fn at_rest_me(model: &common::Model, what: &str) -> InstanceME {
+/// One ME instance of `model`, initialised (`at_rest`: with `start.mode` =
+/// rest where it has one), its events settled, in continuous-time mode;
+/// and its next time event.
+fn continuous_me(model: &common::Model, what: &str, at_rest: bool) -> (InstanceME, Option<f64>) {
     let import = model.import();
     let mut inst = import
         .instantiate_me(&model.name(what), false, true)
         .unwrap();
     inst.setup_experiment(None, 0.0, None).unwrap();
     inst.enter_initialization_mode().unwrap();
-    if model.has("start.mode") {
+    if at_rest && model.has("start.mode") {
         inst.set_integer(&[model.vr("start.mode")], &[1]).unwrap();
     }
     inst.exit_initialization_mode().unwrap();
-    assert_eq!(settle(&mut inst), None);
+    let next_event = settle(&mut inst);
     inst.enter_continuous_time_mode().unwrap();
+    (inst, next_event)
+}
+
+/// One CS instance of `model`, initialised as [`continuous_me`]'s.
+fn started_cs(model: &common::Model, what: &str, at_rest: bool) -> InstanceCS {
+    let import = model.import();
+    let mut inst = import
+        .instantiate_cs(&model.name(what), false, true)
+        .unwrap();
+    inst.setup_experiment(None, 0.0, None).unwrap();
+    inst.enter_initialization_mode().unwrap();
+    if at_rest && model.has("start.mode") {
+        inst.set_integer(&[model.vr("start.mode")], &[1]).unwrap();
+    }
+    inst.exit_initialization_mode().unwrap();
     inst
 }
 
@@ -238,8 +240,9 @@ fn compressor_and_shell_as_one_ode_equal_the_coupled_model() {
         refs(compressor, &common::names::BASE),
         refs(shell, &common::names::LOAD),
     );
-    let mut c = at_rest_me(compressor, "pair");
-    let mut s = at_rest_me(shell, "pair");
+    let (mut c, c_event) = continuous_me(compressor, "pair", true);
+    let (mut s, s_event) = continuous_me(shell, "pair", true);
+    assert_eq!((c_event, s_event), (None, None));
     let (nc, ns) = (
         compressor.import().model_description().num_states(),
         shell.import().model_description().num_states(),
@@ -303,16 +306,7 @@ fn compressor_and_shell_as_one_ode_equal_the_coupled_model() {
         }
     }
     // The coupled model's exact Co-Simulation steps from rest.
-    let import = coupled.import();
-    let mut exact = import
-        .instantiate_cs(&coupled.name("pair-exact"), false, true)
-        .unwrap();
-    exact.setup_experiment(None, 0.0, None).unwrap();
-    exact.enter_initialization_mode().unwrap();
-    exact
-        .set_integer(&[coupled.vr("start.mode")], &[1])
-        .unwrap();
-    exact.exit_initialization_mode().unwrap();
+    let mut exact = started_cs(coupled, "pair-exact", true);
     let vrs = refs(coupled, &watched);
     let h = STRIDE as f64 * H;
     let exact_rows: Vec<Vec<f64>> = (0..pair_rows.len())
