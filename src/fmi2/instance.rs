@@ -180,7 +180,17 @@ impl<E: Engine> Instance<E> {
     }
 
     /// Whether `v` may be set now; the message says why not.
+    #[inline(always)]
     fn check_settable(&self, v: &Row<E>, function: &str) -> CallResult {
+        // An input is settable in every phase that allows the call.
+        if v.causality == Causality::Input {
+            return Ok(());
+        }
+        self.check_settable_out_of_line(v, function)
+    }
+
+    #[inline(never)]
+    fn check_settable_out_of_line(&self, v: &Row<E>, function: &str) -> CallResult {
         let phase = self.clock.phase;
         let before = matches!(phase, Phase::Instantiated | Phase::InitializationMode);
         let ok = match (v.causality, v.variability) {
@@ -238,12 +248,33 @@ impl<E: Engine> Instance<E> {
                 .check_combination(checked)
                 .map_err(|e| error(format!("{function}: {e}")))?;
         }
-        for (role, value) in checked {
-            self.engine
-                .write(*role, *value)
-                .map_err(|e| error(format!("{function}: {e}")))?;
+        self.engine
+            .write(checked)
+            .map_err(|e| error(format!("{function}: {e}")))
+    }
+
+    /// Checks the `n` values of one call by `check` (the first refusal
+    /// returns, nothing applied), then hands them all to `apply`: in place
+    /// for up to [`SET_INLINE`] values, in an allocated list beyond.
+    #[inline]
+    fn checked_then(
+        &mut self,
+        n: usize,
+        check: impl Fn(&Self, usize) -> CallResult<(Role<E::Value>, f64)>,
+        apply: impl FnOnce(&mut Self, &[(Role<E::Value>, f64)]) -> CallResult,
+    ) -> CallResult {
+        if n <= SET_INLINE {
+            let mut checked = [(Role::Time, 0.0); SET_INLINE];
+            for (k, slot) in checked[..n].iter_mut().enumerate() {
+                *slot = check(self, k)?;
+            }
+            apply(self, &checked[..n])
+        } else {
+            let checked = (0..n)
+                .map(|k| check(self, k))
+                .collect::<CallResult<Vec<_>>>()?;
+            apply(self, &checked)
         }
-        Ok(())
     }
 
     /// Checks that `call` belongs to this instance's interface and is legal
@@ -552,21 +583,11 @@ impl<E: Engine> Fmu for Instance<E> {
         values: &dyn Fn(usize) -> f64,
     ) -> CallResult {
         self.check_call(kind.set_call(), function)?;
-        let check = |k: usize, vr: u32| self.settable_value(function, kind, vr, values(k));
-        if vrs.len() <= SET_INLINE {
-            let mut checked = [(Role::Time, 0.0); SET_INLINE];
-            for (k, vr) in vrs.iter().enumerate() {
-                checked[k] = check(k, *vr)?;
-            }
-            self.apply(function, &checked[..vrs.len()])
-        } else {
-            let checked = vrs
-                .iter()
-                .enumerate()
-                .map(|(k, vr)| check(k, *vr))
-                .collect::<CallResult<Vec<_>>>()?;
-            self.apply(function, &checked)
-        }
+        self.checked_then(
+            vrs.len(),
+            |inst, k| inst.settable_value(function, kind, vrs[k], values(k)),
+            |inst, checked| inst.apply(function, checked),
+        )
     }
 
     fn set_input_derivatives(&mut self, vrs: &[u32], orders: &[i32], values: &[f64]) -> CallResult {
@@ -575,31 +596,35 @@ impl<E: Engine> Fmu for Instance<E> {
         if !E::interface().capabilities.can_interpolate_inputs {
             return Err(self.unsupported(function, "canInterpolateInputs is false"));
         }
-        for ((vr, order), value) in vrs.iter().zip(orders).zip(values) {
-            let v = self.variable(*vr, function)?;
-            if v.causality != Causality::Input {
-                return Err(error(format!("{function}: {} is not an input", v.name)));
-            }
-            if *order != 1 {
-                return Err(error(format!(
-                    "{function}: derivative order {order} of {} is not supported (only 1)",
-                    v.name
-                )));
-            }
-            if !value.is_finite() {
-                return Err(error(format!(
-                    "{function}: d({})/dt = {value} must be finite",
-                    v.name
-                )));
-            }
-        }
-        for (vr, value) in vrs.iter().zip(values) {
-            let role = self.variable(*vr, function)?.role;
-            self.engine
-                .set_input_derivative(role, *value)
-                .map_err(Self::engine_error(function))?;
-        }
-        Ok(())
+        let n = vrs.len().min(orders.len()).min(values.len());
+        self.checked_then(
+            n,
+            |inst, k| {
+                let (order, value) = (orders[k], values[k]);
+                let v = inst.variable(vrs[k], function)?;
+                if v.causality != Causality::Input {
+                    return Err(error(format!("{function}: {} is not an input", v.name)));
+                }
+                if order != 1 {
+                    return Err(error(format!(
+                        "{function}: derivative order {order} of {} is not supported (only 1)",
+                        v.name
+                    )));
+                }
+                if !value.is_finite() {
+                    return Err(error(format!(
+                        "{function}: d({})/dt = {value} must be finite",
+                        v.name
+                    )));
+                }
+                Ok((v.role, value))
+            },
+            |inst, checked| {
+                inst.engine
+                    .set_input_derivatives(checked)
+                    .map_err(Self::engine_error(function))
+            },
+        )
     }
 
     fn get_output_derivatives(

@@ -104,14 +104,16 @@ impl<B: ExplicitBlock> Engine for ExplicitEngine<B> {
         check_parameter_changes(&self.values.params, changes, B::schedule)
     }
 
-    fn write(&mut self, role: Role<B::Value>, value: f64) -> Result<(), String> {
-        if self.values.write(role, value)? {
-            self.schedule = None;
+    fn write(&mut self, changes: &[(Role<B::Value>, f64)]) -> Result<(), String> {
+        for (role, value) in changes {
+            if self.values.write(*role, *value)? {
+                self.schedule = None;
+            }
         }
         Ok(())
     }
 
-    fn set_input_derivative(&mut self, _: Role<B::Value>, _: f64) -> Result<(), String> {
+    fn set_input_derivatives(&mut self, _: &[(Role<B::Value>, f64)]) -> Result<(), String> {
         Err("the block has no inputs".to_string())
     }
 

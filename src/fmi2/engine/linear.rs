@@ -592,39 +592,45 @@ where
         check_parameter_changes(&self.values.params, changes, B::plant)
     }
 
-    fn write(&mut self, role: Role<B::Value>, value: f64) -> Result<(), String> {
-        let state_depends = match role {
-            Role::Parameter(p) => self.values.params[p] != value,
-            Role::CrankSpeed => self.values.speed() != value,
+    fn write(&mut self, changes: &[(Role<B::Value>, f64)]) -> Result<(), String> {
+        let state_depends = changes.iter().any(|(role, value)| match role {
+            Role::Parameter(p) => self.values.params[*p] != *value,
+            Role::CrankSpeed => self.values.speed() != *value,
             Role::Setting(Setting::StartMode) => true,
             _ => false,
-        };
+        });
         if state_depends {
             // The state is kept explicitly before its periodic solution moves.
             self.materialize().map_err(|e| e.to_string())?;
         }
-        if self.values.write(role, value)? {
-            self.built = None;
+        // A non-zero input (or rate) ends rest before anything is written.
+        self.still &= changes
+            .iter()
+            .all(|(role, value)| !matches!(role, Role::Input(_)) || *value == 0.0);
+        for (role, value) in changes {
+            if self.values.write(*role, *value)? {
+                self.built = None;
+            }
         }
         if state_depends {
             self.reads.clear();
         } else {
             self.reads.outputs_changed();
         }
-        if let Role::Input(_) = role {
-            self.still &= value == 0.0;
-        }
         Ok(())
     }
 
-    /// The first derivative of `crank.speed` [Hz/s], `crank.speedRate`
-    /// [Hz/s2] or a raw input for the next step only. The input ramps
+    /// The first derivatives of `crank.speed` [Hz/s], `crank.speedRate`
+    /// [Hz/s2] or raw inputs for the next step only. An input ramps
     /// linearly over that step; afterwards it reads the ramp's end value
     /// until the importer sets it again.
-    fn set_input_derivative(&mut self, role: Role<B::Value>, value: f64) -> Result<(), String> {
-        self.values.set_input_derivative(role, value)?;
-        if let Role::Input(_) = role {
-            self.still &= value == 0.0;
+    fn set_input_derivatives(&mut self, changes: &[(Role<B::Value>, f64)]) -> Result<(), String> {
+        // A non-zero input (or rate) ends rest before anything is written.
+        self.still &= changes
+            .iter()
+            .all(|(role, value)| !matches!(role, Role::Input(_)) || *value == 0.0);
+        for (role, value) in changes {
+            self.values.set_input_derivative(*role, *value)?;
         }
         self.reads.outputs_changed();
         Ok(())

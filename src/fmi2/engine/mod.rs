@@ -59,12 +59,15 @@ pub trait Engine: Sized + 'static {
     /// event, leave a valid model. Nothing is applied.
     fn check_combination(&self, changes: &[(Role<Self::Value>, f64)]) -> Result<(), String>;
 
-    /// Applies one value that [`values::validate`] and, after
-    /// initialisation, [`Engine::check_combination`] accepted.
-    fn write(&mut self, role: Role<Self::Value>, value: f64) -> Result<(), String>;
+    /// Applies, in order, the values of one set call that
+    /// [`values::validate`] and, after initialisation,
+    /// [`Engine::check_combination`] accepted.
+    fn write(&mut self, changes: &[(Role<Self::Value>, f64)]) -> Result<(), String>;
 
-    /// Co-Simulation: the first time derivative of an input over the next step.
-    fn set_input_derivative(&mut self, role: Role<Self::Value>, value: f64) -> Result<(), String>;
+    /// Co-Simulation: the first time derivatives of inputs over the next
+    /// step, checked finite, from one `fmi2SetRealInputDerivatives` call.
+    fn set_input_derivatives(&mut self, changes: &[(Role<Self::Value>, f64)])
+        -> Result<(), String>;
 
     /// The highest order of `fmi2GetRealOutputDerivatives` served (0: none).
     fn max_output_derivative_order() -> u32 {

@@ -23,8 +23,26 @@ pub fn start_mode(value: f64) -> Result<StartMode, ModelError> {
 
 /// Checks one value of a settable role on its own: a parameter's range, a
 /// setting's choice or range, an input's range (`name` names the variable,
-/// only asked for a refusal).
+/// only asked for a refusal). An input in range passes inline.
+#[inline(always)]
 pub fn validate<V>(role: Role<V>, value: f64, name: impl FnOnce() -> String) -> Result<(), String> {
+    match role {
+        Role::CrankSpeedRate | Role::Input(_)
+            if value.is_finite() && value.abs() <= INPUT_LIMIT =>
+        {
+            Ok(())
+        }
+        _ => validate_out_of_line(role, value, name),
+    }
+}
+
+/// [`validate`] for every role (out of line: the call's loop stays small).
+#[inline(never)]
+fn validate_out_of_line<V>(
+    role: Role<V>,
+    value: f64,
+    name: impl FnOnce() -> String,
+) -> Result<(), String> {
     match role {
         Role::Parameter(p) => check_value(p, value).map_err(|e| e.to_string()),
         Role::CrankSpeed => check_value(Param::CrankSpeed, value).map_err(|e| e.to_string()),
@@ -208,7 +226,24 @@ impl Values {
     /// Writes a validated value; returns whether the model built from the
     /// parameters must be rebuilt (a new value of any parameter but the
     /// crank speed).
+    #[inline(always)]
     pub fn write<V: std::fmt::Debug>(&mut self, role: Role<V>, value: f64) -> Result<bool, String> {
+        if let Role::Input(k) = role {
+            if let Some(slot) = self.inputs.value.get_mut(usize::from(k)) {
+                *slot = value;
+                return Ok(false);
+            }
+        }
+        self.write_out_of_line(role, value)
+    }
+
+    /// [`Values::write`] for every role (out of line: the call's loop stays small).
+    #[inline(never)]
+    fn write_out_of_line<V: std::fmt::Debug>(
+        &mut self,
+        role: Role<V>,
+        value: f64,
+    ) -> Result<bool, String> {
         match role {
             Role::Parameter(p) => {
                 if self.params[p] == value {
@@ -254,7 +289,24 @@ impl Values {
     }
 
     /// Co-Simulation: the first derivative of an input for the next step only.
+    #[inline(always)]
     pub fn set_input_derivative<V: std::fmt::Debug>(
+        &mut self,
+        role: Role<V>,
+        value: f64,
+    ) -> Result<(), String> {
+        if let Role::Input(k) = role {
+            if let Some(slot) = self.inputs.rate.get_mut(usize::from(k)) {
+                *slot = value;
+                return Ok(());
+            }
+        }
+        self.set_input_derivative_out_of_line(role, value)
+    }
+
+    /// [`Values::set_input_derivative`] for every role (out of line).
+    #[inline(never)]
+    fn set_input_derivative_out_of_line<V: std::fmt::Debug>(
         &mut self,
         role: Role<V>,
         value: f64,
