@@ -4,16 +4,19 @@ model (`any_fmu`); CompressorSuspension's input derivatives and variable step
 sizes against the library (`fmu`)."""
 
 import ctypes
+import gc
 import math
 import os
 import pathlib
-from ctypes import POINTER, byref, c_char_p, c_double, c_int, c_size_t, c_uint, c_void_p
+from ctypes import POINTER, c_char_p, c_double, c_int, c_size_t, c_uint, c_void_p
 
 import numpy as np
 import pytest
 from fmpy import extract, read_model_description
-from fmpy.fmi2 import FMU2Slave, fmi2CallbackFunctions, fmi2CallbackLoggerTYPE
-from fmpy.logging import addLoggerProxy
+from fmpy.fmi1 import FMICallException
+from fmpy.fmi2 import FMU2Slave
+
+from fmu_log import Capture
 
 
 @pytest.fixture(scope="module")
@@ -34,20 +37,6 @@ def library(any_fmu):
     return lib
 
 
-class Logger:
-    """Collects (environment, instance, status, category, message)."""
-
-    def __init__(self):
-        self.messages = []
-        self.callbacks = fmi2CallbackFunctions()
-        self.callbacks.logger = fmi2CallbackLoggerTYPE(self.log)
-        self.callbacks.componentEnvironment = ctypes.c_void_p(0xC0FFEE)
-        addLoggerProxy(byref(self.callbacks))
-
-    def log(self, environment, instance, status, category, message):
-        self.messages.append((environment, instance.decode(), status, category.decode(), message.decode()))
-
-
 def test_types_platform_and_version(library):
     assert library.fmi2GetTypesPlatform() == b"default"
     assert library.fmi2GetVersion() == b"2.0"
@@ -55,20 +44,20 @@ def test_types_platform_and_version(library):
 
 def test_instantiate_refuses_null_and_wrong_arguments(library, any_fmu):
     guid = read_model_description(any_fmu).guid.encode()
-    logger = Logger()
-    cb = ctypes.cast(byref(logger.callbacks), c_void_p)
+    logger = Capture()
+    cb = logger.pointer()
     assert library.fmi2Instantiate(None, 1, guid, None, cb, 0, 0) is None
     assert library.fmi2Instantiate(b"x", 1, None, None, cb, 0, 0) is None
     assert library.fmi2Instantiate(b"x", 1, guid, None, None, 0, 0) is None
     assert library.fmi2Instantiate(b"neither", 2, guid, None, cb, 0, 0) is None
     assert library.fmi2Instantiate(b"wrong", 1, b"{nope}", None, cb, 0, 0) is None
-    texts = [m[4] for m in logger.messages]
+    texts = logger.texts
     assert any("instanceName is NULL" in t for t in texts)
     assert any("fmuGUID is NULL" in t for t in texts)
     assert any("fmuType = 2 is neither fmi2ModelExchange (0) nor fmi2CoSimulation (1)" in t for t in texts)
     assert any("GUID {nope} does not match" in t for t in texts)
     # The environment pointer comes back unchanged with every message.
-    assert all(m[0] == 0xC0FFEE for m in logger.messages)
+    assert all(m.environment == logger.environment for m in logger.messages)
 
 
 @pytest.mark.parametrize("uri", [
@@ -80,8 +69,8 @@ def test_instantiate_refuses_null_and_wrong_arguments(library, any_fmu):
 ])
 def test_resource_location_forms_are_accepted(library, any_fmu, uri):
     guid = read_model_description(any_fmu).guid.encode()
-    logger = Logger()
-    cb = ctypes.cast(byref(logger.callbacks), c_void_p)
+    logger = Capture()
+    cb = logger.pointer()
     c = library.fmi2Instantiate(b"uri", 1, guid, None if uri is None else uri.encode(), cb, 0, 1)
     assert c is not None
     library.fmi2FreeInstance(c)
@@ -92,25 +81,42 @@ def test_null_component_and_arrays_are_errors_not_crashes(library, any_fmu):
     assert library.fmi2DoStep(None, 0.0, 1e-3, 1) == 3
     library.fmi2FreeInstance(None)
     guid = read_model_description(any_fmu).guid.encode()
-    logger = Logger()
-    cb = ctypes.cast(byref(logger.callbacks), c_void_p)
+    logger = Capture()
+    cb = logger.pointer()
     c = library.fmi2Instantiate(b"nulls", 1, guid, None, cb, 0, 0)
     assert library.fmi2SetReal(c, None, 3, None) == 3
     assert library.fmi2GetReal(c, None, 0, None) == 3  # illegal in Instantiated
     assert library.fmi2SetReal(c, None, 0, None) == 0  # nothing to set
-    assert any("NULL array" in m[4] for m in logger.messages)
+    assert any("NULL array" in t for t in logger.texts)
     library.fmi2FreeInstance(c)
 
 
 def test_messages_with_percent_signs_are_not_formats(library, any_fmu):
     guid = read_model_description(any_fmu).guid.encode()
-    logger = Logger()
-    cb = ctypes.cast(byref(logger.callbacks), c_void_p)
+    logger = Capture()
+    cb = logger.pointer()
     c = library.fmi2Instantiate(b"100%s%n%d", 1, guid, None, cb, 0, 0)
     assert library.fmi2DoStep(c, 0.0, 1e-3, 1) == 3
-    assert logger.messages[-1][1] == "100%s%n%d"
-    assert logger.messages[-1][4] == "fmi2DoStep: illegal call sequence: not allowed in state Instantiated"
+    assert logger.messages[-1].instance == "100%s%n%d"
+    assert logger.messages[-1].text == "fmi2DoStep: illegal call sequence: not allowed in state Instantiated"
     library.fmi2FreeInstance(c)
+
+
+def test_a_freed_capture_leaves_fmpy_s_default_logger_working(library, any_fmu, capsys):
+    """FMPy's logger proxy keeps one process-wide pointer to a Python logger;
+    once a test's capture is gone, an error of an instance on FMPy's default
+    callbacks must still print instead of calling freed memory (fmu_log.py)."""
+    guid = read_model_description(any_fmu).guid.encode()
+    logger = Capture()
+    library.fmi2FreeInstance(library.fmi2Instantiate(b"gone", 1, guid, None, logger.pointer(), 0, 0))
+    del logger
+    gc.collect()
+    _, s = slave(any_fmu, "default-logger")
+    s.instantiate()
+    with pytest.raises(FMICallException):
+        s.doStep(0.0, 1e-3)
+    assert "[ERROR] fmi2DoStep: illegal call sequence: not allowed in state Instantiated" in capsys.readouterr().out
+    s.freeInstance()
 
 
 def slave(fmu, name):

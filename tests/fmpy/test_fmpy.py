@@ -11,13 +11,12 @@ import threading
 from contextlib import redirect_stdout
 
 import numpy as np
-from ctypes import byref
 
 from fmpy import dump, extract, read_model_description, simulate_fmu
-from fmpy.fmi2 import FMU2Slave, fmi2CallbackFunctions, fmi2CallbackLoggerTYPE
-from fmpy.logging import addLoggerProxy
+from fmpy.fmi2 import FMU2Slave
 from fmpy.validation import validate_fmu
 
+from fmu_log import Capture
 from fmu_models import Interface
 
 OUTPUTS = ["sensor.ax", "sensor.ay", "sensor.az", "rms.x", "rms.y", "rms.z", "rms.objective"]
@@ -203,16 +202,8 @@ def test_bad_values_raise_and_the_logger_names_them(any_fmu):
     ranged = model.first_ranged_parameter()
     md, slave = slave_of(any_fmu, "errors")
     vr = {v.name: v.valueReference for v in md.modelVariables}
-    messages = []
-
-    def logger(component_environment, instance_name, status, category, message):
-        messages.append((instance_name.decode(), status, category.decode(), message.decode()))
-
-    callbacks = fmi2CallbackFunctions()
-    callbacks.logger = fmi2CallbackLoggerTYPE(logger)
-    # FMPy's C proxy formats the variadic message before calling Python.
-    addLoggerProxy(byref(callbacks))
-    slave.instantiate(callbacks=callbacks)
+    log = Capture()
+    slave.instantiate(callbacks=log.callbacks)
     slave.setupExperiment(startTime=0.0)
     slave.enterInitializationMode()
     raised = False
@@ -222,7 +213,7 @@ def test_bad_values_raise_and_the_logger_names_them(any_fmu):
         raised = True
     assert raised
     prefix = f"fmi2SetReal: {ranged.name} = NaN is out of range: valid is ["
-    assert any(m[:3] == ("errors", 3, "logStatusError") and m[3].startswith(prefix) for m in messages), messages
+    assert any((m.instance, m.status, m.category) == ("errors", 3, "logStatusError") and m.text.startswith(prefix) for m in log.messages), log.messages
     inside = float(ranged.start) * 1.01 if float(ranged.start) * 1.01 <= float(ranged.max) else float(ranged.start)
     slave.setReal([vr[ranged.name]], [inside])
     slave.exitInitializationMode()
@@ -235,11 +226,8 @@ def test_bad_values_raise_and_the_logger_names_them(any_fmu):
 def test_compressor_refuses_a_closing_index_out_of_range(fmu):
     md, slave = slave_of(fmu, "percent")
     vr = {v.name: v.valueReference for v in md.modelVariables}
-    messages = []
-    callbacks = fmi2CallbackFunctions()
-    callbacks.logger = fmi2CallbackLoggerTYPE(lambda env, inst, status, cat, msg: messages.append(msg.decode()))
-    addLoggerProxy(byref(callbacks))
-    slave.instantiate(callbacks=callbacks)
+    log = Capture()
+    slave.instantiate(callbacks=log.callbacks)
     slave.setupExperiment(startTime=0.0)
     slave.enterInitializationMode()
     raised = False
@@ -247,5 +235,5 @@ def test_compressor_refuses_a_closing_index_out_of_range(fmu):
         slave.setReal([vr["spring.xi"]], [150.0])
     except Exception:
         raised = True
-    assert raised and any("spring.xi = 150 is out of range: valid is [0.15, 20]" in m for m in messages), messages
+    assert raised and any("spring.xi = 150 is out of range: valid is [0.15, 20]" in t for t in log.texts), log.texts
     slave.freeInstance()

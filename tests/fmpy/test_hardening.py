@@ -5,26 +5,15 @@ different step patterns; every test runs for every model (`any_fmu`)."""
 import ctypes
 import os
 import random
-from ctypes import POINTER, byref, c_double, c_size_t, c_uint, c_void_p
+from ctypes import POINTER, c_double, c_size_t, c_uint, c_void_p
 
 import pytest
 from fmpy import extract, read_model_description
 from fmpy.fmi1 import FMICallException
-from fmpy.fmi2 import FMU2Slave, fmi2CallbackFunctions, fmi2CallbackLoggerTYPE
-from fmpy.logging import addLoggerProxy
+from fmpy.fmi2 import FMU2Slave
 
+from fmu_log import Capture
 from fmu_models import Interface
-
-
-def logging_callbacks(messages):
-    """Callbacks whose logger appends to `messages`. FMPy's logger proxy keeps
-    one process-wide pointer to the last Python logger it wrapped, so each
-    instance gets callbacks that are registered last and kept alive with it
-    (the default callbacks would log through a logger another test freed)."""
-    callbacks = fmi2CallbackFunctions()
-    callbacks.logger = fmi2CallbackLoggerTYPE(lambda env, inst, status, cat, msg: messages.append(msg.decode()))
-    addLoggerProxy(byref(callbacks))
-    return callbacks
 
 
 def started(fmu, name, integers=()):
@@ -32,8 +21,8 @@ def started(fmu, name, integers=()):
     vr = {v.name: v.valueReference for v in md.modelVariables}
     s = FMU2Slave(guid=md.guid, unzipDirectory=extract(fmu),
                   modelIdentifier=md.coSimulation.modelIdentifier, instanceName=name)
-    s.messages = []
-    s.instantiate(callbacks=logging_callbacks(s.messages))
+    s.log = Capture()
+    s.instantiate(callbacks=s.log.callbacks)
     s.setupExperiment(startTime=0.0)
     s.enterInitializationMode()
     for key, value in integers:
@@ -100,8 +89,8 @@ def test_every_sampled_bit_flip_of_a_state_is_refused(any_fmu):
         bad[bit // 8] ^= 1 << (bit % 8)
         with pytest.raises(FMICallException):
             s.deSerializeFMUstate(bytes(bad))
-    assert len(s.messages) == len(bits)
-    assert all("fmi2DeSerializeFMUstate" in m for m in s.messages)
+    assert len(s.log.messages) == len(bits)
+    assert all("fmi2DeSerializeFMUstate" in t for t in s.log.texts)
     assert s.getReal(watched) == before
     s.setFMUstate(s.deSerializeFMUstate(good))
     s.doStep(0.1, 1e-3)
@@ -132,15 +121,14 @@ def test_huge_counts_are_refused_before_any_array_is_read(any_fmu):
     lib.fmi2SetReal.argtypes = [c_void_p, POINTER(c_uint), c_size_t, POINTER(c_double)]
     lib.fmi2EnterInitializationMode.argtypes = [c_void_p]
     lib.fmi2FreeInstance.argtypes = [c_void_p]
-    messages = []
-    callbacks = logging_callbacks(messages)
+    log = Capture()
     guid = md.guid.encode()
-    c = lib.fmi2Instantiate(b"counts", 1, guid, None, ctypes.cast(byref(callbacks), c_void_p), 0, 0)
+    c = lib.fmi2Instantiate(b"counts", 1, guid, None, log.pointer(), 0, 0)
     lib.fmi2EnterInitializationMode(c)
     vr = (c_uint * 1)(1)
     value = (c_double * 1)(0.0)
     for n in [2 ** 32, 2 ** 64 - 1]:
         assert lib.fmi2GetReal(c, vr, n, value) == 3
         assert lib.fmi2SetReal(c, vr, n, value) == 3
-    assert any("nvr = 4294967296 exceeds the" in m for m in messages), messages
+    assert any("nvr = 4294967296 exceeds the" in t for t in log.texts), log.texts
     lib.fmi2FreeInstance(c)
