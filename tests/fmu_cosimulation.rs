@@ -122,6 +122,81 @@ fn state_round_trip_gives_bit_identical_continuation() {
     }
 }
 
+/// Steps n0..n0 + steps with the inputs left alone, every real output as
+/// bits after each.
+fn undriven_bits(model: &Model, inst: &mut InstanceCS, n0: usize, steps: usize) -> Vec<Vec<u64>> {
+    let outputs = model.real_outputs();
+    (n0..n0 + steps)
+        .map(|n| {
+            inst.do_step(n as f64 * H, H, true)
+                .unwrap_or_else(|e| panic!("{}: step {n}: {e:?}", model.id()));
+            model.bits(inst, &outputs)
+        })
+        .collect()
+}
+
+#[test]
+fn a_state_saved_on_the_periodic_steady_state_continues_bit_for_bit() {
+    // Started periodic with the inputs left alone, a crank-driven model
+    // keeps its state as the periodic solution alone (the fast path that
+    // stores no state vector): saving there and restoring, in the same
+    // instance or a fresh one, continues with the same bits.
+    let driven = models()
+        .into_iter()
+        .filter(|m| m.names_where(|v| v.name == "start.mode").len() == 1);
+    let mut tried = 0;
+    for model in driven {
+        tried += 1;
+        let import = model.import();
+        let mut inst = model.started(&import, &model.name("periodic-state"), &[]);
+        undriven_bits(model, &mut inst, 0, 100);
+        let saved = inst.get_fmu_state().unwrap();
+        let bytes = inst.serialize_fmu_state(&saved).unwrap();
+        let reference = undriven_bits(model, &mut inst, 100, 100);
+        FmiStatus::ok(inst.set_fmu_state(&saved)).unwrap();
+        assert_eq!(
+            undriven_bits(model, &mut inst, 100, 100),
+            reference,
+            "{}",
+            model.id()
+        );
+        let mut other = import
+            .instantiate_cs(&model.name("periodic-state-other"), false, false)
+            .unwrap();
+        let restored = other.deserialize_fmu_state(&bytes).unwrap();
+        FmiStatus::ok(other.set_fmu_state(&restored)).unwrap();
+        assert_eq!(
+            undriven_bits(model, &mut other, 100, 100),
+            reference,
+            "{}",
+            model.id()
+        );
+        // And the periodic start is the steady state: the sensor's
+        // accelerations a crank turn apart agree (to rounding).
+        let turn = (1.0 / (model.get(&mut inst, &["crank.speed"])[0] * H)).round() as usize;
+        let outputs = model.real_outputs();
+        let at = |k: usize, i: usize| f64::from_bits(reference[k][i]);
+        for (i, name) in outputs.iter().enumerate() {
+            if !name.starts_with("sensor.") {
+                continue;
+            }
+            let peak = (0..reference.len())
+                .map(|k| at(k, i).abs())
+                .fold(0.0, f64::max);
+            let drift = (at(2 * turn, i) - at(turn, i)).abs();
+            assert!(
+                drift <= 1e-9 * peak,
+                "{}: {name}: {drift} of {peak}",
+                model.id()
+            );
+        }
+    }
+    assert!(
+        tried >= 2,
+        "CompressorSuspension and CompressorInShell start periodic"
+    );
+}
+
 #[test]
 fn a_state_of_one_model_is_refused_by_another() {
     let all = models();

@@ -60,7 +60,7 @@ fn the_plan_steps_the_state_outputs_first_and_sets_the_shell_before_the_compress
     // The drive's speed and the shell's motion are states: they step first.
     assert!(position(&plan.step_order, drive) < position(&plan.step_order, compressor));
     assert!(position(&plan.step_order, shell) < position(&plan.step_order, compressor));
-    assert_eq!(plan.links.len(), 1 + 6 + 12);
+    assert_eq!(plan.links.len(), 2 + 6 + 12);
     assert!(plan
         .links
         .iter()
@@ -117,11 +117,14 @@ fn extrapolating_schemes_converge_at_second_order_as_the_study_predicts() {
 }
 
 #[test]
-fn holding_the_crank_speed_loses_the_crank_acceleration_force() {
-    // Jacobi without extrapolation holds crank.speed over each step, so the
-    // compressor sees no crank acceleration, at any step: the start's
-    // cabinet force RMS does not converge to the reference (docs/cosim.md),
-    // while the shell's peak acceleration converges at first order.
+fn plain_jacobi_converges_at_first_order_with_the_crank_rate_connected() {
+    // Jacobi without extrapolation holds the shell motion and the load over
+    // each step and sets no input derivative, so the compressor's speed
+    // ramps at the connected crank.speedRate: both the start's cabinet force
+    // RMS and the shell's peak acceleration converge at first order
+    // (docs/cosim.md). A zero derivative for the held crank.speed would drop
+    // the crank acceleration's force and leave the cabinet force 18 % off at
+    // every step.
     let e = errors(
         Scheme {
             algorithm: Algorithm::Jacobi,
@@ -129,11 +132,11 @@ fn holding_the_crank_speed_loses_the_crank_acceleration_force() {
         },
         &[1e-3, 5e-4, 2.5e-4],
     );
-    for (cabinet, _) in &e {
-        assert!(*cabinet > 0.1, "{e:?}");
+    assert!(e[0].0 < 0.01, "{e:?}");
+    for pick in [|e: &(f64, f64)| e.0, |e: &(f64, f64)| e.1] {
+        let order = (pick(&e[1]) / pick(&e[2])).log2();
+        assert!((0.7..1.3).contains(&order), "{e:?}");
     }
-    let order = (e[1].1 / e[2].1).log2();
-    assert!((0.7..1.3).contains(&order), "{e:?}");
 }
 
 /// A copy of the package's files in a folder, with `edit` applied to its `.ssd`.

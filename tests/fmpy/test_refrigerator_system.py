@@ -7,12 +7,12 @@ solution (docs/cosim.md):
 * libcosim (libcosimpy) and FMPy's simulate_ssp run the package unchanged.
   Both step Jacobi and hold the inputs over each step, as the Rust master's
   `--algorithm jacobi` without extrapolation does, but pass direct
-  feedthrough outputs on as read after the step: they agree with each
-  other to rounding, with the Rust Jacobi up to that lag, and their error
-  against the reference is the one their own convergence shows (first
-  order in the shell's peak acceleration; the start's cabinet force does
-  not converge, as holding crank.speed loses the crank acceleration's
-  force).
+  feedthrough outputs on as read after the step. The package connects the
+  drive's crank.speedRate, so the compressor still follows the crank's
+  acceleration: their error against the reference converges at first order
+  (cabinet force RMS and shell peak acceleration), and the two engines
+  converge to each other at first order (FMPy's first step starts from
+  connectors at zero).
 
 FMPy does not apply the package's parameter bindings (it ignores them
 silently): the test passes the same values as its `parameter_set`, as
@@ -189,10 +189,10 @@ def engine_runs():
     return {name: {h: run(h) for h in ENGINE_STEPS} for name, run in ENGINES.items()}
 
 
-def close(a, b, what):
-    """Equal to 1e-9 of each column's largest magnitude (a zero column exactly)."""
+def largest_difference(a, b):
+    """The largest difference of two runs relative to each column's peak."""
     scale = np.maximum(np.abs(b).max(axis=0), 1e-300)
-    assert (np.abs(a - b) <= 1e-9 * scale).all(), (what, np.abs(a - b).max(axis=0) / scale)
+    return (np.abs(a - b).max(axis=0) / scale).max()
 
 
 @pytest.mark.parametrize("engine", list(ENGINES))
@@ -205,14 +205,17 @@ def test_each_engine_runs_the_package_and_has_the_error_its_scheme_predicts(engi
     # Both engines pass the compressor's base.* to the shell as read right
     # after the step, before the compressor's new shell.* inputs are set (a
     # stale direct feedthrough), where the Rust master sets those first; and
-    # they read the shell's sensor acceleration before its new load. So they
-    # are the same scheme up to that lag: the cabinet force RMS error is the
-    # Rust Jacobi's to 5 % (about 19 %, not converging, as holding
-    # crank.speed drops the crank acceleration's force) ...
+    # they read the shell's sensor acceleration before its new load. Neither
+    # sets input derivatives, but the package connects crank.speedRate, so
+    # the compressor follows the drive's acceleration over each step: the
+    # cabinet force RMS error converges at first order like the Rust
+    # Jacobi's, below 1 % at 1 ms ...
     got = {h: errors(metrics(*mine[h]), reference_metrics(reference, h)) for h in mine}
     rust_got = errors(metrics(rust_time, rust_rows), reference_metrics(reference, H))
-    assert abs(got[H][0] - rust_got[0]) <= 0.05 * rust_got[0], (got[H], rust_got)
-    assert all(e[0] > 0.1 for e in got.values()), got
+    print(f"{engine}: errors (cabinet RMS, shell peak) {got}; Rust Jacobi at 1 ms {rust_got}")
+    assert got[H][0] < 0.01 and rust_got[0] < 0.01, (got, rust_got)
+    c025, c0125 = (got[h][0] for h in (2.5e-4, 1.25e-4))
+    assert 0.8 <= math.log2(c025 / c0125) <= 1.3, got
     # ... and the shell's peak converges at first order once the step is
     # fine enough (at 1 ms the load's lag still shapes it): the 0.5 ms error
     # is what the two finer steps' observed order predicts, to 15 %.
@@ -221,10 +224,14 @@ def test_each_engine_runs_the_package_and_has_the_error_its_scheme_predicts(engi
     assert 0.8 <= order <= 1.3, got
     predicted = e025 * 2**order
     assert abs(e05 - predicted) <= 0.15 * predicted, (got, predicted)
-    print(f"{engine}: errors (cabinet RMS, shell peak) {got}")
 
 
-def test_libcosim_and_fmpy_agree_with_each_other(engine_runs):
+def test_libcosim_and_fmpy_converge_to_each_other_at_first_order(engine_runs):
+    # They run the same Jacobi but start differently: FMPy applies the
+    # connections only after each step, from connectors at zero, so its
+    # first step sees neither the drive's start rate (crank.speedRate) nor
+    # any other initial output. That difference falls with the step.
+    differences = []
     for h in ENGINE_STEPS:
         (ta, a), (tb, b) = engine_runs["libcosim"][h], engine_runs["fmpy"][h]
         # FMPy steps while its summed time is below the stop time: rounding
@@ -233,4 +240,8 @@ def test_libcosim_and_fmpy_agree_with_each_other(engine_runs):
         assert abs(len(ta) - len(tb)) <= 1 and n >= round(STOP / h)
         (ta, a), (tb, b) = (ta[:n], a[:n]), (tb[:n], b[:n])
         assert np.allclose(ta, tb, rtol=0, atol=1e-9)
-        close(a, b, f"libcosim and FMPy at {h} s")
+        differences.append(largest_difference(a, b))
+    print(f"libcosim - FMPy, largest difference per column peak: {differences}")
+    assert differences[0] < 0.05, differences
+    for coarse, fine in zip(differences, differences[1:]):
+        assert 0.8 <= math.log2(coarse / fine) <= 1.3, differences

@@ -118,7 +118,14 @@ struct Node<'p> {
     input_vrs: Vec<u32>,
     feeds: Vec<Feed>,
     values: Vec<f64>,
-    rates: Vec<f64>,
+    /// Each input's slope over the next step; `None` when nothing tells it
+    /// (a held input gets no derivative, so the FMU holds it or follows
+    /// what it knows itself, as the compressor's speed follows
+    /// `crank.speedRate`).
+    rates: Vec<Option<f64>>,
+    /// The inputs with a slope and their slopes, for `fmi2SetRealInputDerivatives`.
+    sloped_vrs: Vec<u32>,
+    sloped_rates: Vec<f64>,
     interpolates: bool,
     /// Whether a connected output depends directly on a connected input.
     feeds_through: bool,
@@ -219,6 +226,8 @@ impl<'p> CoSimulation<'p> {
                 feeds: Vec::new(),
                 values: Vec::new(),
                 rates: Vec::new(),
+                sloped_vrs: Vec::new(),
+                sloped_rates: Vec::new(),
                 interpolates: fmu.info.can("canInterpolateInputs"),
                 feeds_through: plan.feeds_through[k],
                 stepped: false,
@@ -242,7 +251,7 @@ impl<'p> CoSimulation<'p> {
                 offset: l.offset,
             });
             node.values.push(0.0);
-            node.rates.push(0.0);
+            node.rates.push(None);
         }
         Ok(CoSimulation {
             package,
@@ -386,17 +395,17 @@ impl<'p> CoSimulation<'p> {
         for (rate, feed) in node.rates.iter_mut().zip(&node.feeds) {
             let source = sources.get(feed.source);
             let slope = if source.stepped {
-                (source.next[feed.slot] - source.now[feed.slot]) / h
+                Some((source.next[feed.slot] - source.now[feed.slot]) / h)
             } else if !extrapolate {
-                0.0
+                None
             } else if source.serves_derivatives {
-                source.slopes[feed.slot]
+                Some(source.slopes[feed.slot])
             } else if last_h > 0.0 {
-                (source.now[feed.slot] - source.last[feed.slot]) / last_h
+                Some((source.now[feed.slot] - source.last[feed.slot]) / last_h)
             } else {
-                0.0
+                None
             };
-            *rate = feed.factor * slope;
+            *rate = slope.map(|slope| feed.factor * slope);
         }
     }
 
@@ -413,13 +422,23 @@ impl<'p> CoSimulation<'p> {
         let node = &mut self.nodes[k];
         if !node.input_vrs.is_empty() {
             if node.interpolates {
-                node.session
-                    .set_input_derivatives(&node.input_vrs, &node.rates)
-                    .map_err(in_component(&node.name))?;
+                node.sloped_vrs.clear();
+                node.sloped_rates.clear();
+                for (vr, rate) in node.input_vrs.iter().zip(&node.rates) {
+                    if let Some(rate) = rate {
+                        node.sloped_vrs.push(*vr);
+                        node.sloped_rates.push(*rate);
+                    }
+                }
+                if !node.sloped_vrs.is_empty() {
+                    node.session
+                        .set_input_derivatives(&node.sloped_vrs, &node.sloped_rates)
+                        .map_err(in_component(&node.name))?;
+                }
             } else {
                 // Without interpolation the input takes the value the slope leads to.
                 for (value, rate) in node.values.iter_mut().zip(&node.rates) {
-                    *value += rate * h;
+                    *value += rate.unwrap_or(0.0) * h;
                 }
                 node.session
                     .set_reals(&node.input_vrs, &node.values)

@@ -96,7 +96,7 @@ pub const REFRIGERATOR: SystemLayout = SystemLayout {
         ComponentLayout {
             name: "drive",
             model: "CompressorDrive",
-            observed: &["crank.speedRate"],
+            observed: &[],
         },
         ComponentLayout {
             name: "compressor",
@@ -127,13 +127,24 @@ pub const REFRIGERATOR: SystemLayout = SystemLayout {
         },
     ],
     connections: &[
-        ("drive", &["crank.speed"], "compressor", &["crank.speed"]),
+        // The rate too: Model Exchange has no input derivatives, and a
+        // Co-Simulation master without them (libcosim, FMPy) would otherwise
+        // hold the speed over each step.
+        (
+            "drive",
+            &["crank.speed", "crank.speedRate"],
+            "compressor",
+            &["crank.speed", "crank.speedRate"],
+        ),
         ("compressor", &BASE, "shell", &LOAD),
         ("shell", &SHELL_MOTION, "compressor", &SHELL_MOTION),
     ],
     stop_time: 9.0,
     step: 1e-3,
-    input_starts: &[("compressor", "crank.speed", 0.0)],
+    input_starts: &[
+        ("compressor", "crank.speed", 0.0),
+        ("compressor", "crank.speedRate", 0.0),
+    ],
 };
 
 const SSD: &str = "http://ssp-standard.org/SSP1/SystemStructureDescription";
