@@ -142,7 +142,7 @@ fn a_state_saved_on_the_periodic_steady_state_continues_bit_for_bit() {
     // stores no state vector): saving there and restoring, in the same
     // instance or a fresh one, continues with the same bits.
     let driven = models()
-        .into_iter()
+        .iter()
         .filter(|m| m.names_where(|v| v.name == "start.mode").len() == 1);
     let mut tried = 0;
     for model in driven {
