@@ -107,6 +107,14 @@ fn write<V: Copy + PartialEq + 'static>(
     guid: &str,
 ) -> io::Result<String> {
     let capabilities = interface.capabilities;
+    // Value references stay the table's indices; the declaration order
+    // puts each state before its derivative, and the indices follow it.
+    let order = structure.declaration_order(interface.variables.len());
+    let mut position = vec![0; order.len()];
+    for (declared, index) in order.iter().enumerate() {
+        position[*index] = declared;
+    }
+    let structure = &structure.renumbered(&position);
     let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
     w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
     let derivative_order = capabilities.max_output_derivative_order.to_string();
@@ -157,8 +165,9 @@ fn write<V: Copy + PartialEq + 'static>(
                 .write_empty()?;
             w.create_element("ModelVariables")
                 .write_inner_content(|w| {
-                    for (index, v) in interface.variables.iter().enumerate() {
-                        write_variable(w, index, v, structure.derivative_of(index))?;
+                    for (declared, index) in order.iter().enumerate() {
+                        let v = &interface.variables[*index];
+                        write_variable(w, *index, v, structure.derivative_of(declared))?;
                     }
                     Ok(())
                 })?;
@@ -230,11 +239,11 @@ fn write_types(w: &mut Writer<Vec<u8>>, enumerations: &[&Enumeration]) -> io::Re
 
 fn write_variable<S: 'static>(
     w: &mut Writer<Vec<u8>>,
-    index: usize,
+    value_reference: usize,
     v: &Variable<S>,
     derivative_of: Option<usize>,
 ) -> io::Result<()> {
-    let reference = index.to_string();
+    let reference = value_reference.to_string();
     let mut element = w
         .create_element("ScalarVariable")
         .with_attribute(("name", v.name))

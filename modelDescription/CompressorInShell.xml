@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="CompressorInShell" guid="{684bcba7-329e-d491-cd83-4843ccad16c8}" description="Hermetic refrigerator compressor on four helical springs in its shell on four rubber grommets to the cabinet: the coupled 12-DoF system, slider-crank and unbalance excitation, exact linear time integration" generationTool="compressor-suspension build.rs" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="CompressorInShell" guid="{04ddd997-fe4c-ee6d-2143-6262eec6fcf7}" description="Hermetic refrigerator compressor on four helical springs in its shell on four rubber grommets to the cabinet: the coupled 12-DoF system, slider-crank and unbalance excitation, exact linear time integration" generationTool="compressor-suspension build.rs" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="CompressorInShell" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" completedIntegratorStepNotNeeded="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="CompressorInShell" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -382,59 +382,59 @@
     <ScalarVariable name="sensor.az" valueReference="83" description="Sensor acceleration along Z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="cg.ax" valueReference="84" description="CG acceleration along X" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s2" derivative="97"/>
-    </ScalarVariable>
-    <ScalarVariable name="cg.ay" valueReference="85" description="CG acceleration along Y" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s2" derivative="98"/>
-    </ScalarVariable>
-    <ScalarVariable name="cg.az" valueReference="86" description="CG acceleration along Z" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s2" derivative="99"/>
-    </ScalarVariable>
-    <ScalarVariable name="cg.alphaX" valueReference="87" description="Angular acceleration about X" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s2" derivative="100"/>
-    </ScalarVariable>
-    <ScalarVariable name="cg.alphaY" valueReference="88" description="Angular acceleration about Y" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s2" derivative="101"/>
-    </ScalarVariable>
-    <ScalarVariable name="cg.alphaZ" valueReference="89" description="Angular acceleration about Z" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s2" derivative="102"/>
-    </ScalarVariable>
     <ScalarVariable name="cg.x" valueReference="90" description="CG displacement along X from static equilibrium" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="cg.vx" valueReference="96" description="CG velocity along X" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="mm/s" derivative="85"/>
+    </ScalarVariable>
+    <ScalarVariable name="cg.ax" valueReference="84" description="CG acceleration along X" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="86"/>
     </ScalarVariable>
     <ScalarVariable name="cg.y" valueReference="91" description="CG displacement along Y from static equilibrium" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
+    <ScalarVariable name="cg.vy" valueReference="97" description="CG velocity along Y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="mm/s" derivative="88"/>
+    </ScalarVariable>
+    <ScalarVariable name="cg.ay" valueReference="85" description="CG acceleration along Y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="89"/>
+    </ScalarVariable>
     <ScalarVariable name="cg.z" valueReference="92" description="CG displacement along Z from static equilibrium" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="cg.vz" valueReference="98" description="CG velocity along Z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="mm/s" derivative="91"/>
+    </ScalarVariable>
+    <ScalarVariable name="cg.az" valueReference="86" description="CG acceleration along Z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="92"/>
     </ScalarVariable>
     <ScalarVariable name="cg.phi" valueReference="93" description="Rotation about X" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
+    <ScalarVariable name="cg.omegaX" valueReference="99" description="Angular velocity about X" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="94"/>
+    </ScalarVariable>
+    <ScalarVariable name="cg.alphaX" valueReference="87" description="Angular acceleration about X" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="95"/>
+    </ScalarVariable>
     <ScalarVariable name="cg.theta" valueReference="94" description="Rotation about Y" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="cg.omegaY" valueReference="100" description="Angular velocity about Y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="97"/>
+    </ScalarVariable>
+    <ScalarVariable name="cg.alphaY" valueReference="88" description="Angular acceleration about Y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="98"/>
     </ScalarVariable>
     <ScalarVariable name="cg.psi" valueReference="95" description="Rotation about Z" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="cg.vx" valueReference="96" description="CG velocity along X" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s" displayUnit="mm/s" derivative="91"/>
-    </ScalarVariable>
-    <ScalarVariable name="cg.vy" valueReference="97" description="CG velocity along Y" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s" displayUnit="mm/s" derivative="92"/>
-    </ScalarVariable>
-    <ScalarVariable name="cg.vz" valueReference="98" description="CG velocity along Z" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s" displayUnit="mm/s" derivative="93"/>
-    </ScalarVariable>
-    <ScalarVariable name="cg.omegaX" valueReference="99" description="Angular velocity about X" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s" derivative="94"/>
-    </ScalarVariable>
-    <ScalarVariable name="cg.omegaY" valueReference="100" description="Angular velocity about Y" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s" derivative="95"/>
-    </ScalarVariable>
     <ScalarVariable name="cg.omegaZ" valueReference="101" description="Angular velocity about Z" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s" derivative="96"/>
+      <Real unit="rad/s" derivative="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="cg.alphaZ" valueReference="89" description="Angular acceleration about Z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="101"/>
     </ScalarVariable>
     <ScalarVariable name="base.Fx" valueReference="102" description="Force on the shell through the springs along X" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
@@ -640,39 +640,39 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="82" dependencies="38 91 92 93 94 95 96 97 98 99 100 101 102 115 116 117 118 119 120 121 122 123 124 125 126 143 150"/>
-      <Unknown index="83" dependencies="38 91 92 93 94 95 96 97 98 99 100 101 102 115 116 117 118 119 120 121 122 123 124 125 126 143 150"/>
-      <Unknown index="84" dependencies="38 91 92 93 94 95 96 97 98 99 100 101 102 115 116 117 118 119 120 121 122 123 124 125 126 143 150"/>
-      <Unknown index="85" dependencies="38 91 92 93 94 95 96 97 98 99 100 101 102 115 116 117 118 119 120 121 122 123 124 125 126 143 150"/>
-      <Unknown index="86" dependencies="38 91 92 93 94 95 96 97 98 99 100 101 102 115 116 117 118 119 120 121 122 123 124 125 126 143 150"/>
-      <Unknown index="87" dependencies="38 91 92 93 94 95 96 97 98 99 100 101 102 115 116 117 118 119 120 121 122 123 124 125 126 143 150"/>
-      <Unknown index="88" dependencies="38 91 92 93 94 95 96 97 98 99 100 101 102 115 116 117 118 119 120 121 122 123 124 125 126 143 150"/>
-      <Unknown index="89" dependencies="38 91 92 93 94 95 96 97 98 99 100 101 102 115 116 117 118 119 120 121 122 123 124 125 126 143 150"/>
-      <Unknown index="90" dependencies="38 91 92 93 94 95 96 97 98 99 100 101 102 115 116 117 118 119 120 121 122 123 124 125 126 143 150"/>
+      <Unknown index="82" dependencies="38 85 86 88 89 91 92 94 95 97 98 100 101 115 116 117 118 119 120 121 122 123 124 125 126 143 150"/>
+      <Unknown index="83" dependencies="38 85 86 88 89 91 92 94 95 97 98 100 101 115 116 117 118 119 120 121 122 123 124 125 126 143 150"/>
+      <Unknown index="84" dependencies="38 85 86 88 89 91 92 94 95 97 98 100 101 115 116 117 118 119 120 121 122 123 124 125 126 143 150"/>
+      <Unknown index="85" dependencies=""/>
+      <Unknown index="86" dependencies=""/>
+      <Unknown index="87" dependencies="38 85 86 88 89 91 92 94 95 97 98 100 101 115 116 117 118 119 120 121 122 123 124 125 126 143 150"/>
+      <Unknown index="88" dependencies=""/>
+      <Unknown index="89" dependencies=""/>
+      <Unknown index="90" dependencies="38 85 86 88 89 91 92 94 95 97 98 100 101 115 116 117 118 119 120 121 122 123 124 125 126 143 150"/>
       <Unknown index="91" dependencies=""/>
       <Unknown index="92" dependencies=""/>
-      <Unknown index="93" dependencies=""/>
+      <Unknown index="93" dependencies="38 85 86 88 89 91 92 94 95 97 98 100 101 115 116 117 118 119 120 121 122 123 124 125 126 143 150"/>
       <Unknown index="94" dependencies=""/>
       <Unknown index="95" dependencies=""/>
-      <Unknown index="96" dependencies=""/>
+      <Unknown index="96" dependencies="38 85 86 88 89 91 92 94 95 97 98 100 101 115 116 117 118 119 120 121 122 123 124 125 126 143 150"/>
       <Unknown index="97" dependencies=""/>
       <Unknown index="98" dependencies=""/>
-      <Unknown index="99" dependencies=""/>
+      <Unknown index="99" dependencies="38 85 86 88 89 91 92 94 95 97 98 100 101 115 116 117 118 119 120 121 122 123 124 125 126 143 150"/>
       <Unknown index="100" dependencies=""/>
       <Unknown index="101" dependencies=""/>
-      <Unknown index="102" dependencies=""/>
-      <Unknown index="103" dependencies="91 92 93 94 95 96 97 98 99 100 101 102 115 116 117 118 119 120 121 122 123 124 125 126"/>
-      <Unknown index="104" dependencies="91 92 93 94 95 96 97 98 99 100 101 102 115 116 117 118 119 120 121 122 123 124 125 126"/>
-      <Unknown index="105" dependencies="91 92 93 94 95 96 97 98 99 100 101 102 115 116 117 118 119 120 121 122 123 124 125 126"/>
-      <Unknown index="106" dependencies="91 92 93 94 95 96 97 98 99 100 101 102 115 116 117 118 119 120 121 122 123 124 125 126"/>
-      <Unknown index="107" dependencies="91 92 93 94 95 96 97 98 99 100 101 102 115 116 117 118 119 120 121 122 123 124 125 126"/>
-      <Unknown index="108" dependencies="91 92 93 94 95 96 97 98 99 100 101 102 115 116 117 118 119 120 121 122 123 124 125 126"/>
+      <Unknown index="102" dependencies="38 85 86 88 89 91 92 94 95 97 98 100 101 115 116 117 118 119 120 121 122 123 124 125 126 143 150"/>
+      <Unknown index="103" dependencies="85 86 88 89 91 92 94 95 97 98 100 101 115 116 117 118 119 120 121 122 123 124 125 126"/>
+      <Unknown index="104" dependencies="85 86 88 89 91 92 94 95 97 98 100 101 115 116 117 118 119 120 121 122 123 124 125 126"/>
+      <Unknown index="105" dependencies="85 86 88 89 91 92 94 95 97 98 100 101 115 116 117 118 119 120 121 122 123 124 125 126"/>
+      <Unknown index="106" dependencies="85 86 88 89 91 92 94 95 97 98 100 101 115 116 117 118 119 120 121 122 123 124 125 126"/>
+      <Unknown index="107" dependencies="85 86 88 89 91 92 94 95 97 98 100 101 115 116 117 118 119 120 121 122 123 124 125 126"/>
+      <Unknown index="108" dependencies="85 86 88 89 91 92 94 95 97 98 100 101 115 116 117 118 119 120 121 122 123 124 125 126"/>
       <Unknown index="109" dependencies="1 152"/>
       <Unknown index="110" dependencies="1 153"/>
       <Unknown index="111" dependencies="1 154"/>
       <Unknown index="112" dependencies="1 152 153 154"/>
       <Unknown index="113" dependencies="150"/>
-      <Unknown index="114" dependencies="91 92 93 94 95 96"/>
+      <Unknown index="114" dependencies="85 88 91 94 97 100"/>
       <Unknown index="115" dependencies=""/>
       <Unknown index="116" dependencies=""/>
       <Unknown index="117" dependencies=""/>
@@ -685,9 +685,9 @@
       <Unknown index="124" dependencies=""/>
       <Unknown index="125" dependencies=""/>
       <Unknown index="126" dependencies=""/>
-      <Unknown index="127" dependencies="91 92 93 94 95 96 97 98 99 100 101 102 115 116 117 118 119 120 121 122 123 124 125 126"/>
-      <Unknown index="128" dependencies="91 92 93 94 95 96 97 98 99 100 101 102 115 116 117 118 119 120 121 122 123 124 125 126"/>
-      <Unknown index="129" dependencies="91 92 93 94 95 96 97 98 99 100 101 102 115 116 117 118 119 120 121 122 123 124 125 126"/>
+      <Unknown index="127" dependencies="85 86 88 89 91 92 94 95 97 98 100 101 115 116 117 118 119 120 121 122 123 124 125 126"/>
+      <Unknown index="128" dependencies="85 86 88 89 91 92 94 95 97 98 100 101 115 116 117 118 119 120 121 122 123 124 125 126"/>
+      <Unknown index="129" dependencies="85 86 88 89 91 92 94 95 97 98 100 101 115 116 117 118 119 120 121 122 123 124 125 126"/>
       <Unknown index="130" dependencies="115 116 117 118 119 120 121 122 123 124 125 126"/>
       <Unknown index="131" dependencies="115 116 117 118 119 120 121 122 123 124 125 126"/>
       <Unknown index="132" dependencies="115 116 117 118 119 120 121 122 123 124 125 126"/>
@@ -701,42 +701,42 @@
       <Unknown index="140" dependencies="1 159"/>
       <Unknown index="141" dependencies="1 160"/>
       <Unknown index="142" dependencies="1 155 156 157"/>
-      <Unknown index="144" dependencies="91 92 93 94 95 96 97 98 99 100 101 102 115 116 117 118 119 120 121 122 123 124 125 126"/>
-      <Unknown index="145" dependencies="91 92 93 94 95 96 97 98 99 100 101 102 115 116 117 118 119 120 121 122 123 124 125 126"/>
-      <Unknown index="146" dependencies="91 92 93 94 95 96 97 98 99 100 101 102 115 116 117 118 119 120 121 122 123 124 125 126"/>
-      <Unknown index="147" dependencies="91 92 93 94 95 96 97 98 99 100 101 102 115 116 117 118 119 120 121 122 123 124 125 126"/>
-      <Unknown index="148" dependencies="91 92 93 94 95 96 97 98 99 100 101 102 115 116 117 118 119 120 121 122 123 124 125 126"/>
-      <Unknown index="149" dependencies="91 92 93 94 95 96 97 98 99 100 101 102 115 116 117 118 119 120 121 122 123 124 125 126"/>
+      <Unknown index="144" dependencies="85 86 88 89 91 92 94 95 97 98 100 101 115 116 117 118 119 120 121 122 123 124 125 126"/>
+      <Unknown index="145" dependencies="85 86 88 89 91 92 94 95 97 98 100 101 115 116 117 118 119 120 121 122 123 124 125 126"/>
+      <Unknown index="146" dependencies="85 86 88 89 91 92 94 95 97 98 100 101 115 116 117 118 119 120 121 122 123 124 125 126"/>
+      <Unknown index="147" dependencies="85 86 88 89 91 92 94 95 97 98 100 101 115 116 117 118 119 120 121 122 123 124 125 126"/>
+      <Unknown index="148" dependencies="85 86 88 89 91 92 94 95 97 98 100 101 115 116 117 118 119 120 121 122 123 124 125 126"/>
+      <Unknown index="149" dependencies="85 86 88 89 91 92 94 95 97 98 100 101 115 116 117 118 119 120 121 122 123 124 125 126"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="97" dependencies="97"/>
+      <Unknown index="86" dependencies="86"/>
+      <Unknown index="89" dependencies="89"/>
+      <Unknown index="92" dependencies="92"/>
+      <Unknown index="95" dependencies="95"/>
       <Unknown index="98" dependencies="98"/>
-      <Unknown index="99" dependencies="99"/>
-      <Unknown index="100" dependencies="100"/>
       <Unknown index="101" dependencies="101"/>
-      <Unknown index="102" dependencies="102"/>
       <Unknown index="121" dependencies="121"/>
       <Unknown index="122" dependencies="122"/>
       <Unknown index="123" dependencies="123"/>
       <Unknown index="124" dependencies="124"/>
       <Unknown index="125" dependencies="125"/>
       <Unknown index="126" dependencies="126"/>
-      <Unknown index="85" dependencies="38 91 92 93 94 95 96 97 98 99 100 101 102 115 116 117 118 119 120 121 122 123 124 125 126 143 150"/>
-      <Unknown index="86" dependencies="38 91 92 93 94 95 96 97 98 99 100 101 102 115 116 117 118 119 120 121 122 123 124 125 126 143 150"/>
-      <Unknown index="87" dependencies="38 91 92 93 94 95 96 97 98 99 100 101 102 115 116 117 118 119 120 121 122 123 124 125 126 143 150"/>
-      <Unknown index="88" dependencies="38 91 92 93 94 95 96 97 98 99 100 101 102 115 116 117 118 119 120 121 122 123 124 125 126 143 150"/>
-      <Unknown index="89" dependencies="38 91 92 93 94 95 96 97 98 99 100 101 102 115 116 117 118 119 120 121 122 123 124 125 126 143 150"/>
-      <Unknown index="90" dependencies="38 91 92 93 94 95 96 97 98 99 100 101 102 115 116 117 118 119 120 121 122 123 124 125 126 143 150"/>
-      <Unknown index="144" dependencies="91 92 93 94 95 96 97 98 99 100 101 102 115 116 117 118 119 120 121 122 123 124 125 126"/>
-      <Unknown index="145" dependencies="91 92 93 94 95 96 97 98 99 100 101 102 115 116 117 118 119 120 121 122 123 124 125 126"/>
-      <Unknown index="146" dependencies="91 92 93 94 95 96 97 98 99 100 101 102 115 116 117 118 119 120 121 122 123 124 125 126"/>
-      <Unknown index="147" dependencies="91 92 93 94 95 96 97 98 99 100 101 102 115 116 117 118 119 120 121 122 123 124 125 126"/>
-      <Unknown index="148" dependencies="91 92 93 94 95 96 97 98 99 100 101 102 115 116 117 118 119 120 121 122 123 124 125 126"/>
-      <Unknown index="149" dependencies="91 92 93 94 95 96 97 98 99 100 101 102 115 116 117 118 119 120 121 122 123 124 125 126"/>
+      <Unknown index="87" dependencies="38 85 86 88 89 91 92 94 95 97 98 100 101 115 116 117 118 119 120 121 122 123 124 125 126 143 150"/>
+      <Unknown index="90" dependencies="38 85 86 88 89 91 92 94 95 97 98 100 101 115 116 117 118 119 120 121 122 123 124 125 126 143 150"/>
+      <Unknown index="93" dependencies="38 85 86 88 89 91 92 94 95 97 98 100 101 115 116 117 118 119 120 121 122 123 124 125 126 143 150"/>
+      <Unknown index="96" dependencies="38 85 86 88 89 91 92 94 95 97 98 100 101 115 116 117 118 119 120 121 122 123 124 125 126 143 150"/>
+      <Unknown index="99" dependencies="38 85 86 88 89 91 92 94 95 97 98 100 101 115 116 117 118 119 120 121 122 123 124 125 126 143 150"/>
+      <Unknown index="102" dependencies="38 85 86 88 89 91 92 94 95 97 98 100 101 115 116 117 118 119 120 121 122 123 124 125 126 143 150"/>
+      <Unknown index="144" dependencies="85 86 88 89 91 92 94 95 97 98 100 101 115 116 117 118 119 120 121 122 123 124 125 126"/>
+      <Unknown index="145" dependencies="85 86 88 89 91 92 94 95 97 98 100 101 115 116 117 118 119 120 121 122 123 124 125 126"/>
+      <Unknown index="146" dependencies="85 86 88 89 91 92 94 95 97 98 100 101 115 116 117 118 119 120 121 122 123 124 125 126"/>
+      <Unknown index="147" dependencies="85 86 88 89 91 92 94 95 97 98 100 101 115 116 117 118 119 120 121 122 123 124 125 126"/>
+      <Unknown index="148" dependencies="85 86 88 89 91 92 94 95 97 98 100 101 115 116 117 118 119 120 121 122 123 124 125 126"/>
+      <Unknown index="149" dependencies="85 86 88 89 91 92 94 95 97 98 100 101 115 116 117 118 119 120 121 122 123 124 125 126"/>
       <Unknown index="151" dependencies="38"/>
-      <Unknown index="161" dependencies="38 91 92 93 94 95 96 97 98 99 100 101 102 115 116 117 118 119 120 121 122 123 124 125 126 143 150"/>
-      <Unknown index="162" dependencies="38 91 92 93 94 95 96 97 98 99 100 101 102 115 116 117 118 119 120 121 122 123 124 125 126 143 150"/>
-      <Unknown index="163" dependencies="38 91 92 93 94 95 96 97 98 99 100 101 102 115 116 117 118 119 120 121 122 123 124 125 126 143 150"/>
+      <Unknown index="161" dependencies="38 85 86 88 89 91 92 94 95 97 98 100 101 115 116 117 118 119 120 121 122 123 124 125 126 143 150"/>
+      <Unknown index="162" dependencies="38 85 86 88 89 91 92 94 95 97 98 100 101 115 116 117 118 119 120 121 122 123 124 125 126 143 150"/>
+      <Unknown index="163" dependencies="38 85 86 88 89 91 92 94 95 97 98 100 101 115 116 117 118 119 120 121 122 123 124 125 126 143 150"/>
       <Unknown index="164" dependencies="115 116 117 118 119 120 121 122 123 124 125 126"/>
       <Unknown index="165" dependencies="115 116 117 118 119 120 121 122 123 124 125 126"/>
       <Unknown index="166" dependencies="115 116 117 118 119 120 121 122 123 124 125 126"/>
@@ -768,24 +768,24 @@
       <Unknown index="82" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 60 143"/>
       <Unknown index="83" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 60 143"/>
       <Unknown index="84" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 60 143"/>
-      <Unknown index="85" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 60 143"/>
-      <Unknown index="86" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 60 143"/>
+      <Unknown index="85" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 60"/>
+      <Unknown index="86" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 60"/>
       <Unknown index="87" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 60 143"/>
-      <Unknown index="88" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 60 143"/>
-      <Unknown index="89" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 60 143"/>
+      <Unknown index="88" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 60"/>
+      <Unknown index="89" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 60"/>
       <Unknown index="90" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 60 143"/>
       <Unknown index="91" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 60"/>
       <Unknown index="92" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 60"/>
-      <Unknown index="93" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 60"/>
+      <Unknown index="93" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 60 143"/>
       <Unknown index="94" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 60"/>
       <Unknown index="95" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 60"/>
-      <Unknown index="96" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 60"/>
+      <Unknown index="96" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 60 143"/>
       <Unknown index="97" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 60"/>
       <Unknown index="98" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 60"/>
-      <Unknown index="99" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 60"/>
+      <Unknown index="99" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 60 143"/>
       <Unknown index="100" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 60"/>
       <Unknown index="101" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 60"/>
-      <Unknown index="102" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 60"/>
+      <Unknown index="102" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 60 143"/>
       <Unknown index="103" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 60"/>
       <Unknown index="104" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 60"/>
       <Unknown index="105" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 60"/>

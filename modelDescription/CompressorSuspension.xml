@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="CompressorSuspension" guid="{410a112e-bf33-236b-9304-5112031c9abb}" description="Hermetic refrigerator compressor on four helical springs: 6-DoF rigid body, slider-crank and unbalance excitation, the shell motion at the base centre as an input (zero: a rigid shell), exact linear time integration" generationTool="compressor-suspension build.rs" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="CompressorSuspension" guid="{e8a1e73e-e408-19b8-78c9-b815d7ad6063}" description="Hermetic refrigerator compressor on four helical springs: 6-DoF rigid body, slider-crank and unbalance excitation, the shell motion at the base centre as an input (zero: a rigid shell), exact linear time integration" generationTool="compressor-suspension build.rs" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="CompressorSuspension" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" completedIntegratorStepNotNeeded="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="CompressorSuspension" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -292,59 +292,59 @@
     <ScalarVariable name="sensor.az" valueReference="57" description="Sensor acceleration along Z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="cg.ax" valueReference="58" description="CG acceleration along X" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s2" derivative="71"/>
-    </ScalarVariable>
-    <ScalarVariable name="cg.ay" valueReference="59" description="CG acceleration along Y" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s2" derivative="72"/>
-    </ScalarVariable>
-    <ScalarVariable name="cg.az" valueReference="60" description="CG acceleration along Z" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s2" derivative="73"/>
-    </ScalarVariable>
-    <ScalarVariable name="cg.alphaX" valueReference="61" description="Angular acceleration about X" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s2" derivative="74"/>
-    </ScalarVariable>
-    <ScalarVariable name="cg.alphaY" valueReference="62" description="Angular acceleration about Y" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s2" derivative="75"/>
-    </ScalarVariable>
-    <ScalarVariable name="cg.alphaZ" valueReference="63" description="Angular acceleration about Z" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s2" derivative="76"/>
-    </ScalarVariable>
     <ScalarVariable name="cg.x" valueReference="64" description="CG displacement along X from static equilibrium" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="cg.vx" valueReference="70" description="CG velocity along X" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="mm/s" derivative="59"/>
+    </ScalarVariable>
+    <ScalarVariable name="cg.ax" valueReference="58" description="CG acceleration along X" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="60"/>
     </ScalarVariable>
     <ScalarVariable name="cg.y" valueReference="65" description="CG displacement along Y from static equilibrium" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
+    <ScalarVariable name="cg.vy" valueReference="71" description="CG velocity along Y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="mm/s" derivative="62"/>
+    </ScalarVariable>
+    <ScalarVariable name="cg.ay" valueReference="59" description="CG acceleration along Y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="63"/>
+    </ScalarVariable>
     <ScalarVariable name="cg.z" valueReference="66" description="CG displacement along Z from static equilibrium" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="cg.vz" valueReference="72" description="CG velocity along Z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="mm/s" derivative="65"/>
+    </ScalarVariable>
+    <ScalarVariable name="cg.az" valueReference="60" description="CG acceleration along Z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="66"/>
     </ScalarVariable>
     <ScalarVariable name="cg.phi" valueReference="67" description="Rotation about X" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
+    <ScalarVariable name="cg.omegaX" valueReference="73" description="Angular velocity about X" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="68"/>
+    </ScalarVariable>
+    <ScalarVariable name="cg.alphaX" valueReference="61" description="Angular acceleration about X" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="69"/>
+    </ScalarVariable>
     <ScalarVariable name="cg.theta" valueReference="68" description="Rotation about Y" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="cg.omegaY" valueReference="74" description="Angular velocity about Y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="71"/>
+    </ScalarVariable>
+    <ScalarVariable name="cg.alphaY" valueReference="62" description="Angular acceleration about Y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="72"/>
     </ScalarVariable>
     <ScalarVariable name="cg.psi" valueReference="69" description="Rotation about Z" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="cg.vx" valueReference="70" description="CG velocity along X" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s" displayUnit="mm/s" derivative="65"/>
-    </ScalarVariable>
-    <ScalarVariable name="cg.vy" valueReference="71" description="CG velocity along Y" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s" displayUnit="mm/s" derivative="66"/>
-    </ScalarVariable>
-    <ScalarVariable name="cg.vz" valueReference="72" description="CG velocity along Z" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s" displayUnit="mm/s" derivative="67"/>
-    </ScalarVariable>
-    <ScalarVariable name="cg.omegaX" valueReference="73" description="Angular velocity about X" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s" derivative="68"/>
-    </ScalarVariable>
-    <ScalarVariable name="cg.omegaY" valueReference="74" description="Angular velocity about Y" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s" derivative="69"/>
-    </ScalarVariable>
     <ScalarVariable name="cg.omegaZ" valueReference="75" description="Angular velocity about Z" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s" derivative="70"/>
+      <Real unit="rad/s" derivative="74"/>
+    </ScalarVariable>
+    <ScalarVariable name="cg.alphaZ" valueReference="63" description="Angular acceleration about Z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="75"/>
     </ScalarVariable>
     <ScalarVariable name="base.Fx" valueReference="76" description="Force on the shell through the springs along X" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
@@ -448,57 +448,57 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="56" dependencies="38 65 66 67 68 69 70 71 72 73 74 75 76 89 90 91 92 93 94 95 96 97 98 99 100 101 102"/>
-      <Unknown index="57" dependencies="38 65 66 67 68 69 70 71 72 73 74 75 76 89 90 91 92 93 94 95 96 97 98 99 100 101 102"/>
-      <Unknown index="58" dependencies="38 65 66 67 68 69 70 71 72 73 74 75 76 89 90 91 92 93 94 95 96 97 98 99 100 101 102"/>
-      <Unknown index="59" dependencies="38 65 66 67 68 69 70 71 72 73 74 75 76 89 90 91 92 93 94 95 96 97 98 99 100 101 102"/>
-      <Unknown index="60" dependencies="38 65 66 67 68 69 70 71 72 73 74 75 76 89 90 91 92 93 94 95 96 97 98 99 100 101 102"/>
-      <Unknown index="61" dependencies="38 65 66 67 68 69 70 71 72 73 74 75 76 89 90 91 92 93 94 95 96 97 98 99 100 101 102"/>
-      <Unknown index="62" dependencies="38 65 66 67 68 69 70 71 72 73 74 75 76 89 90 91 92 93 94 95 96 97 98 99 100 101 102"/>
-      <Unknown index="63" dependencies="38 65 66 67 68 69 70 71 72 73 74 75 76 89 90 91 92 93 94 95 96 97 98 99 100 101 102"/>
-      <Unknown index="64" dependencies="38 65 66 67 68 69 70 71 72 73 74 75 76 89 90 91 92 93 94 95 96 97 98 99 100 101 102"/>
+      <Unknown index="56" dependencies="38 59 60 62 63 65 66 68 69 71 72 74 75 89 90 91 92 93 94 95 96 97 98 99 100 101 102"/>
+      <Unknown index="57" dependencies="38 59 60 62 63 65 66 68 69 71 72 74 75 89 90 91 92 93 94 95 96 97 98 99 100 101 102"/>
+      <Unknown index="58" dependencies="38 59 60 62 63 65 66 68 69 71 72 74 75 89 90 91 92 93 94 95 96 97 98 99 100 101 102"/>
+      <Unknown index="59" dependencies=""/>
+      <Unknown index="60" dependencies=""/>
+      <Unknown index="61" dependencies="38 59 60 62 63 65 66 68 69 71 72 74 75 89 90 91 92 93 94 95 96 97 98 99 100 101 102"/>
+      <Unknown index="62" dependencies=""/>
+      <Unknown index="63" dependencies=""/>
+      <Unknown index="64" dependencies="38 59 60 62 63 65 66 68 69 71 72 74 75 89 90 91 92 93 94 95 96 97 98 99 100 101 102"/>
       <Unknown index="65" dependencies=""/>
       <Unknown index="66" dependencies=""/>
-      <Unknown index="67" dependencies=""/>
+      <Unknown index="67" dependencies="38 59 60 62 63 65 66 68 69 71 72 74 75 89 90 91 92 93 94 95 96 97 98 99 100 101 102"/>
       <Unknown index="68" dependencies=""/>
       <Unknown index="69" dependencies=""/>
-      <Unknown index="70" dependencies=""/>
+      <Unknown index="70" dependencies="38 59 60 62 63 65 66 68 69 71 72 74 75 89 90 91 92 93 94 95 96 97 98 99 100 101 102"/>
       <Unknown index="71" dependencies=""/>
       <Unknown index="72" dependencies=""/>
-      <Unknown index="73" dependencies=""/>
+      <Unknown index="73" dependencies="38 59 60 62 63 65 66 68 69 71 72 74 75 89 90 91 92 93 94 95 96 97 98 99 100 101 102"/>
       <Unknown index="74" dependencies=""/>
       <Unknown index="75" dependencies=""/>
-      <Unknown index="76" dependencies=""/>
-      <Unknown index="77" dependencies="65 66 67 68 69 70 71 72 73 74 75 76 89 90 91 92 93 94 95 96 97 98 99 100"/>
-      <Unknown index="78" dependencies="65 66 67 68 69 70 71 72 73 74 75 76 89 90 91 92 93 94 95 96 97 98 99 100"/>
-      <Unknown index="79" dependencies="65 66 67 68 69 70 71 72 73 74 75 76 89 90 91 92 93 94 95 96 97 98 99 100"/>
-      <Unknown index="80" dependencies="65 66 67 68 69 70 71 72 73 74 75 76 89 90 91 92 93 94 95 96 97 98 99 100"/>
-      <Unknown index="81" dependencies="65 66 67 68 69 70 71 72 73 74 75 76 89 90 91 92 93 94 95 96 97 98 99 100"/>
-      <Unknown index="82" dependencies="65 66 67 68 69 70 71 72 73 74 75 76 89 90 91 92 93 94 95 96 97 98 99 100"/>
+      <Unknown index="76" dependencies="38 59 60 62 63 65 66 68 69 71 72 74 75 89 90 91 92 93 94 95 96 97 98 99 100 101 102"/>
+      <Unknown index="77" dependencies="59 60 62 63 65 66 68 69 71 72 74 75 89 90 91 92 93 94 95 96 97 98 99 100"/>
+      <Unknown index="78" dependencies="59 60 62 63 65 66 68 69 71 72 74 75 89 90 91 92 93 94 95 96 97 98 99 100"/>
+      <Unknown index="79" dependencies="59 60 62 63 65 66 68 69 71 72 74 75 89 90 91 92 93 94 95 96 97 98 99 100"/>
+      <Unknown index="80" dependencies="59 60 62 63 65 66 68 69 71 72 74 75 89 90 91 92 93 94 95 96 97 98 99 100"/>
+      <Unknown index="81" dependencies="59 60 62 63 65 66 68 69 71 72 74 75 89 90 91 92 93 94 95 96 97 98 99 100"/>
+      <Unknown index="82" dependencies="59 60 62 63 65 66 68 69 71 72 74 75 89 90 91 92 93 94 95 96 97 98 99 100"/>
       <Unknown index="83" dependencies="1 104"/>
       <Unknown index="84" dependencies="1 105"/>
       <Unknown index="85" dependencies="1 106"/>
       <Unknown index="86" dependencies="1 104 105 106"/>
       <Unknown index="87" dependencies="102"/>
-      <Unknown index="88" dependencies="65 66 67 68 69 70"/>
+      <Unknown index="88" dependencies="59 62 65 68 71 74"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="71" dependencies="71"/>
+      <Unknown index="60" dependencies="60"/>
+      <Unknown index="63" dependencies="63"/>
+      <Unknown index="66" dependencies="66"/>
+      <Unknown index="69" dependencies="69"/>
       <Unknown index="72" dependencies="72"/>
-      <Unknown index="73" dependencies="73"/>
-      <Unknown index="74" dependencies="74"/>
       <Unknown index="75" dependencies="75"/>
-      <Unknown index="76" dependencies="76"/>
-      <Unknown index="59" dependencies="38 65 66 67 68 69 70 71 72 73 74 75 76 89 90 91 92 93 94 95 96 97 98 99 100 101 102"/>
-      <Unknown index="60" dependencies="38 65 66 67 68 69 70 71 72 73 74 75 76 89 90 91 92 93 94 95 96 97 98 99 100 101 102"/>
-      <Unknown index="61" dependencies="38 65 66 67 68 69 70 71 72 73 74 75 76 89 90 91 92 93 94 95 96 97 98 99 100 101 102"/>
-      <Unknown index="62" dependencies="38 65 66 67 68 69 70 71 72 73 74 75 76 89 90 91 92 93 94 95 96 97 98 99 100 101 102"/>
-      <Unknown index="63" dependencies="38 65 66 67 68 69 70 71 72 73 74 75 76 89 90 91 92 93 94 95 96 97 98 99 100 101 102"/>
-      <Unknown index="64" dependencies="38 65 66 67 68 69 70 71 72 73 74 75 76 89 90 91 92 93 94 95 96 97 98 99 100 101 102"/>
+      <Unknown index="61" dependencies="38 59 60 62 63 65 66 68 69 71 72 74 75 89 90 91 92 93 94 95 96 97 98 99 100 101 102"/>
+      <Unknown index="64" dependencies="38 59 60 62 63 65 66 68 69 71 72 74 75 89 90 91 92 93 94 95 96 97 98 99 100 101 102"/>
+      <Unknown index="67" dependencies="38 59 60 62 63 65 66 68 69 71 72 74 75 89 90 91 92 93 94 95 96 97 98 99 100 101 102"/>
+      <Unknown index="70" dependencies="38 59 60 62 63 65 66 68 69 71 72 74 75 89 90 91 92 93 94 95 96 97 98 99 100 101 102"/>
+      <Unknown index="73" dependencies="38 59 60 62 63 65 66 68 69 71 72 74 75 89 90 91 92 93 94 95 96 97 98 99 100 101 102"/>
+      <Unknown index="76" dependencies="38 59 60 62 63 65 66 68 69 71 72 74 75 89 90 91 92 93 94 95 96 97 98 99 100 101 102"/>
       <Unknown index="103" dependencies="38"/>
-      <Unknown index="107" dependencies="38 65 66 67 68 69 70 71 72 73 74 75 76 89 90 91 92 93 94 95 96 97 98 99 100 101 102"/>
-      <Unknown index="108" dependencies="38 65 66 67 68 69 70 71 72 73 74 75 76 89 90 91 92 93 94 95 96 97 98 99 100 101 102"/>
-      <Unknown index="109" dependencies="38 65 66 67 68 69 70 71 72 73 74 75 76 89 90 91 92 93 94 95 96 97 98 99 100 101 102"/>
+      <Unknown index="107" dependencies="38 59 60 62 63 65 66 68 69 71 72 74 75 89 90 91 92 93 94 95 96 97 98 99 100 101 102"/>
+      <Unknown index="108" dependencies="38 59 60 62 63 65 66 68 69 71 72 74 75 89 90 91 92 93 94 95 96 97 98 99 100 101 102"/>
+      <Unknown index="109" dependencies="38 59 60 62 63 65 66 68 69 71 72 74 75 89 90 91 92 93 94 95 96 97 98 99 100 101 102"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="42" dependencies="2 3 4 5 6 7 8 9 15 16 17 18 19 20 21 22 23 24 39"/>
@@ -518,24 +518,24 @@
       <Unknown index="56" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
       <Unknown index="57" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
       <Unknown index="58" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
-      <Unknown index="59" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
-      <Unknown index="60" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="59" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40"/>
+      <Unknown index="60" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40"/>
       <Unknown index="61" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
-      <Unknown index="62" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
-      <Unknown index="63" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="62" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40"/>
+      <Unknown index="63" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40"/>
       <Unknown index="64" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
       <Unknown index="65" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40"/>
       <Unknown index="66" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40"/>
-      <Unknown index="67" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40"/>
+      <Unknown index="67" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
       <Unknown index="68" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40"/>
       <Unknown index="69" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40"/>
-      <Unknown index="70" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40"/>
+      <Unknown index="70" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
       <Unknown index="71" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40"/>
       <Unknown index="72" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40"/>
-      <Unknown index="73" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40"/>
+      <Unknown index="73" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
       <Unknown index="74" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40"/>
       <Unknown index="75" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40"/>
-      <Unknown index="76" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40"/>
+      <Unknown index="76" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
       <Unknown index="77" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 89 90 91 92 93 94 95 96 97 98 99 100"/>
       <Unknown index="78" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 89 90 91 92 93 94 95 96 97 98 99 100"/>
       <Unknown index="79" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 38 39 40 89 90 91 92 93 94 95 96 97 98 99 100"/>

@@ -39,6 +39,33 @@ fn declared_outputs(xml: &str) -> Vec<(usize, Option<Vec<usize>>)> {
         .collect()
 }
 
+/// The variables' names in the description's declaration order, which its
+/// 1-based indices count (states come before their derivatives there, so it
+/// is not the value references' order).
+fn declared_names(model: &Model) -> Vec<&'static str> {
+    model
+        .entry
+        .description
+        .split("<ScalarVariable")
+        .skip(1)
+        .map(|element| {
+            let name = element
+                .split("name=\"")
+                .nth(1)
+                .unwrap()
+                .split('"')
+                .next()
+                .unwrap();
+            model
+                .variables
+                .iter()
+                .find(|v| v.name == name)
+                .unwrap()
+                .name
+        })
+        .collect()
+}
+
 /// The `(derivative, state)` pairs of a description: each variable with a
 /// `derivative` attribute and the state it names.
 fn derivatives(model: &Model) -> Vec<(&'static str, &'static str)> {
@@ -55,7 +82,7 @@ fn derivatives(model: &Model) -> Vec<(&'static str, &'static str)> {
                 .parse()
                 .ok()?;
             let derivative = model.variables.iter().find(|v| v.name == name)?.name;
-            Some((derivative, model.variables[index - 1].name))
+            Some((derivative, declared_names(model)[index - 1]))
         })
         .collect()
 }
@@ -71,15 +98,13 @@ fn states(model: &Model) -> BTreeSet<&'static str> {
 
 /// Each output's declared dependencies as names (inputs, states and time).
 fn all_dependencies(model: &Model) -> Vec<(&'static str, BTreeSet<&'static str>)> {
+    let declared = declared_names(model);
     declared_outputs(model.entry.description)
         .into_iter()
         .map(|(index, deps)| {
-            let name = model.variables[index - 1].name;
+            let name = declared[index - 1];
             let deps = deps.unwrap_or_else(|| panic!("{}: {name} has no dependencies", model.id()));
-            (
-                name,
-                deps.iter().map(|i| model.variables[i - 1].name).collect(),
-            )
+            (name, deps.iter().map(|i| declared[i - 1]).collect())
         })
         .collect()
 }
@@ -108,9 +133,14 @@ fn set_of<'a>(names: impl IntoIterator<Item = &'a str>) -> BTreeSet<&'a str> {
 #[test]
 fn outputs_lists_every_output_with_an_explicit_list_of_knowns() {
     for model in models() {
+        // Every output, once, in declaration order (ascending indices).
         let listed: Vec<&str> = all_dependencies(model).iter().map(|(n, _)| *n).collect();
         let outputs = model.names_where(|v| v.causality == Causality::Output);
-        assert_eq!(listed, outputs, "{}", model.id());
+        let in_declaration_order: Vec<&str> = declared_names(model)
+            .into_iter()
+            .filter(|name| outputs.contains(name))
+            .collect();
+        assert_eq!(listed, in_declaration_order, "{}", model.id());
         // The knowns at an instant: inputs, continuous states, time.
         let mut knowns = set_of(model.names_where(|v| v.causality == Causality::Input));
         knowns.extend(states(model));
@@ -210,7 +240,13 @@ fn declared_dependencies_are_the_observed_direct_feedthrough() {
         // so sensor.ay does not move with crank.speed at once in the paper
         // preset), but every declared input moves some output that declares it.
         let mut used = BTreeSet::new();
-        for ((name, declared), seen) in dependencies(model).into_iter().zip(observed) {
+        let declared_by_name = dependencies(model);
+        for (name, seen) in outputs.iter().zip(observed) {
+            let (name, declared) = declared_by_name
+                .iter()
+                .find(|(listed, _)| listed == name)
+                .unwrap_or_else(|| panic!("{}: {name} is not in <Outputs>", model.id()))
+                .clone();
             assert!(
                 seen.is_subset(&declared),
                 "{}: {name} changes with {seen:?} but declares {declared:?}",
@@ -476,5 +512,35 @@ fn docs_show_each_interface_as_its_table_declares_it() {
     }
     if text != original {
         std::fs::write(path, text).unwrap();
+    }
+}
+
+#[test]
+fn every_derivative_names_a_state_declared_before_it() {
+    // OMSimulator's Python API (3.0) resolves a `derivative` attribute
+    // while it reads the variables: a later state made it fail to load the
+    // FMU at all.
+    for model in models() {
+        let declared = declared_names(model);
+        let mut seen = vec![false; declared.len()];
+        for (k, name) in declared.iter().enumerate() {
+            assert!(!seen[k]);
+            seen[k] = true;
+            if let Some((_, state)) = derivatives(model).into_iter().find(|(d, _)| d == name) {
+                let at = declared.iter().position(|n| *n == state).unwrap();
+                assert!(
+                    at < k,
+                    "{}: {name} is declared before its state {state}",
+                    model.id()
+                );
+            }
+        }
+        // A permutation of the table, value references unchanged.
+        let mut sorted = declared.clone();
+        sorted.sort_unstable();
+        let mut table: Vec<&str> = model.variables.iter().map(|v| v.name).collect();
+        table.sort_unstable();
+        assert_eq!(sorted, table, "{}", model.id());
+        assert!(!states(model).is_empty() || model.id() == "CompressorDrive");
     }
 }

@@ -46,6 +46,53 @@ impl Structure {
             .position(|d| d.index == index)
             .map(|k| self.states[k])
     }
+
+    /// The order to declare the `count` variables of the table in: the
+    /// table's, except that each state comes just before the first
+    /// derivative that names it (OMSimulator's Python API resolves a
+    /// `derivative` attribute while reading, so it must point back).
+    pub fn declaration_order(&self, count: usize) -> Vec<usize> {
+        let mut declared = vec![false; count];
+        let mut order = Vec::with_capacity(count);
+        for index in 0..count {
+            let mut chain = vec![index];
+            while let Some(state) = chain.last().and_then(|i| self.derivative_of(*i)) {
+                if declared[state] || chain.contains(&state) {
+                    break;
+                }
+                chain.push(state);
+            }
+            for i in chain.into_iter().rev() {
+                if !declared[i] {
+                    declared[i] = true;
+                    order.push(i);
+                }
+            }
+        }
+        order
+    }
+
+    /// This structure with each table index `i` renumbered `position[i]`
+    /// (a declaration's positions): outputs, initial unknowns and every
+    /// dependency list ascending again; the derivatives keep the state
+    /// vector's order.
+    pub fn renumbered(&self, position: &[usize]) -> Structure {
+        let unknown = |u: &Unknown| Unknown {
+            index: position[u.index],
+            dependencies: sorted(u.dependencies.iter().map(|i| position[*i]).collect()),
+        };
+        let ascending = |list: &[Unknown]| {
+            let mut list: Vec<Unknown> = list.iter().map(unknown).collect();
+            list.sort_unstable_by_key(|u| u.index);
+            list
+        };
+        Structure {
+            outputs: ascending(&self.outputs),
+            derivatives: self.derivatives.iter().map(unknown).collect(),
+            states: self.states.iter().map(|i| position[*i]).collect(),
+            initial_unknowns: ascending(&self.initial_unknowns),
+        }
+    }
 }
 
 /// A block's declarations the structure follows from.
