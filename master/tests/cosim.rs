@@ -52,7 +52,7 @@ fn the_plan_steps_the_state_outputs_first_and_sets_the_shell_before_the_compress
     let master = CoSimulation::new(&package).unwrap();
     let plan = master.plan();
     let index = |name: &str| plan.names.iter().position(|n| n == name).unwrap();
-    let (drive, compressor, shell) = (index("drive"), index("compressor"), index("shell"));
+    let (drive, compressor, shell) = (index("motor"), index("compressor"), index("housing"));
     let position = |order: &[usize], k: usize| order.iter().position(|x| *x == k).unwrap();
     // base.* depends directly on the compressor's shell.* inputs: those are
     // set (and base.* read again) before base.* goes into the shell.
@@ -186,7 +186,7 @@ fn units_that_do_not_match_are_refused_naming_both_ends() {
     });
     let message = refusal(&rpm);
     assert!(
-        message.contains("connection drive.crank.speed -> compressor.crank.speed")
+        message.contains("connection motor.crank.speed -> compressor.crank.speed")
             && message.contains("the .ssd declares compressor.crank.speed in rpm, the FMU in Hz"),
         "{message}"
     );
@@ -194,13 +194,13 @@ fn units_that_do_not_match_are_refused_naming_both_ends() {
     let force = edited_system("ssp-hz-to-newton", |ssd| {
         ssd.replacen(
             r#"endElement="compressor" endConnector="crank.speed""#,
-            r#"endElement="shell" endConnector="load.Fx""#,
+            r#"endElement="housing" endConnector="load.Fx""#,
             1,
         )
     });
     let message = refusal(&force);
     assert!(
-        message.contains("connection drive.crank.speed -> shell.load.Fx")
+        message.contains("connection motor.crank.speed -> housing.load.Fx")
             && message.contains("units 'Hz' and 'N' are incompatible"),
         "{message}"
     );
@@ -211,8 +211,8 @@ fn a_connection_written_from_the_input_is_read_from_the_output() {
     // SSP 1.0: start and end do not give the data's direction.
     let dir = edited_system("ssp-reversed", |ssd| {
         ssd.replacen(
-            r#"startElement="drive" startConnector="crank.speed" endElement="compressor" endConnector="crank.speed""#,
-            r#"startElement="compressor" startConnector="crank.speed" endElement="drive" endConnector="crank.speed""#,
+            r#"startElement="motor" startConnector="crank.speed" endElement="compressor" endConnector="crank.speed""#,
+            r#"startElement="compressor" startConnector="crank.speed" endElement="motor" endConnector="crank.speed""#,
             1,
         )
     });
@@ -234,7 +234,7 @@ fn bad_connections_are_refused_with_both_ends() {
             <ssc:Real unit="N"/>"#,
             r#"<ssd:Connector name="load.Fx" kind="input">
             <ssc:Integer/>"#,
-            "connection compressor.base.Fx -> shell.load.Fx: the .ssd declares shell.load.Fx as Integer, the FMU as Real",
+            "connection compressor.base.Fx -> housing.load.Fx: the .ssd declares housing.load.Fx as Integer, the FMU as Real",
         ),
         (
             "ssp-unknown-variable",
@@ -244,15 +244,15 @@ fn bad_connections_are_refused_with_both_ends() {
         ),
         (
             "ssp-output-to-output",
-            r#"startElement="drive" startConnector="crank.speed" endElement="compressor" endConnector="crank.speed""#,
-            r#"startElement="drive" startConnector="crank.speed" endElement="compressor" endConnector="sensor.ax""#,
+            r#"startElement="motor" startConnector="crank.speed" endElement="compressor" endConnector="crank.speed""#,
+            r#"startElement="motor" startConnector="crank.speed" endElement="compressor" endConnector="sensor.ax""#,
             "compressor.sensor.ax is not an input",
         ),
         (
             "ssp-unknown-component",
-            r#"startElement="drive""#,
             r#"startElement="motor""#,
-            "the component 'motor', which the system does not have",
+            r#"startElement="pump""#,
+            "the component 'pump', which the system does not have",
         ),
     ];
     for (name, from, to, expected) in cases {
@@ -285,7 +285,7 @@ fn a_component_that_fails_stops_the_run_with_its_name_and_message() {
         step: 1e-3,
         algorithm: Algorithm::GaussSeidel,
         extrapolate: false,
-        record: vec!["shell.cabinet.Fz".to_string()],
+        record: vec!["housing.cabinet.Fz".to_string()],
     };
     let err = master
         .run(&options, &mut SeriesObserver::default())
@@ -295,4 +295,25 @@ fn a_component_that_fails_stops_the_run_with_its_name_and_message() {
     };
     assert_eq!(component, "compressor", "{err}");
     assert!(err.to_string().contains("crank"), "{err}");
+}
+
+#[test]
+fn no_variable_name_has_a_part_named_like_its_component_or_system() {
+    // OMSimulator (3.0) maps a parameter of an .ssv bound to a component by
+    // dropping every part of its name that also names a part of the
+    // component's path: `drive.nominalSpeed` in component `drive` became the
+    // unknown `drive.nominalSpeed` of the system and the run crashed.
+    for c in REFRIGERATOR.components {
+        let entry = compressor_suspension::export::by_identifier(c.model).unwrap();
+        for v in (entry.variables)() {
+            for part in v.name.split('.') {
+                assert!(
+                    part != c.name && part != REFRIGERATOR.name && part != "root",
+                    "component {}: variable {} has the part {part}",
+                    c.name,
+                    v.name
+                );
+            }
+        }
+    }
 }

@@ -33,8 +33,8 @@ from conftest import ROOT
 
 SSP = os.path.join(ROOT, "systems", "refrigerator.ssp")
 FILES = os.path.join(ROOT, "systems", "refrigerator")
-RECORDED = ["shell.cabinet.Fx", "shell.cabinet.Fy", "shell.cabinet.Fz",
-            "shell.shellSensor.ax", "shell.shellSensor.ay", "shell.shellSensor.az"]
+RECORDED = ["housing.cabinet.Fx", "housing.cabinet.Fy", "housing.cabinet.Fz",
+            "housing.shellSensor.ax", "housing.shellSensor.ay", "housing.shellSensor.az"]
 H = 1e-3
 #: The study's windows for the paper preset's cycle (docs/cosim.md): start, steady, coast-down.
 WINDOWS = [(0.0, 1.0), (4.0, 6.0), (6.0, 7.5)]
@@ -161,7 +161,7 @@ def parameter_set():
         return p.value == "true" if p.type == "Boolean" else p.value
 
     parameters = []
-    for component in ("drive", "compressor", "shell"):
+    for component in ("motor", "compressor", "housing"):
         ssv = read_ssv(package(), resource=f"resources/{component}.ssv")
         parameters += [Parameter(name=f"{component}.{p.name}", type=p.type, value=literal(p)) for p in ssv.parameters]
     assert len(parameters) > 60

@@ -16,12 +16,12 @@ use crate::MasterError;
 /// What the study records, as `component.variable`: the cabinet force and
 /// the shell sensor acceleration.
 pub const RECORDED: [&str; 6] = [
-    "shell.cabinet.Fx",
-    "shell.cabinet.Fy",
-    "shell.cabinet.Fz",
-    "shell.shellSensor.ax",
-    "shell.shellSensor.ay",
-    "shell.shellSensor.az",
+    "housing.cabinet.Fx",
+    "housing.cabinet.Fy",
+    "housing.cabinet.Fz",
+    "housing.shellSensor.ax",
+    "housing.shellSensor.ay",
+    "housing.shellSensor.az",
 ];
 
 /// The communication steps of the study [s].

@@ -90,11 +90,11 @@ const SHELL_MOTION: [&str; 12] = [
 pub const REFRIGERATOR: SystemLayout = SystemLayout {
     name: "refrigerator",
     description: "A refrigerator compressor in its shell on grommets, driven by the thermostat's \
-         on/off cycle: drive -> compressor crank speed, compressor spring load -> shell, shell \
-         motion -> compressor",
+         on/off cycle: motor (the drive) -> compressor crank speed, compressor spring load -> \
+         housing (the shell), its motion -> compressor",
     components: &[
         ComponentLayout {
-            name: "drive",
+            name: "motor",
             model: "CompressorDrive",
             observed: &[],
         },
@@ -110,7 +110,7 @@ pub const REFRIGERATOR: SystemLayout = SystemLayout {
             ],
         },
         ComponentLayout {
-            name: "shell",
+            name: "housing",
             model: "CompressorShell",
             observed: &[
                 "shellSensor.ax",
@@ -131,13 +131,13 @@ pub const REFRIGERATOR: SystemLayout = SystemLayout {
         // Co-Simulation master without them (libcosim, FMPy) would otherwise
         // hold the speed over each step.
         (
-            "drive",
+            "motor",
             &["crank.speed", "crank.speedRate"],
             "compressor",
             &["crank.speed", "crank.speedRate"],
         ),
-        ("compressor", &BASE, "shell", &LOAD),
-        ("shell", &SHELL_MOTION, "compressor", &SHELL_MOTION),
+        ("compressor", &BASE, "housing", &LOAD),
+        ("housing", &SHELL_MOTION, "compressor", &SHELL_MOTION),
     ],
     stop_time: 9.0,
     step: 1e-3,

@@ -19,12 +19,12 @@ use crate::spectrum::{plot_spectra, spectra};
 use crate::CliResult;
 
 const RECORDED: [&str; 6] = [
-    "drive.crank.speed",
-    "shell.cabinet.Fx",
-    "shell.cabinet.Fy",
-    "shell.cabinet.Fz",
+    "motor.crank.speed",
+    "housing.cabinet.Fx",
+    "housing.cabinet.Fy",
+    "housing.cabinet.Fz",
     "compressor.mount.excursion",
-    "shell.rms.cabinet.F",
+    "housing.rms.cabinet.F",
 ];
 
 /// The points of `series` with `from <= t < to`.
@@ -72,9 +72,9 @@ pub fn section(system: &Path, out: &Path) -> CliResult<String> {
 
     // Cabinet force over the cycle, with the crank speed.
     let (fx, fy, fz) = (
-        column(&run, "shell.cabinet.Fx")?,
-        column(&run, "shell.cabinet.Fy")?,
-        column(&run, "shell.cabinet.Fz")?,
+        column(&run, "housing.cabinet.Fx")?,
+        column(&run, "housing.cabinet.Fy")?,
+        column(&run, "housing.cabinet.Fz")?,
     );
     let force: Vec<f64> = fx
         .iter()
@@ -82,7 +82,7 @@ pub fn section(system: &Path, out: &Path) -> CliResult<String> {
         .zip(fz)
         .map(|((x, y), z)| (x * x + y * y + z * z).sqrt())
         .collect();
-    let speed = column(&run, "drive.crank.speed")?;
+    let speed = column(&run, "motor.crank.speed")?;
     charts(
         &out.join("system-cabinet.svg"),
         &[
@@ -115,7 +115,7 @@ pub fn section(system: &Path, out: &Path) -> CliResult<String> {
 
     // The steady phase's spectrum (from 1 s after the start to switch-off).
     let steady = between(&run, 1.0, cycle.on_time);
-    let names: Vec<String> = ["shell.cabinet.Fx", "shell.cabinet.Fy"]
+    let names: Vec<String> = ["housing.cabinet.Fx", "housing.cabinet.Fy"]
         .iter()
         .map(|s| s.to_string())
         .collect();
