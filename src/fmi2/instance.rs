@@ -231,12 +231,12 @@ impl<E: Engine> Instance<E> {
         kind: CallKind,
         vr: u32,
         value: f64,
-    ) -> CallResult<(Role<E::Value>, f64)> {
+    ) -> CallResult<Role<E::Value>> {
         let v = self.typed_variable(vr, function, kind)?;
         self.check_settable(v, function)?;
         validate(v.role, value, || v.name.to_string())
             .map_err(|e| error(format!("{function}: {e}")))?;
-        Ok((v.role, value))
+        Ok(v.role)
     }
 
     fn apply(&mut self, function: &str, checked: &[(Role<E::Value>, f64)]) -> CallResult {
@@ -253,25 +253,34 @@ impl<E: Engine> Instance<E> {
             .map_err(|e| error(format!("{function}: {e}")))
     }
 
-    /// Checks the `n` values of one call by `check` (the first refusal
-    /// returns, nothing applied), then hands them all to `apply`: in place
-    /// for up to [`SET_INLINE`] values, in an allocated list beyond.
+    /// Checks the `n` values of one call, `value(k)`, by `check` (which
+    /// gives the variable's role; the first refusal returns, nothing
+    /// applied), then hands them all to `apply`: in place for up to
+    /// [`SET_INLINE`] values, in an allocated list beyond. (The check returns
+    /// the role alone: a `(role, value)` pair read back whole from the
+    /// result just written stalls on store forwarding, once per value.)
     #[inline]
     fn checked_then(
         &mut self,
         n: usize,
-        check: impl Fn(&Self, usize) -> CallResult<(Role<E::Value>, f64)>,
+        value: impl Fn(usize) -> f64,
+        check: impl Fn(&Self, usize, f64) -> CallResult<Role<E::Value>>,
         apply: impl FnOnce(&mut Self, &[(Role<E::Value>, f64)]) -> CallResult,
     ) -> CallResult {
         if n <= SET_INLINE {
             let mut checked = [(Role::Time, 0.0); SET_INLINE];
             for (k, slot) in checked[..n].iter_mut().enumerate() {
-                *slot = check(self, k)?;
+                let value = value(k);
+                slot.0 = check(self, k, value)?;
+                slot.1 = value;
             }
             apply(self, &checked[..n])
         } else {
             let checked = (0..n)
-                .map(|k| check(self, k))
+                .map(|k| {
+                    let value = value(k);
+                    check(self, k, value).map(|role| (role, value))
+                })
                 .collect::<CallResult<Vec<_>>>()?;
             apply(self, &checked)
         }
@@ -585,7 +594,8 @@ impl<E: Engine> Fmu for Instance<E> {
         self.check_call(kind.set_call(), function)?;
         self.checked_then(
             vrs.len(),
-            |inst, k| inst.settable_value(function, kind, vrs[k], values(k)),
+            values,
+            |inst, k, value| inst.settable_value(function, kind, vrs[k], value),
             |inst, checked| inst.apply(function, checked),
         )
     }
@@ -599,8 +609,9 @@ impl<E: Engine> Fmu for Instance<E> {
         let n = vrs.len().min(orders.len()).min(values.len());
         self.checked_then(
             n,
-            |inst, k| {
-                let (order, value) = (orders[k], values[k]);
+            |k| values[k],
+            |inst, k, value| {
+                let order = orders[k];
                 let v = inst.variable(vrs[k], function)?;
                 if v.causality != Causality::Input {
                     return Err(error(format!("{function}: {} is not an input", v.name)));
@@ -617,7 +628,7 @@ impl<E: Engine> Fmu for Instance<E> {
                         v.name
                     )));
                 }
-                Ok((v.role, value))
+                Ok(v.role)
             },
             |inst, checked| {
                 inst.engine
