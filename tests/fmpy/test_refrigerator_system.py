@@ -15,8 +15,9 @@ solution (docs/cosim.md):
   connectors at zero).
 
 FMPy does not apply the package's parameter bindings (it ignores them
-silently): the test passes the same values as its `parameter_set`, as
-docs/cosim.md tells FMPy users to."""
+silently): the test passes them as its `parameter_set`, built by
+python/suspension_ssp, which refuses a parameter that is not a variable of
+its FMU, as docs/cosim.md tells FMPy users to."""
 
 import csv
 import math
@@ -30,6 +31,7 @@ import pytest
 from lxml import etree
 
 from conftest import ROOT
+from suspension_ssp import parameter_set
 
 SSP = os.path.join(ROOT, "systems", "refrigerator.ssp")
 FILES = os.path.join(ROOT, "systems", "refrigerator")
@@ -150,28 +152,11 @@ def libcosim_run(h):
     return np.concatenate([[0.0], time]), np.vstack([np.zeros(len(RECORDED)), np.array(columns).T])
 
 
-def parameter_set():
-    """The package's .ssv sets as one FMPy `parameter_set`, each name
-    prefixed with its component (what FMPy's simulate_ssp expects), and each
-    boolean as a Python bool: FMPy 0.3.32 sets a boolean to `value != 0.0`,
-    so the literal 'false' it reads from an .ssv would become true."""
-    from fmpy.ssp.ssd import Parameter, ParameterSet, read_ssv
-
-    def literal(p):
-        return p.value == "true" if p.type == "Boolean" else p.value
-
-    parameters = []
-    for component in ("motor", "compressor", "housing"):
-        ssv = read_ssv(package(), resource=f"resources/{component}.ssv")
-        parameters += [Parameter(name=f"{component}.{p.name}", type=p.type, value=literal(p)) for p in ssv.parameters]
-    assert len(parameters) > 60
-    return ParameterSet(name="paper", parameters=parameters)
-
-
-def fmpy_run(h):
+def fmpy_run(h, ssp=None, stop=STOP):
     from fmpy.ssp.simulation import simulate_ssp
 
-    result = simulate_ssp(package(), stop_time=STOP, step_size=h, parameter_set=parameter_set())
+    ssp = ssp or package()
+    result = simulate_ssp(ssp, stop_time=stop, step_size=h, parameter_set=parameter_set(ssp))
     # simulate_ssp labels each row with the step's start but holds the values
     # at its end; its first step starts from every connector at 0 (the rest
     # state here).
@@ -245,3 +230,55 @@ def test_libcosim_and_fmpy_converge_to_each_other_at_first_order(engine_runs):
     assert differences[0] < 0.05, differences
     for coarse, fine in zip(differences, differences[1:]):
         assert 0.8 <= math.log2(coarse / fine) <= 1.3, differences
+
+
+def edited_package(tmp_path, name, edits):
+    """A copy of the package with `(resource, old, new)` text replacements."""
+    out = tmp_path / f"{name}.ssp"
+    with zipfile.ZipFile(package()) as src, zipfile.ZipFile(out, "w") as dst:
+        for item in src.infolist():
+            data = src.read(item.filename)
+            for resource, old, new in edits:
+                if item.filename == resource:
+                    text = data.decode()
+                    assert old in text, (resource, old)
+                    data = text.replace(old, new, 1).encode()
+            dst.writestr(item, data)
+    return str(out)
+
+
+def test_a_parameter_no_fmu_has_is_refused_with_its_name(tmp_path):
+    ssp = edited_package(tmp_path, "misspelled", [("resources/compressor.ssv", 'name="body.mass"', 'name="body.mas"')])
+    with pytest.raises(ValueError, match=r"component compressor, resources/compressor.ssv: parameter body.mas "
+                                         r"is not a variable of resources/CompressorSuspension.fmu"):
+        parameter_set(ssp)
+
+
+def test_every_edited_parameter_set_reaches_its_fmu_in_fmpy(tmp_path, suspension):
+    # One value changed in one component's .ssv at a time: FMPy's run (with
+    # the sets from suspension_ssp) moves with it as the Rust master's run of
+    # the same package does, by far more than the two engines differ.
+    edits = {"compressor": ("resources/compressor.ssv", "body.mass", '<ssv:Real value="5.49" unit="kg"/>', "9"),
+             "motor": ("resources/motor.ssv", "drive.nominalSpeed", '<ssv:Real value="50" unit="Hz"/>', "30"),
+             "housing": ("resources/housing.ssv", "grommet.kz", '<ssv:Real value="150000" unit="N/m"/>', "450000")}
+    stop = 2.0
+
+    # Each recorded column's RMS over the second half of the run (the
+    # engines sample it alike, whatever their rows' time labels).
+    def late_rms(rows):
+        rows = rows[len(rows) // 2:]
+        return np.sqrt((rows**2).mean(axis=0))
+
+    before = late_rms(fmpy_run(H, stop=stop)[1])
+    for component, (resource, parameter, old, value) in edits.items():
+        new = old.replace(old.split('"')[1], value, 1)
+        ssp = edited_package(tmp_path, component, [(resource, old, new)])
+        assert {p.name: p.value for p in parameter_set(ssp).parameters}[f"{component}.{parameter}"] == value
+        out = tmp_path / f"rust-{component}.csv"
+        subprocess.run([suspension, "cosim", ssp, "--algorithm", "jacobi", "--stop", str(stop),
+                        "--record", ",".join(RECORDED), "-o", str(out)], check=True, capture_output=True)
+        after, rust = late_rms(fmpy_run(H, ssp, stop=stop)[1]), late_rms(read_csv(out)[1])
+        moved = np.abs(after - before).max() / after.max()
+        apart = np.abs(after - rust).max() / after.max()
+        print(f"{component}.{parameter} = {value}: moved {moved:.3g}, FMPy - Rust {apart:.3g}")
+        assert moved > 0.05 and apart < 0.2 * moved, (component, moved, apart)
