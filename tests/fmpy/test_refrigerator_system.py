@@ -120,7 +120,7 @@ def reference_metrics(reference, h):
     return metrics(time[::every], rows[::every])
 
 
-def libcosim_run(h):
+def libcosim_run(h, ssp=None, stop=STOP):
     from libcosimpy.CosimExecution import CosimExecution
     from libcosimpy.CosimObserver import CosimObserver
     from libcosimpy.CosimEnums import CosimVariableType
@@ -129,10 +129,11 @@ def libcosim_run(h):
     log_output_level(CosimLogLevel.ERROR)
     ns = 1_000_000_000
     # The package's own step (its OSP annotation) at 1 ms; others given.
-    execution = (CosimExecution.from_ssp_file(package()) if h == H
-                 else CosimExecution.from_ssp_file(package(), step_size=int(round(h * ns))))
+    ssp = ssp or package()
+    execution = (CosimExecution.from_ssp_file(ssp) if h == H
+                 else CosimExecution.from_ssp_file(ssp, step_size=int(round(h * ns))))
     index = {s.name.decode(): s.index for s in execution.slave_infos()}
-    steps = round(STOP / h)
+    steps = round(stop / h)
     series = CosimObserver.create_time_series(buffer_size=steps + 1)
     execution.add_observer(series)
     refs = []
@@ -141,7 +142,7 @@ def libcosim_run(h):
         vr = next(v.reference for v in execution.slave_variables(index[component]) if v.name.decode() == name)
         refs.append((index[component], vr))
         series.start_time_series(index[component], vr, CosimVariableType.REAL)
-    assert execution.simulate_until(int(round(STOP * ns)))
+    assert execution.simulate_until(int(round(stop * ns)))
     columns = []
     for slave, vr in refs:
         # from_step=1: libcosimpy drops the last sample when asked from step 0.
@@ -254,10 +255,13 @@ def test_a_parameter_no_fmu_has_is_refused_with_its_name(tmp_path):
         parameter_set(ssp)
 
 
-def test_every_edited_parameter_set_reaches_its_fmu_in_fmpy(tmp_path, suspension):
-    # One value changed in one component's .ssv at a time: FMPy's run (with
-    # the sets from suspension_ssp) moves with it as the Rust master's run of
-    # the same package does, by far more than the two engines differ.
+@pytest.mark.parametrize("engine", list(ENGINES))
+def test_every_edited_parameter_set_reaches_its_fmu(engine, tmp_path, suspension):
+    # One value changed in one component's .ssv at a time: the engine's run
+    # (FMPy with the sets from suspension_ssp, libcosim with the package's
+    # bindings) moves with it as the Rust master's run of the same package
+    # does, by far more than the engines differ.
+    run = ENGINES[engine]
     edits = {"compressor": ("resources/compressor.ssv", "body.mass", '<ssv:Real value="5.49" unit="kg"/>', "9"),
              "motor": ("resources/motor.ssv", "drive.nominalSpeed", '<ssv:Real value="50" unit="Hz"/>', "30"),
              "housing": ("resources/housing.ssv", "grommet.kz", '<ssv:Real value="150000" unit="N/m"/>', "450000")}
@@ -269,7 +273,7 @@ def test_every_edited_parameter_set_reaches_its_fmu_in_fmpy(tmp_path, suspension
         rows = rows[len(rows) // 2:]
         return np.sqrt((rows**2).mean(axis=0))
 
-    before = late_rms(fmpy_run(H, stop=stop)[1])
+    before = late_rms(run(H, stop=stop)[1])
     for component, (resource, parameter, old, value) in edits.items():
         new = old.replace(old.split('"')[1], value, 1)
         ssp = edited_package(tmp_path, component, [(resource, old, new)])
@@ -277,8 +281,24 @@ def test_every_edited_parameter_set_reaches_its_fmu_in_fmpy(tmp_path, suspension
         out = tmp_path / f"rust-{component}.csv"
         subprocess.run([suspension, "cosim", ssp, "--algorithm", "jacobi", "--stop", str(stop),
                         "--record", ",".join(RECORDED), "-o", str(out)], check=True, capture_output=True)
-        after, rust = late_rms(fmpy_run(H, ssp, stop=stop)[1]), late_rms(read_csv(out)[1])
+        after, rust = late_rms(run(H, ssp, stop=stop)[1]), late_rms(read_csv(out)[1])
         moved = np.abs(after - before).max() / after.max()
         apart = np.abs(after - rust).max() / after.max()
-        print(f"{component}.{parameter} = {value}: moved {moved:.3g}, FMPy - Rust {apart:.3g}")
-        assert moved > 0.05 and apart < 0.2 * moved, (component, moved, apart)
+        print(f"{engine}: {component}.{parameter} = {value}: moved {moved:.3g}, from Rust {apart:.3g}")
+        assert moved > 0.05 and apart < 0.2 * moved, (engine, component, moved, apart)
+
+
+def test_libcosim_warns_of_a_parameter_no_fmu_has(tmp_path, capfd):
+    # libcosim applies the bindings itself: a misspelled name is reported
+    # (a warning naming it), and the run goes on with the FMU's start value.
+    ssp = edited_package(tmp_path, "misspelled", [("resources/compressor.ssv", 'name="body.mass"', 'name="body.mas"')])
+    from libcosimpy.CosimLogging import log_output_level, CosimLogLevel
+    from libcosimpy.CosimExecution import CosimExecution
+
+    log_output_level(CosimLogLevel.WARNING)
+    try:
+        CosimExecution.from_ssp_file(ssp)
+    finally:
+        log_output_level(CosimLogLevel.ERROR)
+    captured = capfd.readouterr()
+    assert "No such variable: compressor:body.mas" in captured.out + captured.err, captured
