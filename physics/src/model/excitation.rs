@@ -35,6 +35,23 @@ pub struct ForceHarmonic {
     pub amplitude: Vector2<Complex64>,
 }
 
+/// Most force harmonics of any excitation (the crank's orders 1 and 2).
+pub const MAX_HARMONICS: usize = 2;
+
+/// The force harmonics of an excitation at one speed, held in place.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct HarmonicSet {
+    items: [ForceHarmonic; MAX_HARMONICS],
+    len: usize,
+}
+
+impl HarmonicSet {
+    /// The harmonics, by ascending order.
+    pub fn as_slice(&self) -> &[ForceHarmonic] {
+        &self.items[..self.len]
+    }
+}
+
 impl Excitation {
     /// Force `(F_x, F_y)` [N] at crank angle `angle` [rad], speed `omega`
     /// [rad/s] and angular acceleration `alpha` [rad/s^2].
@@ -105,6 +122,12 @@ impl Excitation {
     /// for the crank, `F_x = (A - B) cos wt + lambda A cos 2wt`, `F_y = -B sin wt`
     /// with `A = m_p r w^2`, `B = m_u e w^2`.
     pub fn harmonics(&self, omega: f64) -> Vec<ForceHarmonic> {
+        self.harmonic_set(omega).as_slice().to_vec()
+    }
+
+    /// [`Excitation::harmonics`] without a heap allocation (the steady state
+    /// of every design of an optimisation asks for them).
+    pub fn harmonic_set(&self, omega: f64) -> HarmonicSet {
         let w2 = omega * omega;
         match *self {
             Excitation::Crank {
@@ -115,29 +138,41 @@ impl Excitation {
             } => {
                 let a = piston_mass * radius * w2;
                 let b = unbalance * w2;
-                vec![
-                    // -B sin(wt) = Re(i B e^{iwt})
-                    ForceHarmonic {
-                        order: 1,
-                        amplitude: Vector2::new(Complex64::new(a - b, 0.0), Complex64::new(0.0, b)),
-                    },
-                    ForceHarmonic {
-                        order: 2,
-                        amplitude: Vector2::new(
-                            Complex64::new(lambda * a, 0.0),
-                            Complex64::new(0.0, 0.0),
-                        ),
-                    },
-                ]
+                HarmonicSet {
+                    items: [
+                        // -B sin(wt) = Re(i B e^{iwt})
+                        ForceHarmonic {
+                            order: 1,
+                            amplitude: Vector2::new(
+                                Complex64::new(a - b, 0.0),
+                                Complex64::new(0.0, b),
+                            ),
+                        },
+                        ForceHarmonic {
+                            order: 2,
+                            amplitude: Vector2::new(
+                                Complex64::new(lambda * a, 0.0),
+                                Complex64::new(0.0, 0.0),
+                            ),
+                        },
+                    ],
+                    len: 2,
+                }
             }
             // A sin(wt) = Re(-i A e^{iwt})
-            Excitation::Quadrature { amplitude } => vec![ForceHarmonic {
-                order: 1,
-                amplitude: Vector2::new(
-                    Complex64::new(amplitude, 0.0),
-                    Complex64::new(0.0, -amplitude),
-                ),
-            }],
+            Excitation::Quadrature { amplitude } => {
+                let first = ForceHarmonic {
+                    order: 1,
+                    amplitude: Vector2::new(
+                        Complex64::new(amplitude, 0.0),
+                        Complex64::new(0.0, -amplitude),
+                    ),
+                };
+                HarmonicSet {
+                    items: [first; MAX_HARMONICS],
+                    len: 1,
+                }
+            }
         }
     }
 

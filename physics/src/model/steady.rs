@@ -4,12 +4,13 @@
 //! system: the compressor (6 coordinates) and the compressor in its shell (12,
 //! docs/model.md §11.4, [`CoupledSteady`]).
 
-use nalgebra::{Const, DimMin, SMatrix, SVector, Vector3, Vector6};
+use nalgebra::{SMatrix, SVector, Vector3, Vector6};
 use num_complex::Complex64;
 
 use crate::model::compressor::Compressor;
 use crate::model::coupled::{Coupled, COUPLED_DOF};
 use crate::model::error::ModelError;
+use crate::model::excitation::MAX_HARMONICS;
 use crate::model::second_order::SecondOrder;
 
 /// The complex amplitudes of an R-component output at one harmonic:
@@ -72,55 +73,148 @@ pub struct SteadyRms {
     pub base_moment: [f64; 3],
 }
 
-impl<const N: usize> PeriodicSolution<N>
-where
-    Const<N>: DimMin<Const<N>, Output = Const<N>>,
-{
+impl<const N: usize> PeriodicSolution<N> {
     /// Solves the harmonic balance at speed `omega` [rad/s].
     pub fn solve<S: SecondOrder<N>>(
         system: &S,
         omega: f64,
     ) -> Result<PeriodicSolution<N>, ModelError> {
-        let (mass, stiffness, damping) = (system.mass(), system.stiffness(), system.damping());
-        let harmonics = system
-            .excitation()
-            .harmonics(omega)
-            .into_iter()
-            .map(|force| {
-                let frequency = f64::from(force.order) * omega;
-                let dynamic: SMatrix<Complex64, N, N> = SMatrix::from_fn(|i, j| {
-                    Complex64::new(
-                        stiffness[(i, j)] - frequency * frequency * mass[(i, j)],
-                        frequency * damping[(i, j)],
-                    )
-                });
-                let load = real_times_complex(system.force_map(), &force.amplitude);
-                let displacement = dynamic.lu().solve(&load).ok_or_else(|| {
-                    ModelError::InvalidRequest(format!(
-                        "undamped resonance: harmonic {} of crank.speed = {} Hz coincides with a natural frequency",
-                        force.order,
-                        omega / (2.0 * std::f64::consts::PI)
-                    ))
-                })?;
-                Ok(ResponseHarmonic {
-                    order: force.order,
-                    frequency,
-                    displacement,
-                })
-            })
-            .collect::<Result<Vec<_>, ModelError>>()?;
-        if harmonics.iter().any(|h| {
-            h.displacement
-                .iter()
-                .any(|c| !c.re.is_finite() || !c.im.is_finite())
-        }) {
-            return Err(ModelError::InvalidRequest(format!(
-                "undamped resonance at crank.speed = {} Hz: the steady state is unbounded",
-                omega / (2.0 * std::f64::consts::PI)
-            )));
-        }
-        Ok(PeriodicSolution { omega, harmonics })
+        let responses = solve_harmonics(system, omega)?;
+        Ok(PeriodicSolution {
+            omega,
+            harmonics: responses.as_slice().to_vec(),
+        })
     }
+}
+
+/// The responses to each force harmonic, held in place (no allocation: the
+/// steady-state objective solves them for every design of an optimisation).
+struct Responses<const N: usize> {
+    items: [ResponseHarmonic<N>; MAX_HARMONICS],
+    len: usize,
+}
+
+impl<const N: usize> Responses<N> {
+    fn as_slice(&self) -> &[ResponseHarmonic<N>] {
+        &self.items[..self.len]
+    }
+}
+
+/// `Q_h = (K - (h w)^2 M + i h w C)^-1 F_map F_h` for each force harmonic,
+/// refused at an undamped resonance.
+fn solve_harmonics<const N: usize, S: SecondOrder<N>>(
+    system: &S,
+    omega: f64,
+) -> Result<Responses<N>, ModelError> {
+    let (mass, stiffness, damping) = (system.mass(), system.stiffness(), system.damping());
+    let forces = system.excitation().harmonic_set(omega);
+    let empty = ResponseHarmonic {
+        order: 0,
+        frequency: 0.0,
+        displacement: SVector::zeros(),
+    };
+    let mut responses = Responses {
+        items: [empty; MAX_HARMONICS],
+        len: 0,
+    };
+    for force in forces.as_slice() {
+        let frequency = f64::from(force.order) * omega;
+        // Columns of the dynamic stiffness.
+        let dynamic: [[Complex64; N]; N] = std::array::from_fn(|j| {
+            std::array::from_fn(|i| {
+                Complex64::new(
+                    stiffness[(i, j)] - frequency * frequency * mass[(i, j)],
+                    frequency * damping[(i, j)],
+                )
+            })
+        });
+        let load = real_times_complex(system.force_map(), &force.amplitude);
+        let displacement = solve_lu(dynamic, load.into()).ok_or_else(|| {
+            ModelError::InvalidRequest(format!(
+                "undamped resonance: harmonic {} of crank.speed = {} Hz coincides with a natural frequency",
+                force.order,
+                omega / (2.0 * std::f64::consts::PI)
+            ))
+        })?;
+        responses.items[responses.len] = ResponseHarmonic {
+            order: force.order,
+            frequency,
+            displacement: displacement.into(),
+        };
+        responses.len += 1;
+    }
+    if responses.as_slice().iter().any(|h| {
+        h.displacement
+            .iter()
+            .any(|c| !c.re.is_finite() || !c.im.is_finite())
+    }) {
+        return Err(ModelError::InvalidRequest(format!(
+            "undamped resonance at crank.speed = {} Hz: the steady state is unbounded",
+            omega / (2.0 * std::f64::consts::PI)
+        )));
+    }
+    Ok(responses)
+}
+
+/// Solves `A x = b` (`a` holds the columns of A) by LU decomposition with
+/// partial pivoting, in the arithmetic of nalgebra's `LU::new` and `solve`:
+/// the same pivots (the first largest `|re| + |im|` of the column), the
+/// same products in the same order, the right-hand side carried through the
+/// elimination. `None` where that solve fails: a zero pivot.
+fn solve_lu<const N: usize>(
+    mut a: [[Complex64; N]; N],
+    mut b: [Complex64; N],
+) -> Option<[Complex64; N]> {
+    let norm1 = |c: Complex64| c.re.abs() + c.im.abs();
+    for i in 0..N {
+        let mut pivot = i;
+        let mut largest = norm1(a[i][i]);
+        for (r, value) in a[i].iter().enumerate().skip(i + 1) {
+            let v = norm1(*value);
+            if v > largest {
+                largest = v;
+                pivot = r;
+            }
+        }
+        let diag = a[i][pivot];
+        if diag.re == 0.0 && diag.im == 0.0 {
+            // A zero column: no step; the back substitution refuses it.
+            continue;
+        }
+        if pivot != i {
+            for column in a.iter_mut() {
+                column.swap(i, pivot);
+            }
+            b.swap(i, pivot);
+        }
+        let inverse = Complex64::new(1.0, 0.0) / diag;
+        for value in a[i].iter_mut().skip(i + 1) {
+            *value *= inverse;
+        }
+        let coefficients = a[i];
+        for column in a.iter_mut().skip(i + 1) {
+            let u = column[i];
+            for r in i + 1..N {
+                column[r] -= u * coefficients[r];
+            }
+        }
+        let bi = b[i];
+        for r in i + 1..N {
+            b[r] -= bi * coefficients[r];
+        }
+    }
+    for i in (0..N).rev() {
+        let diag = a[i][i];
+        if diag.re == 0.0 && diag.im == 0.0 {
+            return None;
+        }
+        let x = b[i] / diag;
+        b[i] = x;
+        for r in 0..i {
+            b[r] -= x * a[i][r];
+        }
+    }
+    Some(b)
 }
 
 impl<const N: usize> PeriodicSolution<N> {
@@ -177,28 +271,34 @@ impl PeriodicSolution<6> {
 
     /// RMS of sensor acceleration, objective and transmitted load.
     pub fn rms(&self, model: &Compressor) -> SteadyRms {
-        let mut sensor = Vector3::<f64>::zeros();
-        let mut base = Vector6::<f64>::zeros();
-        for h in &self.harmonics {
-            let w = h.frequency;
-            let (re, im) = split(&h.displacement);
-            // a = -w^2 T_P q; load on the shell = (K_base + i w C_base) q.
-            let (acc_re, acc_im) = (model.sensor_map * re, model.sensor_map * im);
-            sensor +=
-                (acc_re.component_mul(&acc_re) + acc_im.component_mul(&acc_im)) * (w.powi(4) / 2.0);
-            let load_re = model.base_stiffness * re - model.base_damping * im * w;
-            let load_im = model.base_stiffness * im + model.base_damping * re * w;
-            base += (load_re.component_mul(&load_re) + load_im.component_mul(&load_im)) / 2.0;
-        }
-        let objective = sensor.sum().sqrt();
-        let sensor = sensor.map(f64::sqrt);
-        let base = base.map(f64::sqrt);
-        SteadyRms {
-            sensor: sensor.into(),
-            objective,
-            base_force: [base[0], base[1], base[2]],
-            base_moment: [base[3], base[4], base[5]],
-        }
+        rms_of_harmonics(&self.harmonics, model)
+    }
+}
+
+/// RMS of sensor acceleration, objective and transmitted load of the
+/// compressor's responses `harmonics`.
+fn rms_of_harmonics(harmonics: &[ResponseHarmonic<6>], model: &Compressor) -> SteadyRms {
+    let mut sensor = Vector3::<f64>::zeros();
+    let mut base = Vector6::<f64>::zeros();
+    for h in harmonics {
+        let w = h.frequency;
+        let (re, im) = split(&h.displacement);
+        // a = -w^2 T_P q; load on the shell = (K_base + i w C_base) q.
+        let (acc_re, acc_im) = (model.sensor_map * re, model.sensor_map * im);
+        sensor +=
+            (acc_re.component_mul(&acc_re) + acc_im.component_mul(&acc_im)) * (w.powi(4) / 2.0);
+        let load_re = model.base_stiffness * re - model.base_damping * im * w;
+        let load_im = model.base_stiffness * im + model.base_damping * re * w;
+        base += (load_re.component_mul(&load_re) + load_im.component_mul(&load_im)) / 2.0;
+    }
+    let objective = sensor.sum().sqrt();
+    let sensor = sensor.map(f64::sqrt);
+    let base = base.map(f64::sqrt);
+    SteadyRms {
+        sensor: sensor.into(),
+        objective,
+        base_force: [base[0], base[1], base[2]],
+        base_moment: [base[3], base[4], base[5]],
     }
 }
 
@@ -231,7 +331,8 @@ pub fn rms_of<const R: usize>(amplitudes: &[SVector<Complex64, R>]) -> [f64; R] 
 
 /// Steady-state RMS at the model's own crank speed.
 pub fn steady_rms(model: &Compressor) -> Result<SteadyRms, ModelError> {
-    Ok(PeriodicSolution::solve(model, model.omega)?.rms(model))
+    let responses = solve_harmonics(model, model.omega)?;
+    Ok(rms_of_harmonics(responses.as_slice(), model))
 }
 
 /// The periodic steady state of the compressor in its shell (docs/model.md
@@ -328,5 +429,77 @@ impl CoupledSteady {
             base,
             rms,
         })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand::{Rng, SeedableRng};
+    use rand_chacha::ChaCha8Rng;
+
+    /// A random complex entry over nine decades, each part zero one time in five.
+    fn entry(rng: &mut ChaCha8Rng) -> Complex64 {
+        let scale = 10f64.powi(rng.random_range(-4..5));
+        let mut part = || {
+            if rng.random_bool(0.2) {
+                0.0
+            } else {
+                rng.random_range(-1.0..1.0) * scale
+            }
+        };
+        Complex64::new(part(), part())
+    }
+
+    fn same_bits(x: Complex64, y: Complex64) -> bool {
+        x.re.to_bits() == y.re.to_bits() && x.im.to_bits() == y.im.to_bits()
+    }
+
+    fn compare_with_nalgebra<const N: usize>(rng: &mut ChaCha8Rng, trial: usize)
+    where
+        nalgebra::Const<N>: nalgebra::DimMin<nalgebra::Const<N>, Output = nalgebra::Const<N>>,
+    {
+        let mut a = SMatrix::<Complex64, N, N>::from_fn(|_, _| entry(rng));
+        match trial % 10 {
+            // A zero column, a repeated column, a zero row.
+            0 => a
+                .column_mut(rng.random_range(0..N))
+                .fill(Complex64::new(0.0, 0.0)),
+            1 => {
+                let (j, k) = (rng.random_range(0..N), rng.random_range(0..N));
+                let column = a.column(j).into_owned();
+                a.column_mut(k).copy_from(&column);
+            }
+            2 => a
+                .row_mut(rng.random_range(0..N))
+                .fill(Complex64::new(0.0, 0.0)),
+            _ => {}
+        }
+        let b = SVector::<Complex64, N>::from_fn(|_, _| entry(rng));
+        let expected = a.lu().solve(&b);
+        let columns: [[Complex64; N]; N] =
+            std::array::from_fn(|j| std::array::from_fn(|i| a[(i, j)]));
+        let got = solve_lu(columns, b.into()).map(SVector::from);
+        match (expected, got) {
+            (Some(e), Some(g)) => assert!(
+                e.iter().zip(g.iter()).all(|(x, y)| same_bits(*x, *y)),
+                "trial {trial}: {e} vs {g}"
+            ),
+            (None, None) => {}
+            (e, g) => panic!("trial {trial}: {e:?} vs {g:?}"),
+        }
+    }
+
+    /// The in-place LU solve is nalgebra's `lu().solve()` bit for bit, on
+    /// random systems of the compressor's and the coupled system's size, with
+    /// exact zeros that swap pivots, and singular ones.
+    #[test]
+    fn solve_lu_is_nalgebras_lu_bit_for_bit() {
+        let mut rng = ChaCha8Rng::seed_from_u64(7);
+        for trial in 0..3000 {
+            compare_with_nalgebra::<6>(&mut rng, trial);
+            compare_with_nalgebra::<12>(&mut rng, trial);
+            compare_with_nalgebra::<3>(&mut rng, trial);
+        }
     }
 }
