@@ -85,28 +85,34 @@ impl Compressor {
         let base_centre = layout.base_centre();
         // K = sum_i T_i^T k_i T_i with k_i diagonal: a sum of rank-one terms
         // k_j t_j t_j^T over the rows t_j of T_i. The force on the shell is
-        // k_j t_j^T q per axis and its moment (r_i - base centre) x force.
+        // k_j t_j^T q per axis and its moment (r_i - base centre) x force:
+        // the load k_j s_j with s_j the row of T(r_i - base centre). Each row
+        // has three entries that are not zero, so each term touches 3 x 3
+        // entries (the products and sums of the dense outer products, whose
+        // other terms are zeros).
         let mut spring_stiffness = Matrix6::zeros();
         let mut base_stiffness = Matrix6::zeros();
         let mut coupling_stiffness = Matrix6::zeros();
         let mut shell_stiffness = Matrix6::zeros();
         for r in layout.mount_points() {
-            let t = point_map(&r);
-            let arm = r - base_centre;
             // rho_i = r_i - r_B: the shell point the spring bottom sits on.
-            let t_shell = point_map(&arm);
-            for (axis, rate) in rates.iter().enumerate() {
-                let row = t.row(axis).transpose();
-                spring_stiffness += row * row.transpose() * *rate;
-                let row_shell = t_shell.row(axis).transpose();
-                coupling_stiffness += row * row_shell.transpose() * *rate;
-                shell_stiffness += row_shell * row_shell.transpose() * *rate;
-                let mut unit = Vector3::zeros();
-                unit[axis] = *rate;
-                let moment = arm.cross(&unit);
-                let load =
-                    nalgebra::Vector6::new(unit.x, unit.y, unit.z, moment.x, moment.y, moment.z);
-                base_stiffness += load * t.row(axis);
+            let arm = r - base_centre;
+            let (rows, rows_shell) = (point_rows(&r), point_rows(&arm));
+            for ((t, s), rate) in rows.iter().zip(&rows_shell).zip(rates) {
+                for &(a, ta) in t {
+                    for &(b, tb) in t {
+                        spring_stiffness[(a, b)] += ta * tb * rate;
+                    }
+                    for &(b, sb) in s {
+                        coupling_stiffness[(a, b)] += ta * sb * rate;
+                        base_stiffness[(b, a)] += sb * rate * ta;
+                    }
+                }
+                for &(a, sa) in s {
+                    for &(b, sb) in s {
+                        shell_stiffness[(a, b)] += sa * sb * rate;
+                    }
+                }
             }
         }
         let mut stiffness = spring_stiffness;
@@ -234,6 +240,18 @@ impl SecondOrder<6> for Compressor {
     fn coordinate_names(&self) -> &'static [&'static str; 6] {
         &DOF_NAMES
     }
+}
+
+/// The rows of `T(r)` (docs/model.md §1) as their three entries that are
+/// not zero, `(column, value)`: `u_x = X + z theta - y psi`,
+/// `u_y = Y - z phi + x psi`, `u_z = Z + y phi - x theta`.
+fn point_rows(r: &Vector3<f64>) -> [[(usize, f64); 3]; 3] {
+    let (x, y, z) = (r.x, r.y, r.z);
+    [
+        [(0, 1.0), (4, z), (5, -y)],
+        [(1, 1.0), (3, -z), (5, x)],
+        [(2, 1.0), (3, y), (4, -x)],
+    ]
 }
 
 /// Spring rates by `spring.mode`, with the working load m g.
