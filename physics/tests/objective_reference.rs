@@ -8,7 +8,15 @@
 //! gravity stiffness, an asymmetric layout, products of inertia, both
 //! excitations, every spring mode, several speeds) and random spring designs
 //! within Table 4's bounds.
+//!
+//! And the quick conditioning test must never accept what the exact
+//! eigenvalue checks refuse: random designs across the parameter ranges,
+//! many of them refused, get the reference's verdict.
 
+use compressor_physics::model::conditioning::{
+    self, HIGHEST_FREQUENCY, LOWEST_FREQUENCY, MAX_DAMPING_RATE, MAX_FREQUENCY_RATIO,
+    MAX_MASS_CONDITION,
+};
 use compressor_physics::model::excitation::Excitation;
 use compressor_physics::model::geometry::{point_map, Layout};
 use compressor_physics::model::mass::Body;
@@ -502,5 +510,170 @@ fn fast_objective_path_equals_the_reference_over_random_spring_designs() {
             ],
         );
         compare(&format!("design {n}"), &p);
+        // The GA's designs take the quick conditioning test.
+        let model = Compressor::new(&p).unwrap();
+        assert!(
+            conditioning::passes_quickly(&model.mass, &model.stiffness, &model.damping),
+            "design {n}"
+        );
     }
+}
+
+/// The exact verdict of the whole-model checks (docs/model.md §8), by
+/// eigenvalues: `None` when it passes, else what fails; `margin` leaves out
+/// designs within that relative distance of a limit (rounding decides them).
+fn exact_verdict(
+    mass: &Matrix6<f64>,
+    stiffness: &Matrix6<f64>,
+    damping: &Matrix6<f64>,
+) -> Result<Option<&'static str>, ()> {
+    let margin = 1e-6;
+    let near = |value: f64, limit: f64| ((value - limit) / limit).abs() < margin;
+    let masses = mass.symmetric_eigenvalues();
+    let (lightest, heaviest) = (masses.min(), masses.max());
+    if lightest <= 0.0 {
+        return Ok(Some("mass"));
+    }
+    let l_inv = mass.cholesky().unwrap().l().try_inverse().unwrap();
+    let reduced = |x: &Matrix6<f64>| {
+        let r = l_inv * x * l_inv.transpose();
+        ((r + r.transpose()) * 0.5).symmetric_eigenvalues()
+    };
+    let w2 = reduced(stiffness);
+    // The stability check comes first (a Cholesky factor of K).
+    if w2.min().abs() < 1e-9 * w2.max().abs() {
+        return Err(());
+    }
+    if w2.min() <= 0.0 {
+        return Ok(Some("unstable"));
+    }
+    if near(heaviest / lightest, MAX_MASS_CONDITION) {
+        return Err(());
+    }
+    if heaviest / lightest > MAX_MASS_CONDITION {
+        return Ok(Some("condition number"));
+    }
+    let to_hz = |w2: f64| w2.max(0.0).sqrt() / std::f64::consts::TAU;
+    let (lowest, highest) = (to_hz(w2.min()), to_hz(w2.max()));
+    let rate = reduced(damping).max();
+    if near(lowest, LOWEST_FREQUENCY)
+        || near(highest, HIGHEST_FREQUENCY)
+        || near(highest / lowest, MAX_FREQUENCY_RATIO)
+        || near(rate, MAX_DAMPING_RATE)
+    {
+        return Err(());
+    }
+    Ok(if lowest < LOWEST_FREQUENCY {
+        Some("lowest natural frequency")
+    } else if highest > HIGHEST_FREQUENCY {
+        Some("highest natural frequency")
+    } else if highest / lowest > MAX_FREQUENCY_RATIO {
+        Some("natural frequencies span")
+    } else if rate > MAX_DAMPING_RATE {
+        Some("damping rate")
+    } else {
+        None
+    })
+}
+
+#[test]
+fn quick_conditioning_test_accepts_only_what_the_exact_checks_accept() {
+    let mut rng = ChaCha8Rng::seed_from_u64(29);
+    let log_uniform =
+        |rng: &mut ChaCha8Rng, lo: f64, hi: f64| (rng.random_range(lo.ln()..hi.ln())).exp();
+    let (mut accepted, mut refused, mut quick) = (0, 0, 0);
+    for n in 0..4000 {
+        let mut p = with(
+            preset("paper"),
+            &[("spring.mode", "rates"), ("mount.arrangement", "explicit")],
+        );
+        let mut set = |param: Param, value: f64| p.set(param, value).unwrap();
+        set(Param::BodyMass, log_uniform(&mut rng, 1e-3, 1000.0));
+        let moments = [Param::BodyIxx, Param::BodyIyy, Param::BodyIzz];
+        let inertia: Vec<f64> = moments
+            .iter()
+            .map(|_| log_uniform(&mut rng, 1e-9, 100.0))
+            .collect();
+        for (param, value) in moments.iter().zip(&inertia) {
+            set(*param, *value);
+        }
+        if n % 3 == 0 {
+            // Products up to the smaller moments: some tensors are nearly singular.
+            let products = [Param::BodyIxy, Param::BodyIxz, Param::BodyIyz];
+            let smallest = inertia.iter().copied().fold(f64::INFINITY, f64::min);
+            for param in products {
+                set(param, rng.random_range(-0.6..0.6) * smallest);
+            }
+        }
+        set(Param::SpringAxialRate, log_uniform(&mut rng, 1.0, 1e7));
+        set(Param::SpringLateralRate, log_uniform(&mut rng, 1.0, 1e7));
+        set(Param::MountA, log_uniform(&mut rng, 1e-3, 1.0));
+        set(Param::MountB, log_uniform(&mut rng, 1e-3, 1.0));
+        set(Param::MountL, log_uniform(&mut rng, 1e-3, 1.0));
+        set(Param::BodyCgHeight, rng.random_range(0.0..0.3));
+        set(Param::MountGravityStiffness, f64::from(n % 5 == 0));
+        p.set_text(Param::DampingModel, ["none", "mount", "rayleigh"][n % 3])
+            .unwrap();
+        let mut set = |param: Param, value: f64| p.set(param, value).unwrap();
+        set(Param::DampingBeta, log_uniform(&mut rng, 1e-6, 1.0));
+        set(Param::DampingAlpha, log_uniform(&mut rng, 1e-3, 1000.0));
+
+        let built = Compressor::new(&p);
+        let body = Body {
+            mass: p[Param::BodyMass],
+            moments: [p[Param::BodyIxx], p[Param::BodyIyy], p[Param::BodyIzz]],
+            products: [p[Param::BodyIxy], p[Param::BodyIxz], p[Param::BodyIyz]],
+        };
+        if let Err(e) = body.mass_matrix() {
+            assert_eq!(built.unwrap_err().to_string(), e.to_string(), "design {n}");
+            continue;
+        }
+        let r = reference(&p);
+        let Ok(verdict) = exact_verdict(&r.mass, &r.stiffness, &r.damping) else {
+            continue;
+        };
+        if conditioning::passes_quickly(&r.mass, &r.stiffness, &r.damping) {
+            quick += 1;
+            assert_eq!(
+                verdict, None,
+                "design {n}: the quick test accepts what fails"
+            );
+        }
+        match (verdict, built) {
+            (None, Ok(_)) => accepted += 1,
+            (Some(what), Err(e)) => {
+                refused += 1;
+                let message = e.to_string();
+                let named = if what == "unstable" {
+                    message.contains("unstable") && message.contains("body.cgHeight = ")
+                } else {
+                    message.contains("body.mass = ") && message.contains("spring rates K = ")
+                };
+                let limit = match what {
+                    "mass" | "unstable" => true,
+                    "condition number" => message.contains("the limit is 1e12"),
+                    "lowest natural frequency" => message.contains("below 1e-3 Hz"),
+                    "highest natural frequency" => message.contains("above 1e4 Hz"),
+                    "natural frequencies span" => message.contains("above 1e5"),
+                    _ => message.contains("above 1e6 1/s") && message.contains("damping.beta = "),
+                };
+                assert!(
+                    message.contains(what) && named && limit,
+                    "design {n}: refused for {what:?} with {message}"
+                );
+            }
+            (verdict, built) => panic!("design {n}: exact verdict {verdict:?}, built {built:?}"),
+        }
+    }
+    // The sample reaches both sides; nearly every design it accepts takes the
+    // quick way (the others are near a limit).
+    println!("{accepted} accepted ({quick} quickly), {refused} refused");
+    assert!(
+        accepted > 500 && refused > 500,
+        "{accepted} accepted, {refused} refused"
+    );
+    assert!(
+        quick * 100 > accepted * 95,
+        "{quick} quick of {accepted} accepted"
+    );
 }

@@ -130,7 +130,22 @@ impl Compressor {
         };
         let damping = mass * alpha + spring_stiffness * beta;
         let base_damping = base_stiffness * beta;
-        if stiffness.cholesky().is_none() {
+        let force_point = Vector3::new(0.0, 0.0, p[ForceHeight]);
+        let force_map = point_map(&force_point)
+            .transpose()
+            .fixed_columns::<2>(0)
+            .into_owned();
+        let sensor_map = point_map(&Vector3::new(p[SensorX], p[SensorY], p[SensorZ]));
+        // A design that passes these quick sufficient tests passes the
+        // stability check and the whole-model checks below; any other takes
+        // them, with their refusals, in their order.
+        let passes = all_finite(&spring, &[&mass, &stiffness, &damping, &base_stiffness])
+            && force_map
+                .iter()
+                .chain(sensor_map.iter())
+                .all(|x| x.is_finite())
+            && conditioning::passes_quickly(&mass, &stiffness, &damping);
+        if !passes && stiffness.cholesky().is_none() {
             return Err(ModelError::Inconsistent(format!(
                 "the suspension is unstable: the stiffness matrix is not positive definite \
                  (mount.gravityStiffness with body.cgHeight = {} m outweighs the spring tilt stiffness)",
@@ -157,12 +172,6 @@ impl Compressor {
                 amplitude: p[ExcitationAmplitude],
             },
         };
-        let force_point = Vector3::new(0.0, 0.0, p[ForceHeight]);
-        let force_map = point_map(&force_point)
-            .transpose()
-            .fixed_columns::<2>(0)
-            .into_owned();
-        let sensor_map = point_map(&Vector3::new(p[SensorX], p[SensorY], p[SensorZ]));
 
         let model = Compressor {
             params: p.clone(),
@@ -184,7 +193,9 @@ impl Compressor {
             shell_stiffness,
             shell_damping: shell_stiffness * beta,
         };
-        check_assembly(&model)?;
+        if !passes {
+            check_assembly(&model)?;
+        }
         Ok(model)
     }
 
@@ -252,6 +263,35 @@ fn point_rows(r: &Vector3<f64>) -> [[(usize, f64); 3]; 3] {
         [(1, 1.0), (3, -z), (5, x)],
         [(2, 1.0), (3, y), (4, -x)],
     ]
+}
+
+/// Whether the derived spring values and `matrices` that [`check_finite`]
+/// looks at are all finite: `x * 0` is zero for a finite `x` and NaN for
+/// any other, so one sum tells.
+fn all_finite(spring: &SpringSummary, matrices: &[&Matrix6<f64>]) -> bool {
+    let d = spring.design.as_ref();
+    let derived = [
+        spring.axial_rate,
+        spring.lateral_rate,
+        spring.static_sag,
+        spring.loaded_length.unwrap_or(0.0),
+        d.map_or(0.0, |d| d.free_length),
+        d.map_or(0.0, |d| d.index),
+        d.map_or(0.0, |d| d.safety_factor),
+        d.map_or(0.0, |d| d.buckling_margin),
+    ];
+    let mut zero = derived.iter().map(|x| x * 0.0).sum::<f64>();
+    for m in matrices {
+        // Four partial sums, which the compiler keeps in vector registers.
+        let mut lanes = [0.0; 4];
+        for chunk in m.as_slice().chunks_exact(4) {
+            for (lane, x) in lanes.iter_mut().zip(chunk) {
+                *lane += x * 0.0;
+            }
+        }
+        zero += lanes.iter().sum::<f64>();
+    }
+    zero == 0.0
 }
 
 /// Spring rates by `spring.mode`, with the working load m g.

@@ -54,6 +54,9 @@ where
     Const<N>: DimSub<U1>,
     DefaultAllocator: Allocator<DimDiff<Const<N>, U1>>,
 {
+    if passes_quickly(mass, stiffness, damping) {
+        return Ok(());
+    }
     let Some(mass_inverse) = mass.cholesky().map(|c| c.inverse()) else {
         return Err(refuse("the mass matrix is not positive definite"));
     };
@@ -137,6 +140,82 @@ where
         )));
     }
     Ok(())
+}
+
+/// Whether `(M, K, C)` certainly passes [`check_matrices`], by four
+/// factorisations of `N x N` symmetric matrices instead of its inverses and
+/// traces: by Sylvester's law of inertia, `X - s Y` with `Y` positive
+/// definite is positive definite exactly when every eigenvalue of `Y^-1 X`
+/// exceeds `s`. With `sigma = (2 pi f)^2` and `upper` the smaller of
+/// `sigma_high` and `2 N` times the largest `K_ii / M_ii` (a Rayleigh
+/// quotient, so at most the largest eigenvalue; `N` times it bounds them all
+/// for a diagonal M):
+///
+/// * `M - (trace M / MAX_MASS_CONDITION) I` positive definite: M is, and its
+///   condition number (below `trace M / lambda_min`) is under the limit;
+/// * `upper M - K`: every natural frequency is below `upper`, so below
+///   HIGHEST_FREQUENCY;
+/// * `K - s M` with `s = max(sigma_low, upper / MAX_FREQUENCY_RATIO^2)`:
+///   every one is above LOWEST_FREQUENCY and their span under
+///   MAX_FREQUENCY_RATIO (K is then positive definite too);
+/// * `MAX_DAMPING_RATE M - C`: every decay rate is below MAX_DAMPING_RATE.
+///
+/// `true` only where the exact checks pass (up to rounding at their limits);
+/// `false` says only that [`check_matrices`] must decide, as for a model
+/// near a limit or with frequencies spread over more than 4.5 decades.
+pub fn passes_quickly<const N: usize>(
+    mass: &SMatrix<f64, N, N>,
+    stiffness: &SMatrix<f64, N, N>,
+    damping: &SMatrix<f64, N, N>,
+) -> bool {
+    let sigma = |hz: f64| (std::f64::consts::TAU * hz).powi(2);
+    let quotient = (0..N)
+        .map(|i| stiffness[(i, i)] / mass[(i, i)])
+        .fold(0.0, f64::max);
+    let upper = sigma(HIGHEST_FREQUENCY).min(2.0 * N as f64 * quotient);
+    let lower = sigma(LOWEST_FREQUENCY).max(upper / MAX_FREQUENCY_RATIO.powi(2));
+    let identity = SMatrix::<f64, N, N>::identity();
+    positive_definite(&combination(
+        mass,
+        mass.trace() / MAX_MASS_CONDITION,
+        &identity,
+    )) && positive_definite(&combination(stiffness, lower, mass))
+        && positive_definite(&combination(mass, 1.0 / upper, stiffness))
+        && positive_definite(&combination(mass, 1.0 / MAX_DAMPING_RATE, damping))
+}
+
+/// The symmetric part of `x - s y`, as rows.
+fn combination<const N: usize>(
+    x: &SMatrix<f64, N, N>,
+    s: f64,
+    y: &SMatrix<f64, N, N>,
+) -> [[f64; N]; N] {
+    std::array::from_fn(|i| {
+        std::array::from_fn(|j| 0.5 * (x[(i, j)] + x[(j, i)]) - s * (0.5 * (y[(i, j)] + y[(j, i)])))
+    })
+}
+
+/// Whether the symmetric matrix `a` (its lower triangle) is positive
+/// definite with finite entries: symmetric elimination without pivoting,
+/// whose pivots are all positive exactly then. An entry that is not finite
+/// makes a pivot infinite or NaN.
+fn positive_definite<const N: usize>(a: &[[f64; N]; N]) -> bool {
+    let mut a = *a;
+    for j in 0..N {
+        let pivot = a[j][j];
+        if !(pivot > 0.0 && pivot < f64::INFINITY) {
+            return false;
+        }
+        let inverse = 1.0 / pivot;
+        let column: [f64; N] = std::array::from_fn(|k| a[k][j]);
+        for i in j + 1..N {
+            let l = column[i] * inverse;
+            for (value, c) in a[i][j + 1..=i].iter_mut().zip(&column[j + 1..=i]) {
+                *value -= l * c;
+            }
+        }
+    }
+    true
 }
 
 /// Refuses the first matrix with an entry that is not finite, then maps
