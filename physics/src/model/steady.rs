@@ -101,12 +101,17 @@ impl<const N: usize> Responses<N> {
 }
 
 /// `Q_h = (K - (h w)^2 M + i h w C)^-1 F_map F_h` for each force harmonic,
-/// refused at an undamped resonance.
+/// refused at an undamped resonance. Each group of coordinates that nothing
+/// couples is solved on its own (the compressor's motions in the x-z plane
+/// and out of it without products of inertia): the same pivots and
+/// arithmetic as one LU of the whole, whose multipliers and updates across
+/// groups are exact zeros.
 fn solve_harmonics<const N: usize, S: SecondOrder<N>>(
     system: &S,
     omega: f64,
 ) -> Result<Responses<N>, ModelError> {
     let (mass, stiffness, damping) = (system.mass(), system.stiffness(), system.damping());
+    let groups = Groups::of([mass, stiffness, damping]);
     let forces = system.excitation().harmonic_set(omega);
     let empty = ResponseHarmonic {
         order: 0,
@@ -119,17 +124,14 @@ fn solve_harmonics<const N: usize, S: SecondOrder<N>>(
     };
     for force in forces.as_slice() {
         let frequency = f64::from(force.order) * omega;
-        // Columns of the dynamic stiffness.
-        let dynamic: [[Complex64; N]; N] = std::array::from_fn(|j| {
-            std::array::from_fn(|i| {
-                Complex64::new(
-                    stiffness[(i, j)] - frequency * frequency * mass[(i, j)],
-                    frequency * damping[(i, j)],
-                )
-            })
-        });
+        let dynamic = |i: usize, j: usize| {
+            Complex64::new(
+                stiffness[(i, j)] - frequency * frequency * mass[(i, j)],
+                frequency * damping[(i, j)],
+            )
+        };
         let load = real_times_complex(system.force_map(), &force.amplitude);
-        let displacement = solve_lu(dynamic, load.into()).ok_or_else(|| {
+        let displacement = groups.solve(dynamic, &load).ok_or_else(|| {
             ModelError::InvalidRequest(format!(
                 "undamped resonance: harmonic {} of crank.speed = {} Hz coincides with a natural frequency",
                 force.order,
@@ -139,7 +141,7 @@ fn solve_harmonics<const N: usize, S: SecondOrder<N>>(
         responses.items[responses.len] = ResponseHarmonic {
             order: force.order,
             frequency,
-            displacement: displacement.into(),
+            displacement,
         };
         responses.len += 1;
     }
@@ -156,20 +158,128 @@ fn solve_harmonics<const N: usize, S: SecondOrder<N>>(
     Ok(responses)
 }
 
-/// Solves `A x = b` (`a` holds the columns of A) by LU decomposition with
-/// partial pivoting, in the arithmetic of nalgebra's `LU::new` and `solve`:
-/// the same pivots (the first largest `|re| + |im|` of the column), the
-/// same products in the same order, the right-hand side carried through the
-/// elimination. `None` where that solve fails: a zero pivot.
-fn solve_lu<const N: usize>(
-    mut a: [[Complex64; N]; N],
-    mut b: [Complex64; N],
-) -> Option<[Complex64; N]> {
+/// The coordinates of a system in the groups that no matrix couples: the
+/// connected components of its entries off the diagonal that are not zero.
+struct Groups<const N: usize> {
+    /// The coordinates, group after group, each group in ascending order.
+    order: [usize; N],
+    /// Where each group ends in `order`.
+    ends: [usize; N],
+    /// The number of groups.
+    count: usize,
+}
+
+impl<const N: usize> Groups<N> {
+    fn of(matrices: [&SMatrix<f64, N, N>; 3]) -> Groups<N> {
+        // Each coordinate's label: the smallest coordinate of its group so far.
+        let mut label = [0; N];
+        for (i, l) in label.iter_mut().enumerate() {
+            *l = i;
+        }
+        for j in 0..N {
+            for i in 0..j {
+                if matrices
+                    .iter()
+                    .any(|m| m[(i, j)] != 0.0 || m[(j, i)] != 0.0)
+                {
+                    let (a, b) = (label[i], label[j]);
+                    let (low, high) = (a.min(b), a.max(b));
+                    for l in label.iter_mut() {
+                        if *l == high {
+                            *l = low;
+                        }
+                    }
+                }
+            }
+        }
+        let mut groups = Groups {
+            order: [0; N],
+            ends: [0; N],
+            count: 0,
+        };
+        let mut len = 0;
+        for first in 0..N {
+            if label[first] == first {
+                for (i, l) in label.iter().enumerate().skip(first) {
+                    if *l == first {
+                        groups.order[len] = i;
+                        len += 1;
+                    }
+                }
+                groups.ends[groups.count] = len;
+                groups.count += 1;
+            }
+        }
+        groups
+    }
+
+    /// `A x = b` group by group with `A(i, j)` given by `a`; `None` if the
+    /// LU of a group (so of the whole) meets a zero pivot.
+    fn solve(
+        &self,
+        a: impl Fn(usize, usize) -> Complex64,
+        b: &SVector<Complex64, N>,
+    ) -> Option<SVector<Complex64, N>> {
+        let mut x = SVector::<Complex64, N>::zeros();
+        let mut start = 0;
+        for &end in &self.ends[..self.count] {
+            let group = &self.order[start..end];
+            // Groups of the sizes the compressor and the coupled system have
+            // get a solve of that fixed size, whose loops unroll.
+            let solved = match group.len() {
+                1 => solve_group::<1, N>(group, &a, b, &mut x),
+                2 => solve_group::<2, N>(group, &a, b, &mut x),
+                3 => solve_group::<3, N>(group, &a, b, &mut x),
+                6 => solve_group::<6, N>(group, &a, b, &mut x),
+                _ => solve_group::<N, N>(group, &a, b, &mut x),
+            };
+            if !solved {
+                return None;
+            }
+            start = end;
+        }
+        Some(x)
+    }
+}
+
+/// Solves the coordinates `group` (at most `M` of them) of `A x = b` into `x`.
+fn solve_group<const M: usize, const N: usize>(
+    group: &[usize],
+    a: &impl Fn(usize, usize) -> Complex64,
+    b: &SVector<Complex64, N>,
+    x: &mut SVector<Complex64, N>,
+) -> bool {
+    let zero = Complex64::new(0.0, 0.0);
+    let mut columns = [[zero; M]; M];
+    let mut rhs = [zero; M];
+    for ((column, value), &j) in columns.iter_mut().zip(rhs.iter_mut()).zip(group) {
+        for (entry, &i) in column.iter_mut().zip(group) {
+            *entry = a(i, j);
+        }
+        *value = b[j];
+    }
+    if !solve_lu(&mut columns, &mut rhs, group.len()) {
+        return false;
+    }
+    for (value, &i) in rhs.iter().zip(group) {
+        x[i] = *value;
+    }
+    true
+}
+
+/// Solves `A x = b` for the leading `n x n` of `a` (the columns of A) and
+/// `b`, overwriting `b` with x, by LU decomposition with partial pivoting in
+/// the arithmetic of nalgebra's `LU::new` and `solve`: the same pivots (the
+/// first largest `|re| + |im|` of the column), the same products in the
+/// same order, the right-hand side carried through the elimination. `false`
+/// where that solve fails: a zero pivot.
+fn solve_lu<const N: usize>(a: &mut [[Complex64; N]; N], b: &mut [Complex64; N], n: usize) -> bool {
+    let n = n.min(N);
     let norm1 = |c: Complex64| c.re.abs() + c.im.abs();
-    for i in 0..N {
+    for i in 0..n {
         let mut pivot = i;
         let mut largest = norm1(a[i][i]);
-        for (r, value) in a[i].iter().enumerate().skip(i + 1) {
+        for (r, value) in a[i][..n].iter().enumerate().skip(i + 1) {
             let v = norm1(*value);
             if v > largest {
                 largest = v;
@@ -182,39 +292,40 @@ fn solve_lu<const N: usize>(
             continue;
         }
         if pivot != i {
-            for column in a.iter_mut() {
+            for column in a[..n].iter_mut() {
                 column.swap(i, pivot);
             }
             b.swap(i, pivot);
         }
         let inverse = Complex64::new(1.0, 0.0) / diag;
-        for value in a[i].iter_mut().skip(i + 1) {
+        let (done, rest) = a.split_at_mut(i + 1);
+        let multipliers = &mut done[i][..n];
+        for value in multipliers.iter_mut().skip(i + 1) {
             *value *= inverse;
         }
-        let coefficients = a[i];
-        for column in a.iter_mut().skip(i + 1) {
+        for column in rest[..n - i - 1].iter_mut() {
             let u = column[i];
-            for r in i + 1..N {
-                column[r] -= u * coefficients[r];
+            for (value, l) in column[i + 1..n].iter_mut().zip(&multipliers[i + 1..]) {
+                *value -= u * l;
             }
         }
         let bi = b[i];
-        for r in i + 1..N {
-            b[r] -= bi * coefficients[r];
+        for (value, l) in b[i + 1..n].iter_mut().zip(&multipliers[i + 1..]) {
+            *value -= bi * l;
         }
     }
-    for i in (0..N).rev() {
+    for i in (0..n).rev() {
         let diag = a[i][i];
         if diag.re == 0.0 && diag.im == 0.0 {
-            return None;
+            return false;
         }
         let x = b[i] / diag;
         b[i] = x;
-        for r in 0..i {
-            b[r] -= x * a[i][r];
+        for (value, u) in b[..i].iter_mut().zip(&a[i][..i]) {
+            *value -= x * u;
         }
     }
-    Some(b)
+    true
 }
 
 impl<const N: usize> PeriodicSolution<N> {
@@ -477,9 +588,10 @@ mod tests {
         }
         let b = SVector::<Complex64, N>::from_fn(|_, _| entry(rng));
         let expected = a.lu().solve(&b);
-        let columns: [[Complex64; N]; N] =
+        let mut columns: [[Complex64; N]; N] =
             std::array::from_fn(|j| std::array::from_fn(|i| a[(i, j)]));
-        let got = solve_lu(columns, b.into()).map(SVector::from);
+        let mut x: [Complex64; N] = b.into();
+        let got = solve_lu(&mut columns, &mut x, N).then_some(SVector::from(x));
         match (expected, got) {
             (Some(e), Some(g)) => assert!(
                 e.iter().zip(g.iter()).all(|(x, y)| same_bits(*x, *y)),
@@ -501,5 +613,55 @@ mod tests {
             compare_with_nalgebra::<12>(&mut rng, trial);
             compare_with_nalgebra::<3>(&mut rng, trial);
         }
+    }
+
+    /// Solving group by group is one LU of the whole (up to the sign of
+    /// zeros): random systems whose coordinates fall into random groups that
+    /// nothing couples, some singular.
+    #[test]
+    fn uncoupled_groups_solve_as_the_whole() {
+        let mut rng = ChaCha8Rng::seed_from_u64(11);
+        let (mut split, mut singular) = (0, 0);
+        for trial in 0..3000 {
+            let labels: [usize; 6] = std::array::from_fn(|_| rng.random_range(0..3));
+            let zero_column = trial % 7 == 0;
+            let mut a = SMatrix::<Complex64, 6, 6>::from_fn(|i, j| {
+                if labels[i] == labels[j] {
+                    entry(&mut rng)
+                } else {
+                    Complex64::new(0.0, 0.0)
+                }
+            });
+            for i in 0..6 {
+                if a[(i, i)] == Complex64::new(0.0, 0.0) && !zero_column {
+                    a[(i, i)] = Complex64::new(1.0, 0.5);
+                }
+            }
+            if zero_column {
+                a.column_mut(rng.random_range(0..6))
+                    .fill(Complex64::new(0.0, 0.0));
+            }
+            let b = SVector::<Complex64, 6>::from_fn(|_, _| entry(&mut rng));
+            let real = a.map(|c| c.re);
+            let imaginary = a.map(|c| c.im);
+            let groups = Groups::of([&real, &imaginary, &real]);
+            split += usize::from(groups.count > 1);
+            let got = groups.solve(|i, j| a[(i, j)], &b);
+            let expected = a.lu().solve(&b);
+            match (expected, got) {
+                (Some(e), Some(g)) => assert!(
+                    e.iter()
+                        .zip(g.iter())
+                        .all(|(x, y)| x.re == y.re && x.im == y.im),
+                    "trial {trial} {labels:?}: {e} vs {g}"
+                ),
+                (None, None) => singular += 1,
+                (e, g) => panic!("trial {trial} {labels:?}: {e:?} vs {g:?}"),
+            }
+        }
+        assert!(
+            split > 2000 && singular > 100,
+            "{split} split, {singular} singular"
+        );
     }
 }
