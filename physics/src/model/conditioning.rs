@@ -168,49 +168,73 @@ pub fn passes_quickly<const N: usize>(
     stiffness: &SMatrix<f64, N, N>,
     damping: &SMatrix<f64, N, N>,
 ) -> bool {
+    // The eliminations read the lower triangles: the exact checks take the
+    // symmetric parts, so a matrix that is not symmetric goes their way.
+    if !(symmetric(mass) && symmetric(stiffness) && symmetric(damping)) {
+        return false;
+    }
     let sigma = |hz: f64| (std::f64::consts::TAU * hz).powi(2);
-    let quotient = (0..N)
-        .map(|i| stiffness[(i, i)] / mass[(i, i)])
-        .fold(0.0, f64::max);
+    let mut quotient: f64 = 0.0;
+    for i in 0..N {
+        quotient = quotient.max(stiffness[(i, i)] / mass[(i, i)]);
+    }
     let upper = sigma(HIGHEST_FREQUENCY).min(2.0 * N as f64 * quotient);
     let lower = sigma(LOWEST_FREQUENCY).max(upper / MAX_FREQUENCY_RATIO.powi(2));
-    let identity = SMatrix::<f64, N, N>::identity();
-    positive_definite(&combination(
-        mass,
-        mass.trace() / MAX_MASS_CONDITION,
-        &identity,
-    )) && positive_definite(&combination(stiffness, lower, mass))
-        && positive_definite(&combination(mass, 1.0 / upper, stiffness))
-        && positive_definite(&combination(mass, 1.0 / MAX_DAMPING_RATE, damping))
+    let mut shifted = lower_triangle(mass, 0.0, mass);
+    let shift = mass.trace() / MAX_MASS_CONDITION;
+    for (i, row) in shifted.iter_mut().enumerate() {
+        row[i] -= shift;
+    }
+    positive_definite(shifted)
+        && positive_definite(lower_triangle(stiffness, lower, mass))
+        && positive_definite(lower_triangle(mass, 1.0 / upper, stiffness))
+        && positive_definite(lower_triangle(mass, 1.0 / MAX_DAMPING_RATE, damping))
 }
 
-/// The symmetric part of `x - s y`, as rows.
-fn combination<const N: usize>(
+fn symmetric<const N: usize>(x: &SMatrix<f64, N, N>) -> bool {
+    let mut same = true;
+    for j in 0..N {
+        for i in j + 1..N {
+            same &= x[(i, j)] == x[(j, i)];
+        }
+    }
+    same
+}
+
+/// The lower triangle of `x - s y`, by rows (the rest zero).
+fn lower_triangle<const N: usize>(
     x: &SMatrix<f64, N, N>,
     s: f64,
     y: &SMatrix<f64, N, N>,
 ) -> [[f64; N]; N] {
-    std::array::from_fn(|i| {
-        std::array::from_fn(|j| 0.5 * (x[(i, j)] + x[(j, i)]) - s * (0.5 * (y[(i, j)] + y[(j, i)])))
-    })
+    let mut a = [[0.0; N]; N];
+    for (i, row) in a.iter_mut().enumerate() {
+        for (j, value) in row.iter_mut().enumerate().take(i + 1) {
+            *value = x[(i, j)] - s * y[(i, j)];
+        }
+    }
+    a
 }
 
-/// Whether the symmetric matrix `a` (its lower triangle) is positive
+/// Whether the symmetric matrix whose lower triangle is `a` is positive
 /// definite with finite entries: symmetric elimination without pivoting,
 /// whose pivots are all positive exactly then. An entry that is not finite
 /// makes a pivot infinite or NaN.
-fn positive_definite<const N: usize>(a: &[[f64; N]; N]) -> bool {
-    let mut a = *a;
+fn positive_definite<const N: usize>(mut a: [[f64; N]; N]) -> bool {
     for j in 0..N {
         let pivot = a[j][j];
         if !(pivot > 0.0 && pivot < f64::INFINITY) {
             return false;
         }
         let inverse = 1.0 / pivot;
-        let column: [f64; N] = std::array::from_fn(|k| a[k][j]);
-        for i in j + 1..N {
-            let l = column[i] * inverse;
-            for (value, c) in a[i][j + 1..=i].iter_mut().zip(&column[j + 1..=i]) {
+        // The column below the pivot, which updates the rows below.
+        let mut column = [0.0; N];
+        for (c, row) in column.iter_mut().zip(&a[j + 1..]) {
+            *c = row[j];
+        }
+        for (offset, row) in a[j + 1..].iter_mut().enumerate() {
+            let l = row[j] * inverse;
+            for (value, c) in row[j + 1..=j + 1 + offset].iter_mut().zip(&column) {
                 *value -= l * c;
             }
         }
