@@ -173,29 +173,43 @@ impl Compressor {
             },
         };
 
-        let model = Compressor {
-            params: p.clone(),
-            layout,
-            spring,
-            mass,
-            stiffness,
-            damping,
-            excitation,
-            force_map,
-            sensor_map,
-            base_stiffness,
-            base_damping,
-            beta,
-            omega: 2.0 * std::f64::consts::PI * p[CrankSpeed],
-            mount_maps: layout.mount_points().map(|r| point_map(&r)),
-            coupling_stiffness,
-            coupling_damping: coupling_stiffness * beta,
-            shell_stiffness,
-            shell_damping: shell_stiffness * beta,
-        };
-        if !passes {
-            check_assembly(&model)?;
+        let points = layout.mount_points();
+        let mount_maps = [
+            point_map(&points[0]),
+            point_map(&points[1]),
+            point_map(&points[2]),
+            point_map(&points[3]),
+        ];
+        // The model, written where it is returned when no check needs it.
+        macro_rules! model {
+            () => {
+                Compressor {
+                    params: p.clone(),
+                    layout,
+                    spring,
+                    mass,
+                    stiffness,
+                    damping,
+                    excitation,
+                    force_map,
+                    sensor_map,
+                    base_stiffness,
+                    base_damping,
+                    beta,
+                    omega: 2.0 * std::f64::consts::PI * p[CrankSpeed],
+                    mount_maps,
+                    coupling_stiffness,
+                    coupling_damping: coupling_stiffness * beta,
+                    shell_stiffness,
+                    shell_damping: shell_stiffness * beta,
+                }
+            };
         }
+        if passes {
+            return Ok(model!());
+        }
+        let model = model!();
+        check_assembly(&model)?;
         Ok(model)
     }
 
