@@ -22,8 +22,8 @@ use compressor_physics::model::geometry::{point_map, Layout};
 use compressor_physics::model::mass::Body;
 use compressor_physics::model::spring::{self, SpringDesign, SpringSummary};
 use compressor_physics::model::{
-    presets, steady_rms, Compressor, DampingModel as Damping, ExcitationType as Forcing, Param,
-    Parameters, PeriodicSolution, SpringMode as Mode, SteadyRms,
+    presets, steady_rms, Arrangement, Compressor, DampingModel as Damping,
+    ExcitationType as Forcing, Param, Parameters, PeriodicSolution, SpringMode as Mode, SteadyRms,
 };
 use nalgebra::{Matrix6, SMatrix, SVector, Vector3, Vector6};
 use num_complex::Complex64;
@@ -498,7 +498,7 @@ fn fast_objective_path_equals_the_reference_over_random_spring_designs() {
         let coil = rng.random_range(8e-3..20e-3);
         let na = rng.random_range(3..=15).to_string();
         let xi = rng.random_range(0.15..20.0);
-        let p = with(
+        let mut p = with(
             preset("paper-design"),
             &[
                 ("spring.d", &d.to_string()),
@@ -509,6 +509,15 @@ fn fast_objective_path_equals_the_reference_over_random_spring_designs() {
                 ("mount.arrangement", arrangements[(n / 4) % 4]),
             ],
         );
+        if n % 5 == 0 {
+            // Also layouts without the x symmetry, and other CG heights.
+            p.set_arrangement(Arrangement::Explicit);
+            for param in [Param::MountA, Param::MountB, Param::MountL] {
+                p.set(param, rng.random_range(0.02..0.07)).unwrap();
+            }
+            p.set(Param::BodyCgHeight, rng.random_range(0.0..0.1))
+                .unwrap();
+        }
         compare(&format!("design {n}"), &p);
         // The GA's designs take the quick conditioning test.
         let model = Compressor::new(&p).unwrap();

@@ -83,38 +83,16 @@ impl Compressor {
 
         let rates = [spring.lateral_rate, spring.lateral_rate, spring.axial_rate];
         let base_centre = layout.base_centre();
-        // K = sum_i T_i^T k_i T_i with k_i diagonal: a sum of rank-one terms
-        // k_j t_j t_j^T over the rows t_j of T_i. The force on the shell is
-        // k_j t_j^T q per axis and its moment (r_i - base centre) x force:
-        // the load k_j s_j with s_j the row of T(r_i - base centre). Each row
-        // has three entries that are not zero, so each term touches 3 x 3
-        // entries (the products and sums of the dense outer products, whose
-        // other terms are zeros).
-        let mut spring_stiffness = Matrix6::zeros();
-        let mut base_stiffness = Matrix6::zeros();
-        let mut coupling_stiffness = Matrix6::zeros();
-        let mut shell_stiffness = Matrix6::zeros();
-        for r in layout.mount_points() {
-            // rho_i = r_i - r_B: the shell point the spring bottom sits on.
-            let arm = r - base_centre;
-            let (rows, rows_shell) = (point_rows(&r), point_rows(&arm));
-            for ((t, s), rate) in rows.iter().zip(&rows_shell).zip(rates) {
-                for &(a, ta) in t {
-                    for &(b, tb) in t {
-                        spring_stiffness[(a, b)] += ta * tb * rate;
-                    }
-                    for &(b, sb) in s {
-                        coupling_stiffness[(a, b)] += ta * sb * rate;
-                        base_stiffness[(b, a)] += sb * rate * ta;
-                    }
-                }
-                for &(a, sa) in s {
-                    for &(b, sb) in s {
-                        shell_stiffness[(a, b)] += sa * sb * rate;
-                    }
-                }
-            }
-        }
+        // K = sum_i T_i^T k_i T_i with k_i diagonal; the shell's K_ss and the
+        // coupling K_cs the same with rho_i = r_i - r_B, the shell point the
+        // spring bottom sits on (docs/model.md §11.2). The load on the shell,
+        // force k_j t_j^T q per axis and its moment about B, is K_cs^T q.
+        let tops = layout.mount_points();
+        let bottoms = tops.map(|r| r - base_centre);
+        let spring_stiffness = spring_sum(&tops, &tops, &rates);
+        let coupling_stiffness = spring_sum(&tops, &bottoms, &rates);
+        let shell_stiffness = spring_sum(&bottoms, &bottoms, &rates);
+        let base_stiffness = coupling_stiffness.transpose();
         let mut stiffness = spring_stiffness;
         if p.flag(MountGravityStiffness) {
             let geometric = p[BodyMass] * p[Gravity] * layout.d;
@@ -267,16 +245,40 @@ impl SecondOrder<6> for Compressor {
     }
 }
 
-/// The rows of `T(r)` (docs/model.md §1) as their three entries that are
-/// not zero, `(column, value)`: `u_x = X + z theta - y psi`,
+/// The rows of `T(r)` (docs/model.md §1) by their three entries that are
+/// not zero, `(column, sign, coordinate)` with the coordinate 0 for a
+/// constant 1, 1 to 3 for x, y, z: `u_x = X + z theta - y psi`,
 /// `u_y = Y - z phi + x psi`, `u_z = Z + y phi - x theta`.
-fn point_rows(r: &Vector3<f64>) -> [[(usize, f64); 3]; 3] {
-    let (x, y, z) = (r.x, r.y, r.z);
-    [
-        [(0, 1.0), (4, z), (5, -y)],
-        [(1, 1.0), (3, -z), (5, x)],
-        [(2, 1.0), (3, y), (4, -x)],
-    ]
+const POINT_ROWS: [[(usize, f64, usize); 3]; 3] = [
+    [(0, 1.0, 0), (4, 1.0, 3), (5, -1.0, 2)],
+    [(1, 1.0, 0), (3, -1.0, 3), (5, 1.0, 1)],
+    [(2, 1.0, 0), (3, 1.0, 2), (4, -1.0, 1)],
+];
+
+/// `sum_i sum_j k_j t_j(p_i) t_j(q_i)^T` over the springs i and the rows t_j
+/// of their point maps (`k = (k', k', K)`): each entry is a rate times a sum
+/// over the springs of 1, a coordinate or a product of two, so the sums over
+/// the four springs are taken once (`moments[a][b] = sum_i P_a Q_b` with
+/// `P = (1, p_x, p_y, p_z)`) and each row pair adds its 3 x 3 entries.
+fn spring_sum(p: &[Vector3<f64>; 4], q: &[Vector3<f64>; 4], rates: &[f64; 3]) -> Matrix6<f64> {
+    let mut moments = [[0.0; 4]; 4];
+    for (pi, qi) in p.iter().zip(q) {
+        let (pp, qq) = ([1.0, pi.x, pi.y, pi.z], [1.0, qi.x, qi.y, qi.z]);
+        for (row, pa) in moments.iter_mut().zip(pp) {
+            for (m, qb) in row.iter_mut().zip(qq) {
+                *m += pa * qb;
+            }
+        }
+    }
+    let mut sum = Matrix6::zeros();
+    for (row, rate) in POINT_ROWS.iter().zip(rates) {
+        for &(a, sign_a, pa) in row {
+            for &(b, sign_b, qb) in row {
+                sum[(a, b)] += sign_a * sign_b * rate * moments[pa][qb];
+            }
+        }
+    }
+    sum
 }
 
 /// Whether the derived spring values and `matrices` that [`check_finite`]
