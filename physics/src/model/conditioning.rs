@@ -12,6 +12,7 @@ use nalgebra::allocator::Allocator;
 use nalgebra::{Const, DefaultAllocator, DimDiff, DimSub, Matrix6, SMatrix, U1};
 
 use crate::model::error::ModelError;
+use crate::model::groups::{GroupWork, Groups};
 
 /// Lowest natural frequency a suspension may have [Hz]: a period of 1000 s.
 pub const LOWEST_FREQUENCY: f64 = 1e-3;
@@ -168,50 +169,90 @@ pub fn passes_quickly<const N: usize>(
     stiffness: &SMatrix<f64, N, N>,
     damping: &SMatrix<f64, N, N>,
 ) -> bool {
-    // The eliminations read the lower triangles: the exact checks take the
-    // symmetric parts, so a matrix that is not symmetric goes their way.
-    if !(symmetric(mass) && symmetric(stiffness) && symmetric(damping)) {
-        return false;
-    }
     let sigma = |hz: f64| (std::f64::consts::TAU * hz).powi(2);
     let mut quotient: f64 = 0.0;
     for i in 0..N {
         quotient = quotient.max(stiffness[(i, i)] / mass[(i, i)]);
     }
     let upper = sigma(HIGHEST_FREQUENCY).min(2.0 * N as f64 * quotient);
-    let lower = sigma(LOWEST_FREQUENCY).max(upper / MAX_FREQUENCY_RATIO.powi(2));
-    let mut shifted = lower_triangle(mass, 0.0, mass);
-    let shift = mass.trace() / MAX_MASS_CONDITION;
-    for (i, row) in shifted.iter_mut().enumerate() {
-        row[i] -= shift;
-    }
-    positive_definite(shifted)
-        && positive_definite(lower_triangle(stiffness, lower, mass))
-        && positive_definite(lower_triangle(mass, 1.0 / upper, stiffness))
-        && positive_definite(lower_triangle(mass, 1.0 / MAX_DAMPING_RATE, damping))
+    let mut tests = QuickTests {
+        mass,
+        stiffness,
+        damping,
+        shift: mass.trace() / MAX_MASS_CONDITION,
+        lower: sigma(LOWEST_FREQUENCY).max(upper / MAX_FREQUENCY_RATIO.powi(2)),
+        upper,
+    };
+    // A symmetric matrix is positive definite when each diagonal block of
+    // the groups that nothing couples is (crate::model::groups).
+    Groups::of([mass, stiffness, damping]).all(&mut tests)
 }
 
-fn symmetric<const N: usize>(x: &SMatrix<f64, N, N>) -> bool {
+/// The four tests of [`passes_quickly`] on one group of coordinates.
+struct QuickTests<'a, const N: usize> {
+    mass: &'a SMatrix<f64, N, N>,
+    stiffness: &'a SMatrix<f64, N, N>,
+    damping: &'a SMatrix<f64, N, N>,
+    /// `trace M / MAX_MASS_CONDITION`.
+    shift: f64,
+    /// `max(sigma_low, upper / MAX_FREQUENCY_RATIO^2)`.
+    lower: f64,
+    /// Bounds the largest eigenvalue of `M^-1 K` from above.
+    upper: f64,
+}
+
+impl<const N: usize> GroupWork<N> for QuickTests<'_, N> {
+    fn group<const M: usize>(&mut self, group: &[usize]) -> bool {
+        let (m, k, c) = (self.mass, self.stiffness, self.damping);
+        // The eliminations read lower triangles; the exact checks take the
+        // symmetric parts, so a matrix that is not symmetric goes their way.
+        symmetric(group, m)
+            && symmetric(group, k)
+            && symmetric(group, c)
+            && positive_definite(lower_triangle::<M, N>(group, m, 0.0, m, self.shift))
+            && positive_definite(lower_triangle::<M, N>(group, k, self.lower, m, 0.0))
+            && positive_definite(lower_triangle::<M, N>(group, m, 1.0 / self.upper, k, 0.0))
+            && positive_definite(lower_triangle::<M, N>(
+                group,
+                m,
+                1.0 / MAX_DAMPING_RATE,
+                c,
+                0.0,
+            ))
+    }
+}
+
+/// Whether `x` is symmetric on the coordinates `group`.
+fn symmetric<const N: usize>(group: &[usize], x: &SMatrix<f64, N, N>) -> bool {
     let mut same = true;
-    for j in 0..N {
-        for i in j + 1..N {
+    for (jj, &j) in group.iter().enumerate() {
+        for &i in &group[jj + 1..] {
             same &= x[(i, j)] == x[(j, i)];
         }
     }
     same
 }
 
-/// The lower triangle of `x - s y`, by rows (the rest zero).
-fn lower_triangle<const N: usize>(
+/// The lower triangle of `x - s y - shift I` on the coordinates `group`, by
+/// rows, padded with an identity to `M` rows (the rest zero).
+fn lower_triangle<const M: usize, const N: usize>(
+    group: &[usize],
     x: &SMatrix<f64, N, N>,
     s: f64,
     y: &SMatrix<f64, N, N>,
-) -> [[f64; N]; N] {
-    let mut a = [[0.0; N]; N];
-    for (i, row) in a.iter_mut().enumerate() {
-        for (j, value) in row.iter_mut().enumerate().take(i + 1) {
+    shift: f64,
+) -> [[f64; M]; M] {
+    let mut a = [[0.0; M]; M];
+    for (ii, row) in a.iter_mut().enumerate() {
+        if ii >= group.len() {
+            row[ii] = 1.0;
+            continue;
+        }
+        let i = group[ii];
+        for (value, &j) in row.iter_mut().zip(&group[..=ii]) {
             *value = x[(i, j)] - s * y[(i, j)];
         }
+        row[ii] -= shift;
     }
     a
 }
@@ -220,6 +261,9 @@ fn lower_triangle<const N: usize>(
 /// definite with finite entries: symmetric elimination without pivoting,
 /// whose pivots are all positive exactly then. An entry that is not finite
 /// makes a pivot infinite or NaN.
+// Index loops: their bounds are constants once the outer loop unrolls.
+#[allow(clippy::needless_range_loop)]
+#[inline]
 fn positive_definite<const N: usize>(mut a: [[f64; N]; N]) -> bool {
     for j in 0..N {
         let pivot = a[j][j];
@@ -227,15 +271,10 @@ fn positive_definite<const N: usize>(mut a: [[f64; N]; N]) -> bool {
             return false;
         }
         let inverse = 1.0 / pivot;
-        // The column below the pivot, which updates the rows below.
-        let mut column = [0.0; N];
-        for (c, row) in column.iter_mut().zip(&a[j + 1..]) {
-            *c = row[j];
-        }
-        for (offset, row) in a[j + 1..].iter_mut().enumerate() {
-            let l = row[j] * inverse;
-            for (value, c) in row[j + 1..=j + 1 + offset].iter_mut().zip(&column) {
-                *value -= l * c;
+        for i in j + 1..N {
+            let l = a[i][j] * inverse;
+            for k in j + 1..=i {
+                a[i][k] -= l * a[k][j];
             }
         }
     }

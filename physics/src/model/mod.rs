@@ -11,6 +11,7 @@ pub mod drive;
 pub mod error;
 pub mod excitation;
 pub mod geometry;
+mod groups;
 pub mod integrate;
 pub mod linear;
 pub mod mass;

@@ -11,6 +11,7 @@ use crate::model::compressor::Compressor;
 use crate::model::coupled::{Coupled, COUPLED_DOF};
 use crate::model::error::ModelError;
 use crate::model::excitation::MAX_HARMONICS;
+use crate::model::groups::{GroupWork, Groups};
 use crate::model::second_order::SecondOrder;
 
 /// The complex amplitudes of an R-component output at one harmonic:
@@ -158,61 +159,39 @@ fn solve_harmonics<const N: usize, S: SecondOrder<N>>(
     Ok(responses)
 }
 
-/// The coordinates of a system in the groups that no matrix couples: the
-/// connected components of its entries off the diagonal that are not zero.
-struct Groups<const N: usize> {
-    /// The coordinates, group after group, each group in ascending order.
-    order: [usize; N],
-    /// Where each group ends in `order`.
-    ends: [usize; N],
-    /// The number of groups.
-    count: usize,
+/// `A x = b` group by group, `A(i, j)` given by `a`, into `x`.
+struct GroupSolve<'a, const N: usize, F> {
+    a: F,
+    b: &'a SVector<Complex64, N>,
+    x: SVector<Complex64, N>,
+}
+
+impl<const N: usize, F: Fn(usize, usize) -> Complex64> GroupWork<N> for GroupSolve<'_, N, F> {
+    fn group<const M: usize>(&mut self, coordinates: &[usize]) -> bool {
+        // A group shorter than M is padded with an identity and zeros.
+        let zero = Complex64::new(0.0, 0.0);
+        let mut columns = [[zero; M]; M];
+        let mut rhs = [zero; M];
+        for (k, column) in columns.iter_mut().enumerate().skip(coordinates.len()) {
+            column[k] = Complex64::new(1.0, 0.0);
+        }
+        for ((column, value), &j) in columns.iter_mut().zip(rhs.iter_mut()).zip(coordinates) {
+            for (entry, &i) in column.iter_mut().zip(coordinates) {
+                *entry = (self.a)(i, j);
+            }
+            *value = self.b[j];
+        }
+        if !solve_lu(&mut columns, &mut rhs) {
+            return false;
+        }
+        for (value, &i) in rhs.iter().zip(coordinates) {
+            self.x[i] = *value;
+        }
+        true
+    }
 }
 
 impl<const N: usize> Groups<N> {
-    fn of(matrices: [&SMatrix<f64, N, N>; 3]) -> Groups<N> {
-        // Each coordinate's label: the smallest coordinate of its group so far.
-        let mut label = [0; N];
-        for (i, l) in label.iter_mut().enumerate() {
-            *l = i;
-        }
-        for j in 0..N {
-            for i in 0..j {
-                if matrices
-                    .iter()
-                    .any(|m| m[(i, j)] != 0.0 || m[(j, i)] != 0.0)
-                {
-                    let (a, b) = (label[i], label[j]);
-                    let (low, high) = (a.min(b), a.max(b));
-                    for l in label.iter_mut() {
-                        if *l == high {
-                            *l = low;
-                        }
-                    }
-                }
-            }
-        }
-        let mut groups = Groups {
-            order: [0; N],
-            ends: [0; N],
-            count: 0,
-        };
-        let mut len = 0;
-        for first in 0..N {
-            if label[first] == first {
-                for (i, l) in label.iter().enumerate().skip(first) {
-                    if *l == first {
-                        groups.order[len] = i;
-                        len += 1;
-                    }
-                }
-                groups.ends[groups.count] = len;
-                groups.count += 1;
-            }
-        }
-        groups
-    }
-
     /// `A x = b` group by group with `A(i, j)` given by `a`; `None` if the
     /// LU of a group (so of the whole) meets a zero pivot.
     fn solve(
@@ -220,109 +199,73 @@ impl<const N: usize> Groups<N> {
         a: impl Fn(usize, usize) -> Complex64,
         b: &SVector<Complex64, N>,
     ) -> Option<SVector<Complex64, N>> {
-        let mut x = SVector::<Complex64, N>::zeros();
-        let mut start = 0;
-        for &end in &self.ends[..self.count] {
-            let group = &self.order[start..end];
-            // Groups of the sizes the compressor and the coupled system have
-            // get a solve of that fixed size, whose loops unroll.
-            let solved = match group.len() {
-                1 => solve_group::<1, N>(group, &a, b, &mut x),
-                2 => solve_group::<2, N>(group, &a, b, &mut x),
-                3 => solve_group::<3, N>(group, &a, b, &mut x),
-                6 => solve_group::<6, N>(group, &a, b, &mut x),
-                _ => solve_group::<N, N>(group, &a, b, &mut x),
-            };
-            if !solved {
-                return None;
-            }
-            start = end;
-        }
-        Some(x)
+        let mut work = GroupSolve {
+            a,
+            b,
+            x: SVector::zeros(),
+        };
+        self.all(&mut work).then_some(work.x)
     }
 }
 
-/// Solves the coordinates `group` (at most `M` of them) of `A x = b` into `x`.
-fn solve_group<const M: usize, const N: usize>(
-    group: &[usize],
-    a: &impl Fn(usize, usize) -> Complex64,
-    b: &SVector<Complex64, N>,
-    x: &mut SVector<Complex64, N>,
-) -> bool {
-    let zero = Complex64::new(0.0, 0.0);
-    let mut columns = [[zero; M]; M];
-    let mut rhs = [zero; M];
-    for ((column, value), &j) in columns.iter_mut().zip(rhs.iter_mut()).zip(group) {
-        for (entry, &i) in column.iter_mut().zip(group) {
-            *entry = a(i, j);
-        }
-        *value = b[j];
-    }
-    if !solve_lu(&mut columns, &mut rhs, group.len()) {
-        return false;
-    }
-    for (value, &i) in rhs.iter().zip(group) {
-        x[i] = *value;
-    }
-    true
-}
-
-/// Solves `A x = b` for the leading `n x n` of `a` (the columns of A) and
-/// `b`, overwriting `b` with x, by LU decomposition with partial pivoting in
-/// the arithmetic of nalgebra's `LU::new` and `solve`: the same pivots (the
-/// first largest `|re| + |im|` of the column), the same products in the
-/// same order, the right-hand side carried through the elimination. `false`
-/// where that solve fails: a zero pivot.
-fn solve_lu<const N: usize>(a: &mut [[Complex64; N]; N], b: &mut [Complex64; N], n: usize) -> bool {
-    let n = n.min(N);
+/// Solves `A x = b` (`a` holds the columns of A), overwriting `b` with x,
+/// by LU decomposition with partial pivoting in the arithmetic of
+/// nalgebra's `LU::new` and `solve`: the same pivots (the first largest
+/// `|re| + |im|` of the column), the same products in the same order, the
+/// right-hand side carried through the elimination. `false` where that
+/// solve fails: a zero pivot.
+// Index loops: their bounds are constants once the outer loop unrolls.
+#[allow(clippy::needless_range_loop)]
+#[inline]
+fn solve_lu<const N: usize>(a: &mut [[Complex64; N]; N], b: &mut [Complex64; N]) -> bool {
     let norm1 = |c: Complex64| c.re.abs() + c.im.abs();
-    for i in 0..n {
+    let is_zero = |c: Complex64| c.re == 0.0 && c.im == 0.0;
+    for i in 0..N {
         let mut pivot = i;
         let mut largest = norm1(a[i][i]);
-        for (r, value) in a[i][..n].iter().enumerate().skip(i + 1) {
-            let v = norm1(*value);
+        for r in i + 1..N {
+            let v = norm1(a[i][r]);
             if v > largest {
                 largest = v;
                 pivot = r;
             }
         }
         let diag = a[i][pivot];
-        if diag.re == 0.0 && diag.im == 0.0 {
+        if is_zero(diag) {
             // A zero column: no step; the back substitution refuses it.
             continue;
         }
         if pivot != i {
-            for column in a[..n].iter_mut() {
+            for column in a.iter_mut() {
                 column.swap(i, pivot);
             }
             b.swap(i, pivot);
         }
         let inverse = Complex64::new(1.0, 0.0) / diag;
-        let (done, rest) = a.split_at_mut(i + 1);
-        let multipliers = &mut done[i][..n];
-        for value in multipliers.iter_mut().skip(i + 1) {
-            *value *= inverse;
+        for r in i + 1..N {
+            a[i][r] *= inverse;
         }
-        for column in rest[..n - i - 1].iter_mut() {
-            let u = column[i];
-            for (value, l) in column[i + 1..n].iter_mut().zip(&multipliers[i + 1..]) {
-                *value -= u * l;
+        for k in i + 1..N {
+            let u = a[k][i];
+            for r in i + 1..N {
+                let l = a[i][r];
+                a[k][r] -= u * l;
             }
         }
         let bi = b[i];
-        for (value, l) in b[i + 1..n].iter_mut().zip(&multipliers[i + 1..]) {
-            *value -= bi * l;
+        for r in i + 1..N {
+            b[r] -= bi * a[i][r];
         }
     }
-    for i in (0..n).rev() {
+    for i in (0..N).rev() {
         let diag = a[i][i];
-        if diag.re == 0.0 && diag.im == 0.0 {
+        if is_zero(diag) {
             return false;
         }
         let x = b[i] / diag;
         b[i] = x;
-        for (value, u) in b[..i].iter_mut().zip(&a[i][..i]) {
-            *value -= x * u;
+        for r in 0..i {
+            b[r] -= x * a[i][r];
         }
     }
     true
@@ -591,7 +534,7 @@ mod tests {
         let mut columns: [[Complex64; N]; N] =
             std::array::from_fn(|j| std::array::from_fn(|i| a[(i, j)]));
         let mut x: [Complex64; N] = b.into();
-        let got = solve_lu(&mut columns, &mut x, N).then_some(SVector::from(x));
+        let got = solve_lu(&mut columns, &mut x).then_some(SVector::from(x));
         match (expected, got) {
             (Some(e), Some(g)) => assert!(
                 e.iter().zip(g.iter()).all(|(x, y)| same_bits(*x, *y)),
@@ -645,7 +588,7 @@ mod tests {
             let real = a.map(|c| c.re);
             let imaginary = a.map(|c| c.im);
             let groups = Groups::of([&real, &imaginary, &real]);
-            split += usize::from(groups.count > 1);
+            split += usize::from(groups.count() > 1);
             let got = groups.solve(|i, j| a[(i, j)], &b);
             let expected = a.lu().solve(&b);
             match (expected, got) {
