@@ -203,68 +203,69 @@ struct QuickTests<'a, const N: usize> {
 
 impl<const N: usize> GroupWork<N> for QuickTests<'_, N> {
     fn group<const M: usize>(&mut self, group: &[usize]) -> bool {
-        let (m, k, c) = (self.mass, self.stiffness, self.damping);
-        // The eliminations read lower triangles; the exact checks take the
-        // symmetric parts, so a matrix that is not symmetric goes their way.
-        symmetric(group, m)
-            && symmetric(group, k)
-            && symmetric(group, c)
-            && positive_definite(lower_triangle::<M, N>(group, m, 0.0, m, self.shift))
-            && positive_definite(lower_triangle::<M, N>(group, k, self.lower, m, 0.0))
-            && positive_definite(lower_triangle::<M, N>(group, m, 1.0 / self.upper, k, 0.0))
-            && positive_definite(lower_triangle::<M, N>(
-                group,
-                m,
-                1.0 / MAX_DAMPING_RATE,
-                c,
-                0.0,
-            ))
-    }
-}
-
-/// Whether `x` is symmetric on the coordinates `group`.
-fn symmetric<const N: usize>(group: &[usize], x: &SMatrix<f64, N, N>) -> bool {
-    let mut same = true;
-    for (jj, &j) in group.iter().enumerate() {
-        for &i in &group[jj + 1..] {
-            same &= x[(i, j)] == x[(j, i)];
+        let (Some(m), Some(k), Some(c)) = (
+            lower_block::<M, N>(group, self.mass),
+            lower_block::<M, N>(group, self.stiffness),
+            lower_block::<M, N>(group, self.damping),
+        ) else {
+            // The eliminations read lower triangles; the exact checks take
+            // the symmetric parts, so a matrix that is not symmetric goes
+            // their way.
+            return false;
+        };
+        let n = group.len();
+        let mut shifted = m;
+        for (i, row) in shifted.iter_mut().enumerate() {
+            row[i] -= self.shift;
         }
+        positive_definite(shifted, n)
+            && positive_definite(combination(&k, self.lower, &m), n)
+            && positive_definite(combination(&m, 1.0 / self.upper, &k), n)
+            && positive_definite(combination(&m, 1.0 / MAX_DAMPING_RATE, &c), n)
     }
-    same
 }
 
-/// The lower triangle of `x - s y - shift I` on the coordinates `group`, by
-/// rows, padded with an identity to `M` rows (the rest zero).
-fn lower_triangle<const M: usize, const N: usize>(
+/// The lower triangle of `x` on the coordinates `group`, by rows (zeros
+/// past the group's length); `None` unless `x` is symmetric there.
+fn lower_block<const M: usize, const N: usize>(
     group: &[usize],
     x: &SMatrix<f64, N, N>,
-    s: f64,
-    y: &SMatrix<f64, N, N>,
-    shift: f64,
-) -> [[f64; M]; M] {
+) -> Option<[[f64; M]; M]> {
     let mut a = [[0.0; M]; M];
-    for (ii, row) in a.iter_mut().enumerate() {
-        if ii >= group.len() {
-            row[ii] = 1.0;
-            continue;
-        }
-        let i = group[ii];
+    let mut symmetric = true;
+    for (ii, (row, &i)) in a.iter_mut().zip(group).enumerate() {
         for (value, &j) in row.iter_mut().zip(&group[..=ii]) {
-            *value = x[(i, j)] - s * y[(i, j)];
+            *value = x[(i, j)];
+            symmetric &= x[(i, j)] == x[(j, i)];
         }
-        row[ii] -= shift;
+    }
+    symmetric.then_some(a)
+}
+
+/// `x - s y` of two lower triangles.
+fn combination<const M: usize>(x: &[[f64; M]; M], s: f64, y: &[[f64; M]; M]) -> [[f64; M]; M] {
+    let mut a = *x;
+    for (row, y_row) in a.iter_mut().zip(y) {
+        for (value, y_value) in row.iter_mut().zip(y_row) {
+            *value -= s * y_value;
+        }
     }
     a
 }
 
-/// Whether the symmetric matrix whose lower triangle is `a` is positive
-/// definite with finite entries: symmetric elimination without pivoting,
-/// whose pivots are all positive exactly then. An entry that is not finite
-/// makes a pivot infinite or NaN.
+/// Whether the symmetric matrix whose lower triangle is the leading `n x n`
+/// of `a` is positive definite with finite entries: symmetric elimination
+/// without pivoting, whose pivots are all positive exactly then. An entry
+/// that is not finite makes a pivot infinite or NaN. Rows past `n` become an
+/// identity.
 // Index loops: their bounds are constants once the outer loop unrolls.
 #[allow(clippy::needless_range_loop)]
 #[inline]
-fn positive_definite<const N: usize>(mut a: [[f64; N]; N]) -> bool {
+fn positive_definite<const N: usize>(mut a: [[f64; N]; N], n: usize) -> bool {
+    for i in n..N {
+        a[i] = [0.0; N];
+        a[i][i] = 1.0;
+    }
     for j in 0..N {
         let pivot = a[j][j];
         if !(pivot > 0.0 && pivot < f64::INFINITY) {
