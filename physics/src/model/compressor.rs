@@ -260,21 +260,24 @@ const POINT_ROWS: [[(usize, f64, usize); 3]; 3] = [
 /// over the springs of 1, a coordinate or a product of two, so the sums over
 /// the four springs are taken once (`moments[a][b] = sum_i P_a Q_b` with
 /// `P = (1, p_x, p_y, p_z)`) and each row pair adds its 3 x 3 entries.
+// Index loops over constant bounds, which unroll.
+#[allow(clippy::needless_range_loop)]
 fn spring_sum(p: &[Vector3<f64>; 4], q: &[Vector3<f64>; 4], rates: &[f64; 3]) -> Matrix6<f64> {
     let mut moments = [[0.0; 4]; 4];
-    for (pi, qi) in p.iter().zip(q) {
-        let (pp, qq) = ([1.0, pi.x, pi.y, pi.z], [1.0, qi.x, qi.y, qi.z]);
-        for (row, pa) in moments.iter_mut().zip(pp) {
-            for (m, qb) in row.iter_mut().zip(qq) {
-                *m += pa * qb;
+    for i in 0..4 {
+        let pp = [1.0, p[i].x, p[i].y, p[i].z];
+        let qq = [1.0, q[i].x, q[i].y, q[i].z];
+        for a in 0..4 {
+            for b in 0..4 {
+                moments[a][b] += pp[a] * qq[b];
             }
         }
     }
     let mut sum = Matrix6::zeros();
-    for (row, rate) in POINT_ROWS.iter().zip(rates) {
-        for &(a, sign_a, pa) in row {
-            for &(b, sign_b, qb) in row {
-                sum[(a, b)] += sign_a * sign_b * rate * moments[pa][qb];
+    for j in 0..3 {
+        for &(a, sign_a, pa) in &POINT_ROWS[j] {
+            for &(b, sign_b, qb) in &POINT_ROWS[j] {
+                sum[(a, b)] += sign_a * sign_b * rates[j] * moments[pa][qb];
             }
         }
     }
