@@ -202,6 +202,7 @@ struct QuickTests<'a, const N: usize> {
 }
 
 impl<const N: usize> GroupWork<N> for QuickTests<'_, N> {
+    #[inline]
     fn group<const M: usize>(&mut self, group: &[usize]) -> bool {
         let (Some(m), Some(k), Some(c)) = (
             lower_block::<M, N>(group, self.mass),
@@ -227,6 +228,7 @@ impl<const N: usize> GroupWork<N> for QuickTests<'_, N> {
 
 /// The lower triangle of `x` on the coordinates `group`, by rows (zeros
 /// past the group's length); `None` unless `x` is symmetric there.
+#[inline]
 fn lower_block<const M: usize, const N: usize>(
     group: &[usize],
     x: &SMatrix<f64, N, N>,
@@ -243,6 +245,7 @@ fn lower_block<const M: usize, const N: usize>(
 }
 
 /// `x - s y` of two lower triangles.
+#[inline]
 fn combination<const M: usize>(x: &[[f64; M]; M], s: f64, y: &[[f64; M]; M]) -> [[f64; M]; M] {
     let mut a = *x;
     for (row, y_row) in a.iter_mut().zip(y) {

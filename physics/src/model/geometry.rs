@@ -10,6 +10,7 @@ pub type PointMap = SMatrix<f64, 3, 6>;
 
 /// `T(r) = [ I | -[r]x ]`: the displacement of the body point `r` (relative to
 /// the CG) is `T(r) q`, so `u_x = X + z theta - y psi` and so on.
+#[inline]
 pub fn point_map(r: &Vector3<f64>) -> PointMap {
     let mut t = PointMap::zeros();
     t.fixed_view_mut::<3, 3>(0, 0)

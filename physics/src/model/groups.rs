@@ -49,10 +49,16 @@ impl<const N: usize> Groups<N> {
                 });
                 if bits << 1 != 0 {
                     let (a, b) = (label[i], label[j]);
-                    let (low, high) = (a.min(b), a.max(b));
-                    for l in label.iter_mut() {
-                        if *l == high {
-                            *l = low;
+                    if b == j {
+                        // j joins i's group (no coordinate but j has label j).
+                        label[j] = a;
+                    } else if a != b {
+                        // Two groups meet: the larger label becomes the smaller.
+                        let (low, high) = (a.min(b), a.max(b));
+                        for l in label[..=j].iter_mut() {
+                            if *l == high {
+                                *l = low;
+                            }
                         }
                     }
                 }
@@ -86,6 +92,7 @@ impl<const N: usize> Groups<N> {
     }
 
     /// `work` on each group in turn, while it returns `true`.
+    #[inline]
     pub(crate) fn all(&self, work: &mut impl GroupWork<N>) -> bool {
         let mut start = 0;
         for &end in &self.ends[..self.count] {

@@ -167,6 +167,7 @@ struct GroupSolve<'a, const N: usize, F> {
 }
 
 impl<const N: usize, F: Fn(usize, usize) -> Complex64> GroupWork<N> for GroupSolve<'_, N, F> {
+    #[inline]
     fn group<const M: usize>(&mut self, coordinates: &[usize]) -> bool {
         // A group shorter than M is padded with an identity and zeros.
         let zero = Complex64::new(0.0, 0.0);
@@ -194,6 +195,7 @@ impl<const N: usize, F: Fn(usize, usize) -> Complex64> GroupWork<N> for GroupSol
 impl<const N: usize> Groups<N> {
     /// `A x = b` group by group with `A(i, j)` given by `a`; `None` if the
     /// LU of a group (so of the whole) meets a zero pivot.
+    #[inline]
     fn solve(
         &self,
         a: impl Fn(usize, usize) -> Complex64,
