@@ -83,32 +83,16 @@ impl Compressor {
 
         let rates = [spring.lateral_rate, spring.lateral_rate, spring.axial_rate];
         let base_centre = layout.base_centre();
-        // K = sum_i T_i^T k_i T_i with k_i diagonal: a sum of rank-one terms
-        // k_j t_j t_j^T over the rows t_j of T_i. The force on the shell is
-        // k_j t_j^T q per axis and its moment (r_i - base centre) x force.
-        let mut spring_stiffness = Matrix6::zeros();
-        let mut base_stiffness = Matrix6::zeros();
-        let mut coupling_stiffness = Matrix6::zeros();
-        let mut shell_stiffness = Matrix6::zeros();
-        for r in layout.mount_points() {
-            let t = point_map(&r);
-            let arm = r - base_centre;
-            // rho_i = r_i - r_B: the shell point the spring bottom sits on.
-            let t_shell = point_map(&arm);
-            for (axis, rate) in rates.iter().enumerate() {
-                let row = t.row(axis).transpose();
-                spring_stiffness += row * row.transpose() * *rate;
-                let row_shell = t_shell.row(axis).transpose();
-                coupling_stiffness += row * row_shell.transpose() * *rate;
-                shell_stiffness += row_shell * row_shell.transpose() * *rate;
-                let mut unit = Vector3::zeros();
-                unit[axis] = *rate;
-                let moment = arm.cross(&unit);
-                let load =
-                    nalgebra::Vector6::new(unit.x, unit.y, unit.z, moment.x, moment.y, moment.z);
-                base_stiffness += load * t.row(axis);
-            }
-        }
+        // K = sum_i T_i^T k_i T_i with k_i diagonal; the shell's K_ss and the
+        // coupling K_cs the same with rho_i = r_i - r_B, the shell point the
+        // spring bottom sits on (docs/model.md §11.2). The load on the shell,
+        // force k_j t_j^T q per axis and its moment about B, is K_cs^T q.
+        let tops = layout.mount_points();
+        let bottoms = tops.map(|r| r - base_centre);
+        let spring_stiffness = spring_sum(&tops, &tops, &rates);
+        let coupling_stiffness = spring_sum(&tops, &bottoms, &rates);
+        let shell_stiffness = spring_sum(&bottoms, &bottoms, &rates);
+        let base_stiffness = coupling_stiffness.transpose();
         let mut stiffness = spring_stiffness;
         if p.flag(MountGravityStiffness) {
             let geometric = p[BodyMass] * p[Gravity] * layout.d;
@@ -124,7 +108,22 @@ impl Compressor {
         };
         let damping = mass * alpha + spring_stiffness * beta;
         let base_damping = base_stiffness * beta;
-        if stiffness.cholesky().is_none() {
+        let force_point = Vector3::new(0.0, 0.0, p[ForceHeight]);
+        let force_map = point_map(&force_point)
+            .transpose()
+            .fixed_columns::<2>(0)
+            .into_owned();
+        let sensor_map = point_map(&Vector3::new(p[SensorX], p[SensorY], p[SensorZ]));
+        // A design that passes these quick sufficient tests passes the
+        // stability check and the whole-model checks below; any other takes
+        // them, with their refusals, in their order.
+        let passes = all_finite(&spring, &[&mass, &stiffness, &damping, &base_stiffness])
+            && force_map
+                .iter()
+                .chain(sensor_map.iter())
+                .all(|x| x.is_finite())
+            && conditioning::passes_quickly(&mass, &stiffness, &damping);
+        if !passes && stiffness.cholesky().is_none() {
             return Err(ModelError::Inconsistent(format!(
                 "the suspension is unstable: the stiffness matrix is not positive definite \
                  (mount.gravityStiffness with body.cgHeight = {} m outweighs the spring tilt stiffness)",
@@ -151,33 +150,43 @@ impl Compressor {
                 amplitude: p[ExcitationAmplitude],
             },
         };
-        let force_point = Vector3::new(0.0, 0.0, p[ForceHeight]);
-        let force_map = point_map(&force_point)
-            .transpose()
-            .fixed_columns::<2>(0)
-            .into_owned();
-        let sensor_map = point_map(&Vector3::new(p[SensorX], p[SensorY], p[SensorZ]));
 
-        let model = Compressor {
-            params: p.clone(),
-            layout,
-            spring,
-            mass,
-            stiffness,
-            damping,
-            excitation,
-            force_map,
-            sensor_map,
-            base_stiffness,
-            base_damping,
-            beta,
-            omega: 2.0 * std::f64::consts::PI * p[CrankSpeed],
-            mount_maps: layout.mount_points().map(|r| point_map(&r)),
-            coupling_stiffness,
-            coupling_damping: coupling_stiffness * beta,
-            shell_stiffness,
-            shell_damping: shell_stiffness * beta,
-        };
+        let points = layout.mount_points();
+        let mount_maps = [
+            point_map(&points[0]),
+            point_map(&points[1]),
+            point_map(&points[2]),
+            point_map(&points[3]),
+        ];
+        // The model, written where it is returned when no check needs it.
+        macro_rules! model {
+            () => {
+                Compressor {
+                    params: p.clone(),
+                    layout,
+                    spring,
+                    mass,
+                    stiffness,
+                    damping,
+                    excitation,
+                    force_map,
+                    sensor_map,
+                    base_stiffness,
+                    base_damping,
+                    beta,
+                    omega: 2.0 * std::f64::consts::PI * p[CrankSpeed],
+                    mount_maps,
+                    coupling_stiffness,
+                    coupling_damping: coupling_stiffness * beta,
+                    shell_stiffness,
+                    shell_damping: shell_stiffness * beta,
+                }
+            };
+        }
+        if passes {
+            return Ok(model!());
+        }
+        let model = model!();
         check_assembly(&model)?;
         Ok(model)
     }
@@ -234,6 +243,74 @@ impl SecondOrder<6> for Compressor {
     fn coordinate_names(&self) -> &'static [&'static str; 6] {
         &DOF_NAMES
     }
+}
+
+/// The rows of `T(r)` (docs/model.md §1) by their three entries that are
+/// not zero, `(column, sign, coordinate)` with the coordinate 0 for a
+/// constant 1, 1 to 3 for x, y, z: `u_x = X + z theta - y psi`,
+/// `u_y = Y - z phi + x psi`, `u_z = Z + y phi - x theta`.
+const POINT_ROWS: [[(usize, f64, usize); 3]; 3] = [
+    [(0, 1.0, 0), (4, 1.0, 3), (5, -1.0, 2)],
+    [(1, 1.0, 0), (3, -1.0, 3), (5, 1.0, 1)],
+    [(2, 1.0, 0), (3, 1.0, 2), (4, -1.0, 1)],
+];
+
+/// `sum_i sum_j k_j t_j(p_i) t_j(q_i)^T` over the springs i and the rows t_j
+/// of their point maps (`k = (k', k', K)`): each entry is a rate times a sum
+/// over the springs of 1, a coordinate or a product of two, so the sums over
+/// the four springs are taken once (`moments[a][b] = sum_i P_a Q_b` with
+/// `P = (1, p_x, p_y, p_z)`) and each row pair adds its 3 x 3 entries.
+// Index loops over constant bounds, which unroll.
+#[allow(clippy::needless_range_loop)]
+fn spring_sum(p: &[Vector3<f64>; 4], q: &[Vector3<f64>; 4], rates: &[f64; 3]) -> Matrix6<f64> {
+    let mut moments = [[0.0; 4]; 4];
+    for i in 0..4 {
+        let pp = [1.0, p[i].x, p[i].y, p[i].z];
+        let qq = [1.0, q[i].x, q[i].y, q[i].z];
+        for a in 0..4 {
+            for b in 0..4 {
+                moments[a][b] += pp[a] * qq[b];
+            }
+        }
+    }
+    let mut sum = Matrix6::zeros();
+    for j in 0..3 {
+        for &(a, sign_a, pa) in &POINT_ROWS[j] {
+            for &(b, sign_b, qb) in &POINT_ROWS[j] {
+                sum[(a, b)] += sign_a * sign_b * rates[j] * moments[pa][qb];
+            }
+        }
+    }
+    sum
+}
+
+/// Whether the derived spring values and `matrices` that [`check_finite`]
+/// looks at are all finite: `x * 0` is zero for a finite `x` and NaN for
+/// any other, so one sum tells.
+fn all_finite(spring: &SpringSummary, matrices: &[&Matrix6<f64>]) -> bool {
+    let d = spring.design.as_ref();
+    let derived = [
+        spring.axial_rate,
+        spring.lateral_rate,
+        spring.static_sag,
+        spring.loaded_length.unwrap_or(0.0),
+        d.map_or(0.0, |d| d.free_length),
+        d.map_or(0.0, |d| d.index),
+        d.map_or(0.0, |d| d.safety_factor),
+        d.map_or(0.0, |d| d.buckling_margin),
+    ];
+    let mut zero = derived.iter().map(|x| x * 0.0).sum::<f64>();
+    for m in matrices {
+        // Four partial sums, which the compiler keeps in vector registers.
+        let mut lanes = [0.0; 4];
+        for chunk in m.as_slice().chunks_exact(4) {
+            for (lane, x) in lanes.iter_mut().zip(chunk) {
+                *lane += x * 0.0;
+            }
+        }
+        zero += lanes.iter().sum::<f64>();
+    }
+    zero == 0.0
 }
 
 /// Spring rates by `spring.mode`, with the working load m g.

@@ -12,6 +12,7 @@ use nalgebra::allocator::Allocator;
 use nalgebra::{Const, DefaultAllocator, DimDiff, DimSub, Matrix6, SMatrix, U1};
 
 use crate::model::error::ModelError;
+use crate::model::groups::{GroupWork, Groups};
 
 /// Lowest natural frequency a suspension may have [Hz]: a period of 1000 s.
 pub const LOWEST_FREQUENCY: f64 = 1e-3;
@@ -54,6 +55,9 @@ where
     Const<N>: DimSub<U1>,
     DefaultAllocator: Allocator<DimDiff<Const<N>, U1>>,
 {
+    if passes_quickly(mass, stiffness, damping) {
+        return Ok(());
+    }
     let Some(mass_inverse) = mass.cholesky().map(|c| c.inverse()) else {
         return Err(refuse("the mass matrix is not positive definite"));
     };
@@ -137,6 +141,148 @@ where
         )));
     }
     Ok(())
+}
+
+/// Whether `(M, K, C)` certainly passes [`check_matrices`], by four
+/// factorisations of `N x N` symmetric matrices instead of its inverses and
+/// traces: by Sylvester's law of inertia, `X - s Y` with `Y` positive
+/// definite is positive definite exactly when every eigenvalue of `Y^-1 X`
+/// exceeds `s`. With `sigma = (2 pi f)^2` and `upper` the smaller of
+/// `sigma_high` and `2 N` times the largest `K_ii / M_ii` (a Rayleigh
+/// quotient, so at most the largest eigenvalue; `N` times it bounds them all
+/// for a diagonal M):
+///
+/// * `M - (trace M / MAX_MASS_CONDITION) I` positive definite: M is, and its
+///   condition number (below `trace M / lambda_min`) is under the limit;
+/// * `upper M - K`: every natural frequency is below `upper`, so below
+///   HIGHEST_FREQUENCY;
+/// * `K - s M` with `s = max(sigma_low, upper / MAX_FREQUENCY_RATIO^2)`:
+///   every one is above LOWEST_FREQUENCY and their span under
+///   MAX_FREQUENCY_RATIO (K is then positive definite too);
+/// * `MAX_DAMPING_RATE M - C`: every decay rate is below MAX_DAMPING_RATE.
+///
+/// `true` only where the exact checks pass (up to rounding at their limits);
+/// `false` says only that [`check_matrices`] must decide, as for a model
+/// near a limit or with frequencies spread over more than 4.5 decades.
+pub fn passes_quickly<const N: usize>(
+    mass: &SMatrix<f64, N, N>,
+    stiffness: &SMatrix<f64, N, N>,
+    damping: &SMatrix<f64, N, N>,
+) -> bool {
+    let sigma = |hz: f64| (std::f64::consts::TAU * hz).powi(2);
+    let mut quotient: f64 = 0.0;
+    for i in 0..N {
+        quotient = quotient.max(stiffness[(i, i)] / mass[(i, i)]);
+    }
+    let upper = sigma(HIGHEST_FREQUENCY).min(2.0 * N as f64 * quotient);
+    let mut tests = QuickTests {
+        mass,
+        stiffness,
+        damping,
+        shift: mass.trace() / MAX_MASS_CONDITION,
+        lower: sigma(LOWEST_FREQUENCY).max(upper / MAX_FREQUENCY_RATIO.powi(2)),
+        upper,
+    };
+    // A symmetric matrix is positive definite when each diagonal block of
+    // the groups that nothing couples is (crate::model::groups).
+    Groups::of([mass, stiffness, damping]).all(&mut tests)
+}
+
+/// The four tests of [`passes_quickly`] on one group of coordinates.
+struct QuickTests<'a, const N: usize> {
+    mass: &'a SMatrix<f64, N, N>,
+    stiffness: &'a SMatrix<f64, N, N>,
+    damping: &'a SMatrix<f64, N, N>,
+    /// `trace M / MAX_MASS_CONDITION`.
+    shift: f64,
+    /// `max(sigma_low, upper / MAX_FREQUENCY_RATIO^2)`.
+    lower: f64,
+    /// Bounds the largest eigenvalue of `M^-1 K` from above.
+    upper: f64,
+}
+
+impl<const N: usize> GroupWork<N> for QuickTests<'_, N> {
+    #[inline]
+    fn group<const M: usize>(&mut self, group: &[usize]) -> bool {
+        let (Some(m), Some(k), Some(c)) = (
+            lower_block::<M, N>(group, self.mass),
+            lower_block::<M, N>(group, self.stiffness),
+            lower_block::<M, N>(group, self.damping),
+        ) else {
+            // The eliminations read lower triangles; the exact checks take
+            // the symmetric parts, so a matrix that is not symmetric goes
+            // their way.
+            return false;
+        };
+        let n = group.len();
+        let mut shifted = m;
+        for (i, row) in shifted.iter_mut().enumerate() {
+            row[i] -= self.shift;
+        }
+        positive_definite(shifted, n)
+            && positive_definite(combination(&k, self.lower, &m), n)
+            && positive_definite(combination(&m, 1.0 / self.upper, &k), n)
+            && positive_definite(combination(&m, 1.0 / MAX_DAMPING_RATE, &c), n)
+    }
+}
+
+/// The lower triangle of `x` on the coordinates `group`, by rows (zeros
+/// past the group's length); `None` unless `x` is symmetric there.
+#[inline]
+fn lower_block<const M: usize, const N: usize>(
+    group: &[usize],
+    x: &SMatrix<f64, N, N>,
+) -> Option<[[f64; M]; M]> {
+    let mut a = [[0.0; M]; M];
+    let mut symmetric = true;
+    for (ii, (row, &i)) in a.iter_mut().zip(group).enumerate() {
+        for (value, &j) in row.iter_mut().zip(&group[..=ii]) {
+            *value = x[(i, j)];
+            symmetric &= x[(i, j)] == x[(j, i)];
+        }
+    }
+    symmetric.then_some(a)
+}
+
+/// `x - s y` of two lower triangles.
+#[inline]
+fn combination<const M: usize>(x: &[[f64; M]; M], s: f64, y: &[[f64; M]; M]) -> [[f64; M]; M] {
+    let mut a = *x;
+    for (row, y_row) in a.iter_mut().zip(y) {
+        for (value, y_value) in row.iter_mut().zip(y_row) {
+            *value -= s * y_value;
+        }
+    }
+    a
+}
+
+/// Whether the symmetric matrix whose lower triangle is the leading `n x n`
+/// of `a` is positive definite with finite entries: symmetric elimination
+/// without pivoting, whose pivots are all positive exactly then. An entry
+/// that is not finite makes a pivot infinite or NaN. Rows past `n` become an
+/// identity.
+// Index loops: their bounds are constants once the outer loop unrolls.
+#[allow(clippy::needless_range_loop)]
+#[inline]
+fn positive_definite<const N: usize>(mut a: [[f64; N]; N], n: usize) -> bool {
+    for i in n..N {
+        a[i] = [0.0; N];
+        a[i][i] = 1.0;
+    }
+    for j in 0..N {
+        let pivot = a[j][j];
+        if !(pivot > 0.0 && pivot < f64::INFINITY) {
+            return false;
+        }
+        let inverse = 1.0 / pivot;
+        for i in j + 1..N {
+            let l = a[i][j] * inverse;
+            for k in j + 1..=i {
+                a[i][k] -= l * a[k][j];
+            }
+        }
+    }
+    true
 }
 
 /// Refuses the first matrix with an entry that is not finite, then maps

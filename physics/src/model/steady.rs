@@ -4,12 +4,14 @@
 //! system: the compressor (6 coordinates) and the compressor in its shell (12,
 //! docs/model.md §11.4, [`CoupledSteady`]).
 
-use nalgebra::{Const, DimMin, SMatrix, SVector, Vector3, Vector6};
+use nalgebra::{SMatrix, SVector, Vector3, Vector6};
 use num_complex::Complex64;
 
 use crate::model::compressor::Compressor;
 use crate::model::coupled::{Coupled, COUPLED_DOF};
 use crate::model::error::ModelError;
+use crate::model::excitation::MAX_HARMONICS;
+use crate::model::groups::{GroupWork, Groups};
 use crate::model::second_order::SecondOrder;
 
 /// The complex amplitudes of an R-component output at one harmonic:
@@ -72,55 +74,203 @@ pub struct SteadyRms {
     pub base_moment: [f64; 3],
 }
 
-impl<const N: usize> PeriodicSolution<N>
-where
-    Const<N>: DimMin<Const<N>, Output = Const<N>>,
-{
+impl<const N: usize> PeriodicSolution<N> {
     /// Solves the harmonic balance at speed `omega` [rad/s].
     pub fn solve<S: SecondOrder<N>>(
         system: &S,
         omega: f64,
     ) -> Result<PeriodicSolution<N>, ModelError> {
-        let (mass, stiffness, damping) = (system.mass(), system.stiffness(), system.damping());
-        let harmonics = system
-            .excitation()
-            .harmonics(omega)
-            .into_iter()
-            .map(|force| {
-                let frequency = f64::from(force.order) * omega;
-                let dynamic: SMatrix<Complex64, N, N> = SMatrix::from_fn(|i, j| {
-                    Complex64::new(
-                        stiffness[(i, j)] - frequency * frequency * mass[(i, j)],
-                        frequency * damping[(i, j)],
-                    )
-                });
-                let load = real_times_complex(system.force_map(), &force.amplitude);
-                let displacement = dynamic.lu().solve(&load).ok_or_else(|| {
-                    ModelError::InvalidRequest(format!(
-                        "undamped resonance: harmonic {} of crank.speed = {} Hz coincides with a natural frequency",
-                        force.order,
-                        omega / (2.0 * std::f64::consts::PI)
-                    ))
-                })?;
-                Ok(ResponseHarmonic {
-                    order: force.order,
-                    frequency,
-                    displacement,
-                })
-            })
-            .collect::<Result<Vec<_>, ModelError>>()?;
-        if harmonics.iter().any(|h| {
-            h.displacement
-                .iter()
-                .any(|c| !c.re.is_finite() || !c.im.is_finite())
-        }) {
-            return Err(ModelError::InvalidRequest(format!(
-                "undamped resonance at crank.speed = {} Hz: the steady state is unbounded",
-                omega / (2.0 * std::f64::consts::PI)
-            )));
-        }
-        Ok(PeriodicSolution { omega, harmonics })
+        let responses = solve_harmonics(system, omega)?;
+        Ok(PeriodicSolution {
+            omega,
+            harmonics: responses.as_slice().to_vec(),
+        })
     }
+}
+
+/// The responses to each force harmonic, held in place (no allocation: the
+/// steady-state objective solves them for every design of an optimisation).
+struct Responses<const N: usize> {
+    items: [ResponseHarmonic<N>; MAX_HARMONICS],
+    len: usize,
+}
+
+impl<const N: usize> Responses<N> {
+    fn as_slice(&self) -> &[ResponseHarmonic<N>] {
+        &self.items[..self.len]
+    }
+}
+
+/// `Q_h = (K - (h w)^2 M + i h w C)^-1 F_map F_h` for each force harmonic,
+/// refused at an undamped resonance. Each group of coordinates that nothing
+/// couples is solved on its own (the compressor's motions in the x-z plane
+/// and out of it without products of inertia): the same pivots and
+/// arithmetic as one LU of the whole, whose multipliers and updates across
+/// groups are exact zeros.
+fn solve_harmonics<const N: usize, S: SecondOrder<N>>(
+    system: &S,
+    omega: f64,
+) -> Result<Responses<N>, ModelError> {
+    let (mass, stiffness, damping) = (system.mass(), system.stiffness(), system.damping());
+    let groups = Groups::of([mass, stiffness, damping]);
+    let forces = system.excitation().harmonic_set(omega);
+    let empty = ResponseHarmonic {
+        order: 0,
+        frequency: 0.0,
+        displacement: SVector::zeros(),
+    };
+    let mut responses = Responses {
+        items: [empty; MAX_HARMONICS],
+        len: 0,
+    };
+    for force in forces.as_slice() {
+        let frequency = f64::from(force.order) * omega;
+        let dynamic = |i: usize, j: usize| {
+            Complex64::new(
+                stiffness[(i, j)] - frequency * frequency * mass[(i, j)],
+                frequency * damping[(i, j)],
+            )
+        };
+        let load = real_times_complex(system.force_map(), &force.amplitude);
+        let displacement = groups.solve(dynamic, &load).ok_or_else(|| {
+            ModelError::InvalidRequest(format!(
+                "undamped resonance: harmonic {} of crank.speed = {} Hz coincides with a natural frequency",
+                force.order,
+                omega / (2.0 * std::f64::consts::PI)
+            ))
+        })?;
+        responses.items[responses.len] = ResponseHarmonic {
+            order: force.order,
+            frequency,
+            displacement,
+        };
+        responses.len += 1;
+    }
+    if responses.as_slice().iter().any(|h| {
+        h.displacement
+            .iter()
+            .any(|c| !c.re.is_finite() || !c.im.is_finite())
+    }) {
+        return Err(ModelError::InvalidRequest(format!(
+            "undamped resonance at crank.speed = {} Hz: the steady state is unbounded",
+            omega / (2.0 * std::f64::consts::PI)
+        )));
+    }
+    Ok(responses)
+}
+
+/// `A x = b` group by group, `A(i, j)` given by `a`, into `x`.
+struct GroupSolve<'a, const N: usize, F> {
+    a: F,
+    b: &'a SVector<Complex64, N>,
+    x: SVector<Complex64, N>,
+}
+
+impl<const N: usize, F: Fn(usize, usize) -> Complex64> GroupWork<N> for GroupSolve<'_, N, F> {
+    #[inline]
+    fn group<const M: usize>(&mut self, coordinates: &[usize]) -> bool {
+        // A group shorter than M is padded with an identity and zeros.
+        let zero = Complex64::new(0.0, 0.0);
+        let mut columns = [[zero; M]; M];
+        let mut rhs = [zero; M];
+        for (k, column) in columns.iter_mut().enumerate().skip(coordinates.len()) {
+            column[k] = Complex64::new(1.0, 0.0);
+        }
+        for ((column, value), &j) in columns.iter_mut().zip(rhs.iter_mut()).zip(coordinates) {
+            for (entry, &i) in column.iter_mut().zip(coordinates) {
+                *entry = (self.a)(i, j);
+            }
+            *value = self.b[j];
+        }
+        if !solve_lu(&mut columns, &mut rhs) {
+            return false;
+        }
+        for (value, &i) in rhs.iter().zip(coordinates) {
+            self.x[i] = *value;
+        }
+        true
+    }
+}
+
+impl<const N: usize> Groups<N> {
+    /// `A x = b` group by group with `A(i, j)` given by `a`; `None` if the
+    /// LU of a group (so of the whole) meets a zero pivot.
+    #[inline]
+    fn solve(
+        &self,
+        a: impl Fn(usize, usize) -> Complex64,
+        b: &SVector<Complex64, N>,
+    ) -> Option<SVector<Complex64, N>> {
+        let mut work = GroupSolve {
+            a,
+            b,
+            x: SVector::zeros(),
+        };
+        self.all(&mut work).then_some(work.x)
+    }
+}
+
+/// Solves `A x = b` (`a` holds the columns of A), overwriting `b` with x,
+/// by LU decomposition with partial pivoting in the arithmetic of
+/// nalgebra's `LU::new` and `solve`: the same pivots (the first largest
+/// `|re| + |im|` of the column), the same products in the same order, the
+/// right-hand side carried through the elimination. `false` where that
+/// solve fails: a zero pivot.
+// Index loops: their bounds are constants once the outer loop unrolls.
+#[allow(clippy::needless_range_loop)]
+#[inline]
+fn solve_lu<const N: usize>(a: &mut [[Complex64; N]; N], b: &mut [Complex64; N]) -> bool {
+    let norm1 = |c: Complex64| c.re.abs() + c.im.abs();
+    let is_zero = |c: Complex64| c.re == 0.0 && c.im == 0.0;
+    for i in 0..N {
+        let mut pivot = i;
+        let mut largest = norm1(a[i][i]);
+        for r in i + 1..N {
+            let v = norm1(a[i][r]);
+            if v > largest {
+                largest = v;
+                pivot = r;
+            }
+        }
+        let diag = a[i][pivot];
+        if is_zero(diag) {
+            // A zero column: no step; the back substitution refuses it.
+            continue;
+        }
+        if pivot != i {
+            for column in a.iter_mut() {
+                column.swap(i, pivot);
+            }
+            b.swap(i, pivot);
+        }
+        let inverse = Complex64::new(1.0, 0.0) / diag;
+        for r in i + 1..N {
+            a[i][r] *= inverse;
+        }
+        for k in i + 1..N {
+            let u = a[k][i];
+            for r in i + 1..N {
+                let l = a[i][r];
+                a[k][r] -= u * l;
+            }
+        }
+        let bi = b[i];
+        for r in i + 1..N {
+            b[r] -= bi * a[i][r];
+        }
+    }
+    for i in (0..N).rev() {
+        let diag = a[i][i];
+        if is_zero(diag) {
+            return false;
+        }
+        let x = b[i] / diag;
+        b[i] = x;
+        for r in 0..i {
+            b[r] -= x * a[i][r];
+        }
+    }
+    true
 }
 
 impl<const N: usize> PeriodicSolution<N> {
@@ -177,28 +327,34 @@ impl PeriodicSolution<6> {
 
     /// RMS of sensor acceleration, objective and transmitted load.
     pub fn rms(&self, model: &Compressor) -> SteadyRms {
-        let mut sensor = Vector3::<f64>::zeros();
-        let mut base = Vector6::<f64>::zeros();
-        for h in &self.harmonics {
-            let w = h.frequency;
-            let (re, im) = split(&h.displacement);
-            // a = -w^2 T_P q; load on the shell = (K_base + i w C_base) q.
-            let (acc_re, acc_im) = (model.sensor_map * re, model.sensor_map * im);
-            sensor +=
-                (acc_re.component_mul(&acc_re) + acc_im.component_mul(&acc_im)) * (w.powi(4) / 2.0);
-            let load_re = model.base_stiffness * re - model.base_damping * im * w;
-            let load_im = model.base_stiffness * im + model.base_damping * re * w;
-            base += (load_re.component_mul(&load_re) + load_im.component_mul(&load_im)) / 2.0;
-        }
-        let objective = sensor.sum().sqrt();
-        let sensor = sensor.map(f64::sqrt);
-        let base = base.map(f64::sqrt);
-        SteadyRms {
-            sensor: sensor.into(),
-            objective,
-            base_force: [base[0], base[1], base[2]],
-            base_moment: [base[3], base[4], base[5]],
-        }
+        rms_of_harmonics(&self.harmonics, model)
+    }
+}
+
+/// RMS of sensor acceleration, objective and transmitted load of the
+/// compressor's responses `harmonics`.
+fn rms_of_harmonics(harmonics: &[ResponseHarmonic<6>], model: &Compressor) -> SteadyRms {
+    let mut sensor = Vector3::<f64>::zeros();
+    let mut base = Vector6::<f64>::zeros();
+    for h in harmonics {
+        let w = h.frequency;
+        let (re, im) = split(&h.displacement);
+        // a = -w^2 T_P q; load on the shell = (K_base + i w C_base) q.
+        let (acc_re, acc_im) = (model.sensor_map * re, model.sensor_map * im);
+        sensor +=
+            (acc_re.component_mul(&acc_re) + acc_im.component_mul(&acc_im)) * (w.powi(4) / 2.0);
+        let load_re = model.base_stiffness * re - model.base_damping * im * w;
+        let load_im = model.base_stiffness * im + model.base_damping * re * w;
+        base += (load_re.component_mul(&load_re) + load_im.component_mul(&load_im)) / 2.0;
+    }
+    let objective = sensor.sum().sqrt();
+    let sensor = sensor.map(f64::sqrt);
+    let base = base.map(f64::sqrt);
+    SteadyRms {
+        sensor: sensor.into(),
+        objective,
+        base_force: [base[0], base[1], base[2]],
+        base_moment: [base[3], base[4], base[5]],
     }
 }
 
@@ -231,7 +387,8 @@ pub fn rms_of<const R: usize>(amplitudes: &[SVector<Complex64, R>]) -> [f64; R] 
 
 /// Steady-state RMS at the model's own crank speed.
 pub fn steady_rms(model: &Compressor) -> Result<SteadyRms, ModelError> {
-    Ok(PeriodicSolution::solve(model, model.omega)?.rms(model))
+    let responses = solve_harmonics(model, model.omega)?;
+    Ok(rms_of_harmonics(responses.as_slice(), model))
 }
 
 /// The periodic steady state of the compressor in its shell (docs/model.md
@@ -328,5 +485,128 @@ impl CoupledSteady {
             base,
             rms,
         })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand::{Rng, SeedableRng};
+    use rand_chacha::ChaCha8Rng;
+
+    /// A random complex entry over nine decades, each part zero one time in five.
+    fn entry(rng: &mut ChaCha8Rng) -> Complex64 {
+        let scale = 10f64.powi(rng.random_range(-4..5));
+        let mut part = || {
+            if rng.random_bool(0.2) {
+                0.0
+            } else {
+                rng.random_range(-1.0..1.0) * scale
+            }
+        };
+        Complex64::new(part(), part())
+    }
+
+    fn same_bits(x: Complex64, y: Complex64) -> bool {
+        x.re.to_bits() == y.re.to_bits() && x.im.to_bits() == y.im.to_bits()
+    }
+
+    fn compare_with_nalgebra<const N: usize>(rng: &mut ChaCha8Rng, trial: usize)
+    where
+        nalgebra::Const<N>: nalgebra::DimMin<nalgebra::Const<N>, Output = nalgebra::Const<N>>,
+    {
+        let mut a = SMatrix::<Complex64, N, N>::from_fn(|_, _| entry(rng));
+        match trial % 10 {
+            // A zero column, a repeated column, a zero row.
+            0 => a
+                .column_mut(rng.random_range(0..N))
+                .fill(Complex64::new(0.0, 0.0)),
+            1 => {
+                let (j, k) = (rng.random_range(0..N), rng.random_range(0..N));
+                let column = a.column(j).into_owned();
+                a.column_mut(k).copy_from(&column);
+            }
+            2 => a
+                .row_mut(rng.random_range(0..N))
+                .fill(Complex64::new(0.0, 0.0)),
+            _ => {}
+        }
+        let b = SVector::<Complex64, N>::from_fn(|_, _| entry(rng));
+        let expected = a.lu().solve(&b);
+        let mut columns: [[Complex64; N]; N] =
+            std::array::from_fn(|j| std::array::from_fn(|i| a[(i, j)]));
+        let mut x: [Complex64; N] = b.into();
+        let got = solve_lu(&mut columns, &mut x).then_some(SVector::from(x));
+        match (expected, got) {
+            (Some(e), Some(g)) => assert!(
+                e.iter().zip(g.iter()).all(|(x, y)| same_bits(*x, *y)),
+                "trial {trial}: {e} vs {g}"
+            ),
+            (None, None) => {}
+            (e, g) => panic!("trial {trial}: {e:?} vs {g:?}"),
+        }
+    }
+
+    /// The in-place LU solve is nalgebra's `lu().solve()` bit for bit, on
+    /// random systems of the compressor's and the coupled system's size, with
+    /// exact zeros that swap pivots, and singular ones.
+    #[test]
+    fn solve_lu_is_nalgebras_lu_bit_for_bit() {
+        let mut rng = ChaCha8Rng::seed_from_u64(7);
+        for trial in 0..3000 {
+            compare_with_nalgebra::<6>(&mut rng, trial);
+            compare_with_nalgebra::<12>(&mut rng, trial);
+            compare_with_nalgebra::<3>(&mut rng, trial);
+        }
+    }
+
+    /// Solving group by group is one LU of the whole (up to the sign of
+    /// zeros): random systems whose coordinates fall into random groups that
+    /// nothing couples, some singular.
+    #[test]
+    fn uncoupled_groups_solve_as_the_whole() {
+        let mut rng = ChaCha8Rng::seed_from_u64(11);
+        let (mut split, mut singular) = (0, 0);
+        for trial in 0..3000 {
+            let labels: [usize; 6] = std::array::from_fn(|_| rng.random_range(0..3));
+            let zero_column = trial % 7 == 0;
+            let mut a = SMatrix::<Complex64, 6, 6>::from_fn(|i, j| {
+                if labels[i] == labels[j] {
+                    entry(&mut rng)
+                } else {
+                    Complex64::new(0.0, 0.0)
+                }
+            });
+            for i in 0..6 {
+                if a[(i, i)] == Complex64::new(0.0, 0.0) && !zero_column {
+                    a[(i, i)] = Complex64::new(1.0, 0.5);
+                }
+            }
+            if zero_column {
+                a.column_mut(rng.random_range(0..6))
+                    .fill(Complex64::new(0.0, 0.0));
+            }
+            let b = SVector::<Complex64, 6>::from_fn(|_, _| entry(&mut rng));
+            let real = a.map(|c| c.re);
+            let imaginary = a.map(|c| c.im);
+            let groups = Groups::of([&real, &imaginary, &real]);
+            split += usize::from(groups.count() > 1);
+            let got = groups.solve(|i, j| a[(i, j)], &b);
+            let expected = a.lu().solve(&b);
+            match (expected, got) {
+                (Some(e), Some(g)) => assert!(
+                    e.iter()
+                        .zip(g.iter())
+                        .all(|(x, y)| x.re == y.re && x.im == y.im),
+                    "trial {trial} {labels:?}: {e} vs {g}"
+                ),
+                (None, None) => singular += 1,
+                (e, g) => panic!("trial {trial} {labels:?}: {e:?} vs {g:?}"),
+            }
+        }
+        assert!(
+            split > 2000 && singular > 100,
+            "{split} split, {singular} singular"
+        );
     }
 }
