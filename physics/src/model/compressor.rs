@@ -116,8 +116,10 @@ impl Compressor {
         let sensor_map = point_map(&Vector3::new(p[SensorX], p[SensorY], p[SensorZ]));
         // A design that passes these quick sufficient tests passes the
         // stability check and the whole-model checks below; any other takes
-        // them, with their refusals, in their order.
-        let passes = all_finite(&spring, &[&mass, &stiffness, &damping, &base_stiffness])
+        // them, with their refusals, in their order. (Every entry of M, K
+        // and C is zero or enters an elimination of the quick test, whose
+        // pivots are then finite: only the rest is checked for finiteness.)
+        let passes = all_finite(&spring, &[&base_stiffness])
             && force_map
                 .iter()
                 .chain(sensor_map.iter())

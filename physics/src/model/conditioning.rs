@@ -203,42 +203,47 @@ struct QuickTests<'a, const N: usize> {
 
 impl<const N: usize> GroupWork<N> for QuickTests<'_, N> {
     #[inline]
-    fn group<const M: usize>(&mut self, group: &[usize]) -> bool {
+    fn group<const M: usize>(&mut self, group: &[usize; M], len: usize) -> bool {
         let (Some(m), Some(k), Some(c)) = (
-            lower_block::<M, N>(group, self.mass),
-            lower_block::<M, N>(group, self.stiffness),
-            lower_block::<M, N>(group, self.damping),
+            lower_block(group, len, self.mass),
+            lower_block(group, len, self.stiffness),
+            lower_block(group, len, self.damping),
         ) else {
             // The eliminations read lower triangles; the exact checks take
             // the symmetric parts, so a matrix that is not symmetric goes
             // their way.
             return false;
         };
-        let n = group.len();
         let mut shifted = m;
         for (i, row) in shifted.iter_mut().enumerate() {
             row[i] -= self.shift;
         }
-        positive_definite(shifted, n)
-            && positive_definite(combination(&k, self.lower, &m), n)
-            && positive_definite(combination(&m, 1.0 / self.upper, &k), n)
-            && positive_definite(combination(&m, 1.0 / MAX_DAMPING_RATE, &c), n)
+        positive_definite(shifted, len)
+            && positive_definite(combination(&k, self.lower, &m), len)
+            && positive_definite(combination(&m, 1.0 / self.upper, &k), len)
+            && positive_definite(combination(&m, 1.0 / MAX_DAMPING_RATE, &c), len)
     }
 }
 
-/// The lower triangle of `x` on the coordinates `group`, by rows (zeros
-/// past the group's length); `None` unless `x` is symmetric there.
+/// The lower triangle of `x` on the first `len` of the coordinates `group`,
+/// by rows (zeros past them); `None` unless `x` is symmetric there.
+// Index loops over constant bounds, which unroll.
+#[allow(clippy::needless_range_loop)]
 #[inline]
 fn lower_block<const M: usize, const N: usize>(
-    group: &[usize],
+    group: &[usize; M],
+    len: usize,
     x: &SMatrix<f64, N, N>,
 ) -> Option<[[f64; M]; M]> {
     let mut a = [[0.0; M]; M];
     let mut symmetric = true;
-    for (ii, (row, &i)) in a.iter_mut().zip(group).enumerate() {
-        for (value, &j) in row.iter_mut().zip(&group[..=ii]) {
-            *value = x[(i, j)];
-            symmetric &= x[(i, j)] == x[(j, i)];
+    for ii in 0..M {
+        for jj in 0..=ii {
+            if ii < len {
+                let (i, j) = (group[ii], group[jj]);
+                a[ii][jj] = x[(i, j)];
+                symmetric &= x[(i, j)] == x[(j, i)];
+            }
         }
     }
     symmetric.then_some(a)

@@ -25,11 +25,23 @@ pub(crate) struct Groups<const N: usize> {
 }
 
 /// Work on one group of coordinates by a routine of a fixed size `M`: the
-/// group's own size for those the models have (1, 2, 3 and 6), else `N`, the
-/// group then being shorter than `M` (pad with an identity).
+/// group's own size for those the models have (1, 2, 3 and 6), whose loops
+/// then unroll, else `N`, the group then holding `len < M` coordinates (pad
+/// with an identity).
 pub(crate) trait GroupWork<const N: usize> {
-    /// Does the work for `coordinates`; `false` stops at this group.
-    fn group<const M: usize>(&mut self, coordinates: &[usize]) -> bool;
+    /// Does the work for the first `len` of `coordinates`; `false` stops at
+    /// this group.
+    fn group<const M: usize>(&mut self, coordinates: &[usize; M], len: usize) -> bool;
+}
+
+/// The first `M` coordinates of `group` (zeros past its end).
+#[inline]
+fn fixed<const M: usize>(group: &[usize]) -> [usize; M] {
+    let mut coordinates = [0; M];
+    for (c, g) in coordinates.iter_mut().zip(group) {
+        *c = *g;
+    }
+    coordinates
 }
 
 impl<const N: usize> Groups<N> {
@@ -98,11 +110,11 @@ impl<const N: usize> Groups<N> {
         for &end in &self.ends[..self.count] {
             let group = &self.order[start..end];
             let done = match group.len() {
-                1 => work.group::<1>(group),
-                2 => work.group::<2>(group),
-                3 => work.group::<3>(group),
-                6 => work.group::<6>(group),
-                _ => work.group::<N>(group),
+                1 => work.group(&fixed::<1>(group), 1),
+                2 => work.group(&fixed::<2>(group), 2),
+                3 => work.group(&fixed::<3>(group), 3),
+                6 => work.group(&fixed::<6>(group), 6),
+                len => work.group(&fixed::<N>(group), len),
             };
             if !done {
                 return false;

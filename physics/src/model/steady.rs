@@ -167,26 +167,35 @@ struct GroupSolve<'a, const N: usize, F> {
 }
 
 impl<const N: usize, F: Fn(usize, usize) -> Complex64> GroupWork<N> for GroupSolve<'_, N, F> {
+    // Index loops over constant bounds, which unroll.
+    #[allow(clippy::needless_range_loop)]
     #[inline]
-    fn group<const M: usize>(&mut self, coordinates: &[usize]) -> bool {
-        // A group shorter than M is padded with an identity and zeros.
-        let zero = Complex64::new(0.0, 0.0);
+    fn group<const M: usize>(&mut self, coordinates: &[usize; M], len: usize) -> bool {
+        // Past `len`, an identity and zeros.
+        let (zero, one) = (Complex64::new(0.0, 0.0), Complex64::new(1.0, 0.0));
         let mut columns = [[zero; M]; M];
         let mut rhs = [zero; M];
-        for (k, column) in columns.iter_mut().enumerate().skip(coordinates.len()) {
-            column[k] = Complex64::new(1.0, 0.0);
-        }
-        for ((column, value), &j) in columns.iter_mut().zip(rhs.iter_mut()).zip(coordinates) {
-            for (entry, &i) in column.iter_mut().zip(coordinates) {
-                *entry = (self.a)(i, j);
+        for jj in 0..M {
+            for ii in 0..M {
+                columns[jj][ii] = if ii < len && jj < len {
+                    (self.a)(coordinates[ii], coordinates[jj])
+                } else if ii == jj {
+                    one
+                } else {
+                    zero
+                };
             }
-            *value = self.b[j];
+            if jj < len {
+                rhs[jj] = self.b[coordinates[jj]];
+            }
         }
         if !solve_lu(&mut columns, &mut rhs) {
             return false;
         }
-        for (value, &i) in rhs.iter().zip(coordinates) {
-            self.x[i] = *value;
+        for ii in 0..M {
+            if ii < len {
+                self.x[coordinates[ii]] = rhs[ii];
+            }
         }
         true
     }
