@@ -112,8 +112,22 @@ fn solve_harmonics<const N: usize, S: SecondOrder<N>>(
     omega: f64,
 ) -> Result<Responses<N>, ModelError> {
     let (mass, stiffness, damping) = (system.mass(), system.stiffness(), system.damping());
-    let groups = Groups::of([mass, stiffness, damping]);
     let forces = system.excitation().harmonic_set(omega);
+    let mut work = HarmonicSolve {
+        mass,
+        stiffness,
+        damping,
+        frequencies: [0.0; MAX_HARMONICS],
+        loads: [SVector::zeros(); MAX_HARMONICS],
+        count: forces.as_slice().len(),
+        solutions: [SVector::zeros(); MAX_HARMONICS],
+        singular: [false; MAX_HARMONICS],
+    };
+    for (h, force) in forces.as_slice().iter().enumerate() {
+        work.frequencies[h] = f64::from(force.order) * omega;
+        work.loads[h] = real_times_complex(system.force_map(), &force.amplitude);
+    }
+    Groups::of([mass, stiffness, damping]).all(&mut work);
     let empty = ResponseHarmonic {
         order: 0,
         frequency: 0.0,
@@ -123,26 +137,18 @@ fn solve_harmonics<const N: usize, S: SecondOrder<N>>(
         items: [empty; MAX_HARMONICS],
         len: 0,
     };
-    for force in forces.as_slice() {
-        let frequency = f64::from(force.order) * omega;
-        let dynamic = |i: usize, j: usize| {
-            Complex64::new(
-                stiffness[(i, j)] - frequency * frequency * mass[(i, j)],
-                frequency * damping[(i, j)],
-            )
-        };
-        let load = real_times_complex(system.force_map(), &force.amplitude);
-        let displacement = groups.solve(dynamic, &load).ok_or_else(|| {
-            ModelError::InvalidRequest(format!(
+    for (h, force) in forces.as_slice().iter().enumerate() {
+        if work.singular[h] {
+            return Err(ModelError::InvalidRequest(format!(
                 "undamped resonance: harmonic {} of crank.speed = {} Hz coincides with a natural frequency",
                 force.order,
                 omega / (2.0 * std::f64::consts::PI)
-            ))
-        })?;
-        responses.items[responses.len] = ResponseHarmonic {
+            )));
+        }
+        responses.items[h] = ResponseHarmonic {
             order: force.order,
-            frequency,
-            displacement,
+            frequency: work.frequencies[h],
+            displacement: work.solutions[h],
         };
         responses.len += 1;
     }
@@ -159,63 +165,66 @@ fn solve_harmonics<const N: usize, S: SecondOrder<N>>(
     Ok(responses)
 }
 
-/// `A x = b` group by group, `A(i, j)` given by `a`, into `x`.
-struct GroupSolve<'a, const N: usize, F> {
-    a: F,
-    b: &'a SVector<Complex64, N>,
-    x: SVector<Complex64, N>,
+/// The harmonic balance group by group: for each harmonic h,
+/// `(K - w_h^2 M + i w_h C) x_h = b_h`, a group's blocks of K, M and C
+/// gathered once for all harmonics; `singular[h]` where an LU of a group
+/// (so of the whole) meets a zero pivot.
+struct HarmonicSolve<'a, const N: usize> {
+    mass: &'a SMatrix<f64, N, N>,
+    stiffness: &'a SMatrix<f64, N, N>,
+    damping: &'a SMatrix<f64, N, N>,
+    frequencies: [f64; MAX_HARMONICS],
+    loads: [SVector<Complex64, N>; MAX_HARMONICS],
+    count: usize,
+    solutions: [SVector<Complex64, N>; MAX_HARMONICS],
+    singular: [bool; MAX_HARMONICS],
 }
 
-impl<const N: usize, F: Fn(usize, usize) -> Complex64> GroupWork<N> for GroupSolve<'_, N, F> {
+impl<const N: usize> GroupWork<N> for HarmonicSolve<'_, N> {
     // Index loops over constant bounds, which unroll.
     #[allow(clippy::needless_range_loop)]
     #[inline]
     fn group<const M: usize>(&mut self, coordinates: &[usize; M], len: usize) -> bool {
-        // Past `len`, an identity and zeros.
-        let (zero, one) = (Complex64::new(0.0, 0.0), Complex64::new(1.0, 0.0));
-        let mut columns = [[zero; M]; M];
-        let mut rhs = [zero; M];
+        // The blocks, past `len` an identity in K (so in each system).
+        let (mut k, mut m, mut c) = ([[0.0; M]; M], [[0.0; M]; M], [[0.0; M]; M]);
         for jj in 0..M {
             for ii in 0..M {
-                columns[jj][ii] = if ii < len && jj < len {
-                    (self.a)(coordinates[ii], coordinates[jj])
+                if ii < len && jj < len {
+                    let (i, j) = (coordinates[ii], coordinates[jj]);
+                    k[jj][ii] = self.stiffness[(i, j)];
+                    m[jj][ii] = self.mass[(i, j)];
+                    c[jj][ii] = self.damping[(i, j)];
                 } else if ii == jj {
-                    one
-                } else {
-                    zero
-                };
-            }
-            if jj < len {
-                rhs[jj] = self.b[coordinates[jj]];
+                    k[jj][ii] = 1.0;
+                }
             }
         }
-        if !solve_lu(&mut columns, &mut rhs) {
-            return false;
-        }
-        for ii in 0..M {
-            if ii < len {
-                self.x[coordinates[ii]] = rhs[ii];
+        let zero = Complex64::new(0.0, 0.0);
+        for h in 0..self.count.min(MAX_HARMONICS) {
+            let w = self.frequencies[h];
+            let mut columns = [[zero; M]; M];
+            for jj in 0..M {
+                for ii in 0..M {
+                    columns[jj][ii] = Complex64::new(k[jj][ii] - w * w * m[jj][ii], w * c[jj][ii]);
+                }
+            }
+            let mut rhs = [zero; M];
+            for jj in 0..M {
+                if jj < len {
+                    rhs[jj] = self.loads[h][coordinates[jj]];
+                }
+            }
+            if solve_lu(&mut columns, &mut rhs) {
+                for ii in 0..M {
+                    if ii < len {
+                        self.solutions[h][coordinates[ii]] = rhs[ii];
+                    }
+                }
+            } else {
+                self.singular[h] = true;
             }
         }
         true
-    }
-}
-
-impl<const N: usize> Groups<N> {
-    /// `A x = b` group by group with `A(i, j)` given by `a`; `None` if the
-    /// LU of a group (so of the whole) meets a zero pivot.
-    #[inline]
-    fn solve(
-        &self,
-        a: impl Fn(usize, usize) -> Complex64,
-        b: &SVector<Complex64, N>,
-    ) -> Option<SVector<Complex64, N>> {
-        let mut work = GroupSolve {
-            a,
-            b,
-            x: SVector::zeros(),
-        };
-        self.all(&mut work).then_some(work.x)
     }
 }
 
@@ -598,9 +607,22 @@ mod tests {
             let b = SVector::<Complex64, 6>::from_fn(|_, _| entry(&mut rng));
             let real = a.map(|c| c.re);
             let imaginary = a.map(|c| c.im);
-            let groups = Groups::of([&real, &imaginary, &real]);
+            // K = Re A, M = 0, C = Im A at w = 1: the dynamic matrix is A.
+            let zero = SMatrix::<f64, 6, 6>::zeros();
+            let groups = Groups::of([&zero, &real, &imaginary]);
             split += usize::from(groups.count() > 1);
-            let got = groups.solve(|i, j| a[(i, j)], &b);
+            let mut work = HarmonicSolve {
+                mass: &zero,
+                stiffness: &real,
+                damping: &imaginary,
+                frequencies: [1.0; MAX_HARMONICS],
+                loads: [b; MAX_HARMONICS],
+                count: 1,
+                solutions: [SVector::zeros(); MAX_HARMONICS],
+                singular: [false; MAX_HARMONICS],
+            };
+            groups.all(&mut work);
+            let got = (!work.singular[0]).then_some(work.solutions[0]);
             let expected = a.lu().solve(&b);
             match (expected, got) {
                 (Some(e), Some(g)) => assert!(
