@@ -89,9 +89,10 @@ impl Compressor {
         // force k_j t_j^T q per axis and its moment about B, is K_cs^T q.
         let tops = layout.mount_points();
         let bottoms = tops.map(|r| r - base_centre);
-        let spring_stiffness = spring_sum(&tops, &tops, &rates);
-        let coupling_stiffness = spring_sum(&tops, &bottoms, &rates);
-        let shell_stiffness = spring_sum(&bottoms, &bottoms, &rates);
+        let [top_top, top_bottom, bottom_bottom] = spring_moments(&tops, &bottoms);
+        let spring_stiffness = spring_sum(&top_top, &rates);
+        let coupling_stiffness = spring_sum(&top_bottom, &rates);
+        let shell_stiffness = spring_sum(&bottom_bottom, &rates);
         let base_stiffness = coupling_stiffness.transpose();
         let mut stiffness = spring_stiffness;
         if p.flag(MountGravityStiffness) {
@@ -257,14 +258,57 @@ const POINT_ROWS: [[(usize, f64, usize); 3]; 3] = [
     [(2, 1.0, 0), (3, 1.0, 2), (4, -1.0, 1)],
 ];
 
-/// `sum_i sum_j k_j t_j(p_i) t_j(q_i)^T` over the springs i and the rows t_j
-/// of their point maps (`k = (k', k', K)`): each entry is a rate times a sum
-/// over the springs of 1, a coordinate or a product of two, so the sums over
-/// the four springs are taken once (`moments[a][b] = sum_i P_a Q_b` with
-/// `P = (1, p_x, p_y, p_z)`) and each row pair adds its 3 x 3 entries.
+/// `Moments[a][b] = sum_i P_a Q_b` over the springs i with `P = (1, p_x,
+/// p_y, p_z)` and `Q` the same of `q`.
+type Moments = [[f64; 4]; 4];
+
+/// The moments of (tops, tops), (tops, bottoms) and (bottoms, bottoms). A
+/// spring's bottom point lies below its top (B is on the z axis,
+/// docs/model.md §2), so the sums without z are the same in all three and
+/// are taken once; other points take the three sums in full.
 // Index loops over constant bounds, which unroll.
 #[allow(clippy::needless_range_loop)]
-fn spring_sum(p: &[Vector3<f64>; 4], q: &[Vector3<f64>; 4], rates: &[f64; 3]) -> Matrix6<f64> {
+fn spring_moments(tops: &[Vector3<f64>; 4], bottoms: &[Vector3<f64>; 4]) -> [Moments; 3] {
+    let below = (0..4).all(|i| tops[i].x == bottoms[i].x && tops[i].y == bottoms[i].y);
+    if !below {
+        return [
+            moments(tops, tops),
+            moments(tops, bottoms),
+            moments(bottoms, bottoms),
+        ];
+    }
+    // Sums of the products of (1, x, y, z_top, z_bottom), a symmetric table.
+    let mut sums = [[0.0; 5]; 5];
+    for i in 0..4 {
+        let c = [1.0, tops[i].x, tops[i].y, tops[i].z, bottoms[i].z];
+        for a in 0..5 {
+            for b in a..5 {
+                sums[a][b] += c[a] * c[b];
+            }
+        }
+    }
+    for a in 0..5 {
+        for b in 0..a {
+            sums[a][b] = sums[b][a];
+        }
+    }
+    let table = |p: [usize; 4], q: [usize; 4]| -> Moments {
+        let mut m = [[0.0; 4]; 4];
+        for a in 0..4 {
+            for b in 0..4 {
+                m[a][b] = sums[p[a]][q[b]];
+            }
+        }
+        m
+    };
+    let (top, bottom) = ([0, 1, 2, 3], [0, 1, 2, 4]);
+    [table(top, top), table(top, bottom), table(bottom, bottom)]
+}
+
+/// The moments of the points `p` and `q`.
+// Index loops over constant bounds, which unroll.
+#[allow(clippy::needless_range_loop)]
+fn moments(p: &[Vector3<f64>; 4], q: &[Vector3<f64>; 4]) -> Moments {
     let mut moments = [[0.0; 4]; 4];
     for i in 0..4 {
         let pp = [1.0, p[i].x, p[i].y, p[i].z];
@@ -275,6 +319,17 @@ fn spring_sum(p: &[Vector3<f64>; 4], q: &[Vector3<f64>; 4], rates: &[f64; 3]) ->
             }
         }
     }
+    moments
+}
+
+/// `sum_i sum_j k_j t_j(p_i) t_j(q_i)^T` over the springs i and the rows t_j
+/// of their point maps (`k = (k', k', K)`) from the moments of `p` and `q`:
+/// each entry is a rate times a sum over the springs of 1, a coordinate or
+/// a product of two, so each row pair adds its 3 x 3 entries.
+// Index loops over constant bounds, which unroll.
+#[allow(clippy::needless_range_loop)]
+#[inline]
+fn spring_sum(moments: &Moments, rates: &[f64; 3]) -> Matrix6<f64> {
     let mut sum = Matrix6::zeros();
     for j in 0..3 {
         for &(a, sign_a, pa) in &POINT_ROWS[j] {
@@ -434,4 +489,44 @@ pub(crate) fn refusal(model: &Compressor, why: &str) -> ModelError {
         l.l,
         l.d
     ))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::choices::Arrangement;
+
+    /// The moments shared between the tops and the bottoms are those of the
+    /// three sums taken in full, bit for bit, for every arrangement.
+    #[test]
+    fn shared_moments_are_the_full_sums() {
+        for arrangement in [
+            Arrangement::Explicit,
+            Arrangement::Narrow,
+            Arrangement::NarrowY,
+            Arrangement::NarrowX,
+            Arrangement::Initial,
+        ] {
+            let layout = Layout::new(arrangement, (0.031, 0.047, 0.036), 0.0573);
+            let tops = layout.mount_points();
+            let bottoms = tops.map(|r| r - layout.base_centre());
+            let shared = spring_moments(&tops, &bottoms);
+            let full = [
+                moments(&tops, &tops),
+                moments(&tops, &bottoms),
+                moments(&bottoms, &bottoms),
+            ];
+            let bits = |m: &[Moments; 3]| m.map(|t| t.map(|row| row.map(f64::to_bits)));
+            assert_eq!(bits(&shared), bits(&full), "{arrangement:?}");
+        }
+        // Points whose bottoms are not below their tops take the full sums.
+        let tops = Layout::new(Arrangement::Initial, (0.0, 0.0, 0.0), 0.05).mount_points();
+        let bottoms = tops.map(|r| r - Vector3::new(0.01, 0.0, -0.05));
+        let full = [
+            moments(&tops, &tops),
+            moments(&tops, &bottoms),
+            moments(&bottoms, &bottoms),
+        ];
+        assert_eq!(spring_moments(&tops, &bottoms), full);
+    }
 }
