@@ -144,8 +144,9 @@ where
 }
 
 /// Whether `(M, K, C)` certainly passes [`check_matrices`], by four
-/// factorisations of `N x N` symmetric matrices instead of its inverses and
-/// traces: by Sylvester's law of inertia, `X - s Y` with `Y` positive
+/// symmetric eliminations per group of coordinates that no matrix couples
+/// (crate::model::groups; for the compressor two of 3 x 3) instead of its
+/// inverses and traces: by Sylvester's law of inertia, `X - s Y` with `Y` positive
 /// definite is positive definite exactly when every eigenvalue of `Y^-1 X`
 /// exceeds `s`. With `sigma = (2 pi f)^2` and `upper` the smaller of
 /// `sigma_high` and `2 N` times the largest `K_ii / M_ii` (a Rayleigh
