@@ -6,8 +6,11 @@
 //! harmonic amplitude and every RMS value must agree within 1e-13 relative
 //! over the presets, variants that take each branch (damping models,
 //! gravity stiffness, an asymmetric layout, products of inertia, both
-//! excitations, every spring mode, several speeds) and random spring designs
-//! within Table 4's bounds.
+//! excitations, every spring mode, several speeds) and 2000 random spring
+//! designs within Table 4's bounds, every fifth on a layout without the x
+//! symmetry (whose small load components, sums that nearly cancel, show
+//! any change of the assembly's rounding: sums of coordinates taken before
+//! the rates moved them by 1.3e-13).
 //!
 //! And the quick conditioning test must never accept what the exact
 //! eigenvalue checks refuse: random designs across the parameter ranges,
@@ -493,7 +496,7 @@ fn fast_objective_path_equals_the_reference_over_random_spring_designs() {
     let mut rng = ChaCha8Rng::seed_from_u64(17);
     let materials = ["musicWire", "hardDrawn", "chromeVanadium", "chromeSilicon"];
     let arrangements = ["narrow", "narrowY", "narrowX", "initial"];
-    for n in 0..300 {
+    for n in 0..2000 {
         let d = rng.random_range(0.8e-3..2.0e-3);
         let coil = rng.random_range(8e-3..20e-3);
         let na = rng.random_range(3..=15).to_string();

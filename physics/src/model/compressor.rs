@@ -85,21 +85,12 @@ impl Compressor {
         let base_centre = layout.base_centre();
         // K = sum_i T_i^T k_i T_i with k_i diagonal; the shell's K_ss and the
         // coupling K_cs the same with rho_i = r_i - r_B, the shell point the
-        // spring bottom sits on (docs/model.md §11.2). The load on the shell,
+        // spring bottom sits on (docs/model.md §11.2); the load on the shell,
         // force k_j t_j^T q per axis and its moment about B, is K_cs^T q.
         let tops = layout.mount_points();
         let bottoms = tops.map(|r| r - base_centre);
-        let [top_top, top_bottom, bottom_bottom] = spring_moments(&tops, &bottoms);
-        let spring_stiffness = spring_sum(&top_top, &rates);
-        let coupling_stiffness = spring_sum(&top_bottom, &rates);
-        let shell_stiffness = spring_sum(&bottom_bottom, &rates);
-        let base_stiffness = coupling_stiffness.transpose();
-        let mut stiffness = spring_stiffness;
-        if p.flag(MountGravityStiffness) {
-            let geometric = p[BodyMass] * p[Gravity] * layout.d;
-            stiffness[(3, 3)] -= geometric;
-            stiffness[(4, 4)] -= geometric;
-        }
+        let [spring_stiffness, coupling_stiffness, shell_stiffness, base_stiffness] =
+            spring_matrices(&tops, &bottoms, &rates);
         // Mount dampers c_i = beta k_i assemble to beta K_springs; Rayleigh
         // adds alpha M. The springs carry the stiffness-proportional part to the shell.
         let (alpha, beta) = match p.damping_model() {
@@ -108,6 +99,12 @@ impl Compressor {
             choices::DampingModel::Rayleigh => (p[DampingAlpha], p[DampingBeta]),
         };
         let damping = mass * alpha + spring_stiffness * beta;
+        let mut stiffness = spring_stiffness;
+        if p.flag(MountGravityStiffness) {
+            let geometric = p[BodyMass] * p[Gravity] * layout.d;
+            stiffness[(3, 3)] -= geometric;
+            stiffness[(4, 4)] -= geometric;
+        }
         let base_damping = base_stiffness * beta;
         let force_point = Vector3::new(0.0, 0.0, p[ForceHeight]);
         let force_map = point_map(&force_point)
@@ -258,87 +255,165 @@ const POINT_ROWS: [[(usize, f64, usize); 3]; 3] = [
     [(2, 1.0, 0), (3, 1.0, 2), (4, -1.0, 1)],
 ];
 
-/// `Moments[a][b] = sum_i P_a Q_b` over the springs i with `P = (1, p_x,
-/// p_y, p_z)` and `Q` the same of `q`.
-type Moments = [[f64; 4]; 4];
+/// The springs' matrices `[K, K_cs, K_ss, base load]` from the spring tops
+/// `r_i` and bottoms `rho_i` and the rates `(k', k', K)` per axis j:
+/// `K = sum_i sum_j k_j t_j(r_i) t_j(r_i)^T` over the rows t_j of the point
+/// maps, K_cs with `t_j(rho_i)` on the right, K_ss with it on both sides, and
+/// the load on the shell `sum_i sum_j (k_j s_j(rho_i)) t_j(r_i)^T`: the force
+/// and moment of each spring (K_cs^T but for the order of the products).
+///
+/// The sums are those of the dense outer products, term by term and in their
+/// order (spring by spring, axis by axis; their other terms are zeros), so
+/// the matrices are the outer products' bit for bit (up to the sign of
+/// zeros). With the bottoms the tops' x and y at z = 0 (B, at the height
+/// of the tops on the z axis, docs/model.md §2) and `k'` on both lateral axes,
+/// a sum serves several entries and matrices and the terms of a zero vanish
+/// ([`plane_spring_sums`]); other points take every term ([`spring_terms`]).
+fn spring_matrices(
+    tops: &[Vector3<f64>; 4],
+    bottoms: &[Vector3<f64>; 4],
+    rates: &[f64; 3],
+) -> [Matrix6<f64>; 4] {
+    let in_plane = (0..4).all(|i| bottoms[i] == Vector3::new(tops[i].x, tops[i].y, 0.0));
+    if in_plane && rates[0] == rates[1] {
+        plane_spring_sums(tops, rates[0], rates[2])
+    } else {
+        spring_terms(tops, bottoms, rates)
+    }
+}
 
-/// The moments of (tops, tops), (tops, bottoms) and (bottoms, bottoms). A
-/// spring's bottom point lies below its top (B is on the z axis,
-/// docs/model.md §2), so the sums without z are the same in all three and
-/// are taken once; other points take the three sums in full.
-// Index loops over constant bounds, which unroll.
-#[allow(clippy::needless_range_loop)]
-fn spring_moments(tops: &[Vector3<f64>; 4], bottoms: &[Vector3<f64>; 4]) -> [Moments; 3] {
-    let below = (0..4).all(|i| tops[i].x == bottoms[i].x && tops[i].y == bottoms[i].y);
-    if !below {
-        return [
-            moments(tops, tops),
-            moments(tops, bottoms),
-            moments(bottoms, bottoms),
-        ];
-    }
-    // Sums of the products of (1, x, y, z_top, z_bottom), a symmetric table.
-    let mut sums = [[0.0; 5]; 5];
-    for i in 0..4 {
-        let c = [1.0, tops[i].x, tops[i].y, tops[i].z, bottoms[i].z];
-        for a in 0..5 {
-            for b in a..5 {
-                sums[a][b] += c[a] * c[b];
+/// [`spring_matrices`] term by term.
+fn spring_terms(
+    tops: &[Vector3<f64>; 4],
+    bottoms: &[Vector3<f64>; 4],
+    rates: &[f64; 3],
+) -> [Matrix6<f64>; 4] {
+    let mut m = [Matrix6::zeros(); 4];
+    let rows = |r: &Vector3<f64>| {
+        let c = [1.0, r.x, r.y, r.z];
+        POINT_ROWS.map(|row| row.map(|(column, sign, k)| (column, sign * c[k])))
+    };
+    for (top, bottom) in tops.iter().zip(bottoms) {
+        let (t, s) = (rows(top), rows(bottom));
+        for j in 0..3 {
+            let k = rates[j];
+            for &(a, ta) in &t[j] {
+                for &(b, tb) in &t[j] {
+                    m[0][(a, b)] += ta * tb * k;
+                }
+                for &(b, sb) in &s[j] {
+                    m[1][(a, b)] += ta * sb * k;
+                    m[3][(b, a)] += sb * k * ta;
+                }
+            }
+            for &(a, sa) in &s[j] {
+                for &(b, sb) in &s[j] {
+                    m[2][(a, b)] += sa * sb * k;
+                }
             }
         }
     }
-    for a in 0..5 {
-        for b in 0..a {
-            sums[a][b] = sums[b][a];
-        }
-    }
-    let table = |p: [usize; 4], q: [usize; 4]| -> Moments {
-        let mut m = [[0.0; 4]; 4];
-        for a in 0..4 {
-            for b in 0..4 {
-                m[a][b] = sums[p[a]][q[b]];
-            }
-        }
+    m
+}
+
+/// [`spring_matrices`] for bottoms `(x, y, 0)` below tops `(x, y, z)` and
+/// the rates `l = k'` (both lateral axes) and `k = K`. Each entry but (3, 3),
+/// (4, 4) and (5, 5) is one axis's terms (a row of POINT_ROWS): a sign times
+/// a sum over the springs of `(c_a c_b) r` with r the axis's rate (`(c_b r)
+/// c_a` in the load's rotation block) and `c` one of 1, x, y, z; a term with
+/// the bottoms' z is a zero, which leaves a sum as it is. The three diagonal
+/// entries add their two axes' terms in turn. Where a factor is 1 the load's
+/// terms are K_cs's: the load is K_cs^T but for its rotation block.
+fn plane_spring_sums(tops: &[Vector3<f64>; 4], l: f64, k: f64) -> [Matrix6<f64>; 4] {
+    let c = tops.map(|r| [r.x, r.y, r.z]);
+    let sum = |term: fn(&[f64; 3], f64, f64) -> f64| over_springs(&c, |c| term(c, l, k));
+    let twice = |first: fn(&[f64; 3], f64, f64) -> f64, second: fn(&[f64; 3], f64, f64) -> f64| {
+        over_springs_twice(&c, |c| (first(c, l, k), second(c, l, k)))
+    };
+    let (rate_l, rate_k) = (sum(|_, l, _| l), sum(|_, _, k| k));
+    let (xl, yl, zl) = (
+        sum(|c, l, _| c[0] * l),
+        sum(|c, l, _| c[1] * l),
+        sum(|c, l, _| c[2] * l),
+    );
+    let (xk, yk) = (sum(|c, _, k| c[0] * k), sum(|c, _, k| c[1] * k));
+    let (xy_k, zy_l, zx_l) = (
+        sum(|c, _, k| c[0] * c[1] * k),
+        sum(|c, l, _| c[2] * c[1] * l),
+        sum(|c, l, _| c[2] * c[0] * l),
+    );
+    // (3, 3): axes 1 (z) then 2 (y); (4, 4): axes 0 (z) then 2 (x);
+    // (5, 5): axes 0 (y) then 1 (x). Where z is a bottom's, its term is zero.
+    let zz_l = |c: &[f64; 3], l: f64, _: f64| c[2] * c[2] * l;
+    let spring_33 = twice(zz_l, |c, _, k| c[1] * c[1] * k);
+    let spring_44 = twice(zz_l, |c, _, k| c[0] * c[0] * k);
+    let spring_55 = twice(|c, l, _| c[1] * c[1] * l, |c, l, _| c[0] * c[0] * l);
+    let (yy_k, xx_k) = (
+        sum(|c, _, k| c[1] * c[1] * k),
+        sum(|c, _, k| c[0] * c[0] * k),
+    );
+    // The sides' sums: the rows' and the columns' z times k', (z y) k', (z x) k'.
+    let matrix = |zp: [f64; 3], zq: [f64; 3], diagonal: [f64; 3]| {
+        let mut m = Matrix6::zeros();
+        // Axis x: rows 1, z theta, -y psi.
+        m[(0, 0)] = rate_l;
+        m[(0, 4)] = zq[0];
+        m[(0, 5)] = -yl;
+        m[(4, 0)] = zp[0];
+        m[(4, 5)] = -zp[1];
+        m[(5, 0)] = -yl;
+        m[(5, 4)] = -zq[1];
+        // Axis y: rows 1, -z phi, x psi.
+        m[(1, 1)] = rate_l;
+        m[(1, 3)] = -zq[0];
+        m[(1, 5)] = xl;
+        m[(3, 1)] = -zp[0];
+        m[(3, 5)] = -zp[2];
+        m[(5, 1)] = xl;
+        m[(5, 3)] = -zq[2];
+        // Axis z: rows 1, y phi, -x theta.
+        m[(2, 2)] = rate_k;
+        m[(2, 3)] = yk;
+        m[(2, 4)] = -xk;
+        m[(3, 2)] = yk;
+        m[(3, 4)] = -xy_k;
+        m[(4, 2)] = -xk;
+        m[(4, 3)] = -xy_k;
+        m[(3, 3)] = diagonal[0];
+        m[(4, 4)] = diagonal[1];
+        m[(5, 5)] = diagonal[2];
         m
     };
-    let (top, bottom) = ([0, 1, 2, 3], [0, 1, 2, 4]);
-    [table(top, top), table(top, bottom), table(bottom, bottom)]
+    let (top, bottom) = ([zl, zy_l, zx_l], [0.0; 3]);
+    let spring = matrix(top, top, [spring_33, spring_44, spring_55]);
+    let coupling = matrix(top, bottom, [yy_k, xx_k, spring_55]);
+    let shell = matrix(bottom, bottom, [yy_k, xx_k, spring_55]);
+    let mut load = coupling.transpose();
+    load[(5, 4)] = -sum(|c, l, _| c[1] * l * c[2]);
+    load[(4, 5)] = 0.0;
+    load[(5, 3)] = -sum(|c, l, _| c[0] * l * c[2]);
+    load[(3, 5)] = 0.0;
+    load[(4, 3)] = -sum(|c, _, k| c[0] * k * c[1]);
+    load[(3, 4)] = -sum(|c, _, k| c[1] * k * c[0]);
+    load[(3, 3)] = sum(|c, _, k| c[1] * k * c[1]);
+    load[(4, 4)] = sum(|c, _, k| c[0] * k * c[0]);
+    load[(5, 5)] = twice(|c, l, _| c[1] * l * c[1], |c, l, _| c[0] * l * c[0]);
+    [spring, coupling, shell, load]
 }
 
-/// The moments of the points `p` and `q`.
-// Index loops over constant bounds, which unroll.
-#[allow(clippy::needless_range_loop)]
-fn moments(p: &[Vector3<f64>; 4], q: &[Vector3<f64>; 4]) -> Moments {
-    let mut moments = [[0.0; 4]; 4];
-    for i in 0..4 {
-        let pp = [1.0, p[i].x, p[i].y, p[i].z];
-        let qq = [1.0, q[i].x, q[i].y, q[i].z];
-        for a in 0..4 {
-            for b in 0..4 {
-                moments[a][b] += pp[a] * qq[b];
-            }
-        }
-    }
-    moments
+/// The sum over the springs of `term`, in their order.
+#[inline(always)]
+fn over_springs(c: &[[f64; 3]; 4], term: impl Fn(&[f64; 3]) -> f64) -> f64 {
+    c.iter().fold(0.0, |s, c| s + term(c))
 }
 
-/// `sum_i sum_j k_j t_j(p_i) t_j(q_i)^T` over the springs i and the rows t_j
-/// of their point maps (`k = (k', k', K)`) from the moments of `p` and `q`:
-/// each entry is a rate times a sum over the springs of 1, a coordinate or
-/// a product of two, so each row pair adds its 3 x 3 entries.
-// Index loops over constant bounds, which unroll.
-#[allow(clippy::needless_range_loop)]
-#[inline]
-fn spring_sum(moments: &Moments, rates: &[f64; 3]) -> Matrix6<f64> {
-    let mut sum = Matrix6::zeros();
-    for j in 0..3 {
-        for &(a, sign_a, pa) in &POINT_ROWS[j] {
-            for &(b, sign_b, qb) in &POINT_ROWS[j] {
-                sum[(a, b)] += sign_a * sign_b * rates[j] * moments[pa][qb];
-            }
-        }
-    }
-    sum
+/// The sum over the springs of the two terms of `term`, in turn.
+#[inline(always)]
+fn over_springs_twice(c: &[[f64; 3]; 4], term: impl Fn(&[f64; 3]) -> (f64, f64)) -> f64 {
+    c.iter().fold(0.0, |s, c| {
+        let (first, second) = term(c);
+        s + first + second
+    })
 }
 
 /// Whether the derived spring values and `matrices` that [`check_finite`]
@@ -496,10 +571,11 @@ mod tests {
     use super::*;
     use crate::model::choices::Arrangement;
 
-    /// The moments shared between the tops and the bottoms are those of the
-    /// three sums taken in full, bit for bit, for every arrangement.
+    /// The sums in the plane are the terms taken one by one, bit for bit (up
+    /// to the sign of zeros), for every arrangement and other CG heights.
     #[test]
-    fn shared_moments_are_the_full_sums() {
+    fn plane_spring_sums_are_the_terms_one_by_one() {
+        let rates = [2202.1, 2202.1, 4838.0];
         for arrangement in [
             Arrangement::Explicit,
             Arrangement::Narrow,
@@ -507,26 +583,19 @@ mod tests {
             Arrangement::NarrowX,
             Arrangement::Initial,
         ] {
-            let layout = Layout::new(arrangement, (0.031, 0.047, 0.036), 0.0573);
-            let tops = layout.mount_points();
-            let bottoms = tops.map(|r| r - layout.base_centre());
-            let shared = spring_moments(&tops, &bottoms);
-            let full = [
-                moments(&tops, &tops),
-                moments(&tops, &bottoms),
-                moments(&bottoms, &bottoms),
-            ];
-            let bits = |m: &[Moments; 3]| m.map(|t| t.map(|row| row.map(f64::to_bits)));
-            assert_eq!(bits(&shared), bits(&full), "{arrangement:?}");
+            for d in [0.0, 0.0173, 0.0573, 0.31] {
+                let layout = Layout::new(arrangement, (0.031, 0.047, 0.036), d);
+                let tops = layout.mount_points();
+                let bottoms = tops.map(|r| r - layout.base_centre());
+                let shared = plane_spring_sums(&tops, rates[0], rates[2]);
+                let terms = spring_terms(&tops, &bottoms, &rates);
+                for (k, (a, b)) in shared.iter().zip(&terms).enumerate() {
+                    assert!(
+                        a.iter().zip(b.iter()).all(|(x, y)| x == y),
+                        "{arrangement:?} d {d} matrix {k}: {a} {b}"
+                    );
+                }
+            }
         }
-        // Points whose bottoms are not below their tops take the full sums.
-        let tops = Layout::new(Arrangement::Initial, (0.0, 0.0, 0.0), 0.05).mount_points();
-        let bottoms = tops.map(|r| r - Vector3::new(0.01, 0.0, -0.05));
-        let full = [
-            moments(&tops, &tops),
-            moments(&tops, &bottoms),
-            moments(&bottoms, &bottoms),
-        ];
-        assert_eq!(spring_moments(&tops, &bottoms), full);
     }
 }
