@@ -10,7 +10,8 @@
 //! designs within Table 4's bounds, every fifth on a layout without the x
 //! symmetry (whose small load components, sums that nearly cancel, show
 //! any change of the assembly's rounding: sums of coordinates taken before
-//! the rates moved them by 1.3e-13).
+//! the rates moved them by 1.3e-13). Beyond that tolerance they are the
+//! reference's bit for bit (up to the sign of zeros), which a test holds too.
 //!
 //! And the quick conditioning test must never accept what the exact
 //! eigenvalue checks refuse: random designs across the parameter ranges,
@@ -24,6 +25,7 @@ use compressor_physics::model::excitation::Excitation;
 use compressor_physics::model::geometry::{point_map, Layout};
 use compressor_physics::model::mass::Body;
 use compressor_physics::model::spring::{self, SpringDesign, SpringSummary};
+use compressor_physics::model::steady::ResponseHarmonic;
 use compressor_physics::model::{
     presets, steady_rms, Arrangement, Compressor, DampingModel as Damping,
     ExcitationType as Forcing, Param, Parameters, PeriodicSolution, SpringMode as Mode, SteadyRms,
@@ -400,9 +402,9 @@ fn with(mut p: Parameters, changes: &[(&str, &str)]) -> Parameters {
     p
 }
 
-#[test]
-fn fast_objective_path_equals_the_reference_over_presets_and_variants() {
-    let variants: Vec<(&str, Parameters)> = vec![
+/// The presets and variants that take each branch.
+fn variants() -> Vec<(&'static str, Parameters)> {
+    vec![
         ("paper", preset("paper")),
         ("paper-design", preset("paper-design")),
         (
@@ -485,18 +487,24 @@ fn fast_objective_path_equals_the_reference_over_presets_and_variants() {
                 ],
             ),
         ),
-    ];
-    for (name, p) in &variants {
+    ]
+}
+
+#[test]
+fn fast_objective_path_equals_the_reference_over_presets_and_variants() {
+    for (name, p) in &variants() {
         compare(name, p);
     }
 }
 
-#[test]
-fn fast_objective_path_equals_the_reference_over_random_spring_designs() {
+/// `count` random spring designs within Table 4's bounds, every fifth on a
+/// layout without the x symmetry.
+fn random_designs(count: usize) -> Vec<Parameters> {
     let mut rng = ChaCha8Rng::seed_from_u64(17);
     let materials = ["musicWire", "hardDrawn", "chromeVanadium", "chromeSilicon"];
     let arrangements = ["narrow", "narrowY", "narrowX", "initial"];
-    for n in 0..2000 {
+    let mut designs = Vec::new();
+    for n in 0..count {
         let d = rng.random_range(0.8e-3..2.0e-3);
         let coil = rng.random_range(8e-3..20e-3);
         let na = rng.random_range(3..=15).to_string();
@@ -521,13 +529,89 @@ fn fast_objective_path_equals_the_reference_over_random_spring_designs() {
             p.set(Param::BodyCgHeight, rng.random_range(0.0..0.1))
                 .unwrap();
         }
-        compare(&format!("design {n}"), &p);
+        designs.push(p);
+    }
+    designs
+}
+
+#[test]
+fn fast_objective_path_equals_the_reference_over_random_spring_designs() {
+    for (n, p) in random_designs(2000).iter().enumerate() {
+        compare(&format!("design {n}"), p);
         // The GA's designs take the quick conditioning test.
-        let model = Compressor::new(&p).unwrap();
+        let model = Compressor::new(p).unwrap();
         assert!(
             conditioning::passes_quickly(&model.mass, &model.stiffness, &model.damping),
             "design {n}"
         );
+    }
+}
+
+/// Beyond the tolerance: the matrices are the outer products' and the
+/// harmonic amplitudes the dense LU's bit for bit (up to the sign of zeros),
+/// so the RMS values are today's formula's of them, bit for bit too.
+#[test]
+fn fast_objective_path_is_the_reference_bit_for_bit() {
+    let designs = random_designs(300);
+    let named = variants()
+        .into_iter()
+        .chain(designs.into_iter().map(|p| ("random design", p)));
+    for (name, p) in named {
+        let model = Compressor::new(&p).unwrap();
+        let r = reference(&p);
+        let same = |got: &[f64], expected: &[f64]| got.iter().zip(expected).all(|(a, b)| a == b);
+        for (what, got, expected) in [
+            ("mass", &model.mass, &r.mass),
+            ("stiffness", &model.stiffness, &r.stiffness),
+            ("damping", &model.damping, &r.damping),
+            ("base_stiffness", &model.base_stiffness, &r.base_stiffness),
+            ("base_damping", &model.base_damping, &r.base_damping),
+            (
+                "coupling_stiffness",
+                &model.coupling_stiffness,
+                &r.coupling_stiffness,
+            ),
+            (
+                "coupling_damping",
+                &model.coupling_damping,
+                &r.coupling_damping,
+            ),
+            (
+                "shell_stiffness",
+                &model.shell_stiffness,
+                &r.shell_stiffness,
+            ),
+            ("shell_damping", &model.shell_damping, &r.shell_damping),
+        ] {
+            assert!(same(got.as_slice(), expected.as_slice()), "{name}: {what}");
+        }
+        let harmonics = reference_harmonics(&r);
+        let solution = PeriodicSolution {
+            omega: r.omega,
+            harmonics: r
+                .excitation
+                .harmonics(r.omega)
+                .iter()
+                .zip(&harmonics)
+                .map(|(force, (w, x))| ResponseHarmonic {
+                    order: force.order,
+                    frequency: *w,
+                    displacement: *x,
+                })
+                .collect(),
+        };
+        let fast = PeriodicSolution::solve(&model, model.omega).unwrap();
+        for (got, expected) in fast.harmonics.iter().zip(&solution.harmonics) {
+            assert!(
+                got.displacement
+                    .iter()
+                    .zip(expected.displacement.iter())
+                    .all(|(a, b)| a.re == b.re && a.im == b.im),
+                "{name}: harmonic {}",
+                got.order
+            );
+        }
+        assert_eq!(steady_rms(&model).unwrap(), solution.rms(&model), "{name}");
     }
 }
 
