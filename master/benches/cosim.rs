@@ -16,7 +16,9 @@ use std::process::Command;
 use std::time::Instant;
 
 use suspension_master::cosim::study::Scheme;
-use suspension_master::cosim::{CoSimulation, CosimOptions, SeriesObserver, SspPackage};
+use suspension_master::cosim::{
+    CoSimulation, CosimOptions, SeriesObserver, SspPackage, DEFAULT_TOLERANCE,
+};
 use suspension_master::package::ssp::REFRIGERATOR;
 
 const STOP: f64 = 7.5;
@@ -47,6 +49,7 @@ fn rust_ns_per_step(package: &SspPackage, scheme: Scheme) -> f64 {
         algorithm: scheme.algorithm,
         extrapolate: scheme.extrapolate,
         record: Vec::new(),
+        tolerance: DEFAULT_TOLERANCE,
     };
     (0..3)
         .map(|_| {

@@ -157,7 +157,10 @@ fn bad_inputs_end_in_one_readable_line() {
             vec!["inspect", &no_bin],
             "no binary for linux64 (binaries/linux64/a.so)",
         ),
-        (vec!["inspect", &me_only], "no Co-Simulation interface"),
+        (
+            vec!["inspect", &me_only],
+            "no binary for linux64 (binaries/linux64/a.so)",
+        ),
         (
             vec!["inspect", &evil],
             "refusing archive entry '../evil.txt'",

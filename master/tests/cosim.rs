@@ -12,38 +12,25 @@ use std::sync::OnceLock;
 
 use compressor_physics::model::{presets, DriveCycle};
 use suspension_master::cosim::study::{self, reference, reference_at, run_scheme, Scheme};
-use suspension_master::cosim::{Algorithm, CoSimulation, CosimOptions, SeriesObserver, SspPackage};
+use suspension_master::cosim::{
+    Algorithm, CoSimulation, CosimOptions, SeriesObserver, SspPackage, DEFAULT_TOLERANCE,
+};
 use suspension_master::package::ssp::REFRIGERATOR;
 use suspension_master::MasterError;
 
 /// The refrigerator package built from this test binary's FMUs.
 fn package_path() -> &'static Path {
     static PATH: OnceLock<PathBuf> = OnceLock::new();
-    PATH.get_or_init(|| {
-        common::models();
-        let dir = Path::new(env!("CARGO_TARGET_TMPDIR"));
-        let path = dir.join("refrigerator.ssp");
-        REFRIGERATOR.build(dir, &path).expect("the package builds");
-        path
-    })
-}
-
-fn committed() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../systems/refrigerator")
+    PATH.get_or_init(|| common::system_package(&REFRIGERATOR, "refrigerator.ssp"))
 }
 
 #[test]
 fn committed_package_files_are_the_generated_ones() {
-    for (path, text) in REFRIGERATOR.files().unwrap() {
-        let file = committed().join(&path);
-        let on_disk = std::fs::read_to_string(&file).unwrap_or_default();
-        assert!(
-            on_disk == text,
-            "{} is missing or stale: run `scripts/build` then \
-             `target/release/suspension build-ssp --write-files systems/refrigerator`",
-            file.display()
-        );
-    }
+    common::assert_committed(
+        &REFRIGERATOR,
+        "refrigerator",
+        "target/release/suspension build-ssp --write-files systems/refrigerator",
+    );
 }
 
 #[test]
@@ -286,6 +273,7 @@ fn a_component_that_fails_stops_the_run_with_its_name_and_message() {
         algorithm: Algorithm::GaussSeidel,
         extrapolate: false,
         record: vec!["housing.cabinet.Fz".to_string()],
+        tolerance: DEFAULT_TOLERANCE,
     };
     let err = master
         .run(&options, &mut SeriesObserver::default())

@@ -216,6 +216,11 @@ impl Model {
 
     /// A copy of the FMU whose model description carries another GUID.
     pub fn with_guid(&self, file_name: &str, guid: &str) -> PathBuf {
+        self.with_description(file_name, |text| text.replace(self.entry.guid, guid))
+    }
+
+    /// A copy of the FMU with its model description passed through `edit`.
+    pub fn with_description(&self, file_name: &str, edit: impl Fn(&str) -> String) -> PathBuf {
         use std::io::{Read, Write};
         let bytes = std::fs::read(&self.path).unwrap();
         let mut archive = zip::ZipArchive::new(std::io::Cursor::new(bytes)).unwrap();
@@ -228,7 +233,7 @@ impl Model {
             file.read_to_end(&mut content).unwrap();
             if name == "modelDescription.xml" {
                 let text = String::from_utf8(content).unwrap();
-                content = text.replace(self.entry.guid, guid).into_bytes();
+                content = edit(&text).into_bytes();
             }
             writer
                 .start_file(name, zip::write::SimpleFileOptions::default())
@@ -237,6 +242,40 @@ impl Model {
         }
         writer.finish().unwrap();
         path
+    }
+}
+
+/// `layout` packaged from this test binary's FMUs as `<file>` in the
+/// test folder.
+pub fn system_package(
+    layout: &suspension_master::package::ssp::SystemLayout,
+    file: &str,
+) -> PathBuf {
+    models();
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR"));
+    let path = dir.join(file);
+    layout.build(dir, &path).expect("the package builds");
+    path
+}
+
+/// Panics unless the files of `layout` committed under `systems/<folder>`
+/// are the generated ones; `rebuild` says how to write them.
+pub fn assert_committed(
+    layout: &suspension_master::package::ssp::SystemLayout,
+    folder: &str,
+    rebuild: &str,
+) {
+    let committed = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../systems")
+        .join(folder);
+    for (path, text) in layout.files().unwrap() {
+        let file = committed.join(&path);
+        let on_disk = std::fs::read_to_string(&file).unwrap_or_default();
+        assert!(
+            on_disk == text,
+            "{} is missing or stale: run `scripts/build` then `{rebuild}`",
+            file.display()
+        );
     }
 }
 

@@ -20,6 +20,15 @@
 //! source's value at the step's end. Any failure stops the run and names the
 //! component with the FMU's own message; every instance is freed when the
 //! master is dropped.
+//!
+//! Components with `implementation="ModelExchange"` form the system's
+//! strongly coupled part ([`strong`]): their states are integrated as one
+//! ODE over each communication step, before the Co-Simulation components
+//! step (which then see the Model Exchange outputs at the step's end).
+
+mod strong;
+
+use std::cell::RefCell;
 
 use crate::cosim::package::SspPackage;
 use crate::cosim::plan::Plan;
@@ -29,6 +38,9 @@ use crate::{Assignment, MasterError, Session};
 
 /// Most communication steps one run may take.
 const MAX_STEPS: f64 = 1e10;
+
+/// The default relative tolerance of the strongly coupled part.
+pub const DEFAULT_TOLERANCE: f64 = 1e-10;
 
 /// The order components step in.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -69,6 +81,9 @@ pub struct CosimOptions {
     pub extrapolate: bool,
     /// What to record at every communication point, as `component.variable`.
     pub record: Vec<String>,
+    /// Relative tolerance of the strongly coupled part's integration (its
+    /// absolute tolerances are this times each state's nominal value).
+    pub tolerance: f64,
 }
 
 /// Receives the recorded values and the progress of a run.
@@ -130,6 +145,8 @@ struct Node<'p> {
     /// Whether a connected output depends directly on a connected input.
     feeds_through: bool,
     stepped: bool,
+    /// Its Model Exchange parts, when it runs in the strongly coupled part.
+    me: Option<strong::MeParts>,
 }
 
 fn in_component(name: &str) -> impl Fn(MasterError) -> MasterError + '_ {
@@ -196,7 +213,13 @@ impl<'p> CoSimulation<'p> {
         let plan = Plan::new(&package.system, &package.fmus)?;
         let mut nodes: Vec<Node<'p>> = Vec::with_capacity(plan.names.len());
         for (k, (name, fmu)) in plan.names.iter().zip(&package.fmus).enumerate() {
-            let session = Session::new(fmu, name).map_err(in_component(name))?;
+            let session = if plan.model_exchange[k] {
+                Session::model_exchange(fmu, name)
+            } else {
+                Session::new(fmu, name)
+            }
+            .map_err(in_component(name))?;
+            let me = plan.model_exchange[k].then(|| strong::MeParts::new(fmu));
             let mut outputs: Vec<&str> = Vec::new();
             for l in plan.links.iter().filter(|l| l.source == k) {
                 if !outputs.contains(&l.output.as_str()) {
@@ -231,6 +254,7 @@ impl<'p> CoSimulation<'p> {
                 interpolates: fmu.info.can("canInterpolateInputs"),
                 feeds_through: plan.feeds_through[k],
                 stepped: false,
+                me,
             });
         }
         for l in &plan.links {
@@ -252,6 +276,12 @@ impl<'p> CoSimulation<'p> {
             });
             node.values.push(0.0);
             node.rates.push(None);
+        }
+        for node in &mut nodes {
+            let (inputs, outputs) = (node.input_vrs.clone(), node.output_vrs.clone());
+            if let Some(me) = node.me.as_mut() {
+                me.connect(&inputs, &outputs);
+            }
         }
         Ok(CoSimulation {
             package,
@@ -359,100 +389,6 @@ impl<'p> CoSimulation<'p> {
         Ok(sets)
     }
 
-    /// Sets component `k`'s inputs from its sources' values `now`.
-    fn set_inputs(&mut self, k: usize) -> Result<(), MasterError> {
-        let (node, sources) = with_sources(&mut self.nodes, k);
-        if node.input_vrs.is_empty() {
-            return Ok(());
-        }
-        for (value, feed) in node.values.iter_mut().zip(&node.feeds) {
-            *value = feed.factor * sources.get(feed.source).now[feed.slot] + feed.offset;
-        }
-        node.session
-            .set_reals(&node.input_vrs, &node.values)
-            .map_err(in_component(&node.name))
-    }
-
-    /// Sets every input in signal order, reading the outputs that depend on them.
-    fn make_consistent(&mut self) -> Result<(), MasterError> {
-        for k in 0..self.nodes.len() {
-            self.nodes[k].read_outputs()?;
-        }
-        for i in 0..self.plan.signal_order.len() {
-            let k = self.plan.signal_order[i];
-            self.set_inputs(k)?;
-            if self.nodes[k].feeds_through {
-                self.nodes[k].read_outputs()?;
-            }
-        }
-        Ok(())
-    }
-
-    /// The slopes of component `k`'s inputs over the step of length `h` from
-    /// `t`; `last_h` is the previous step (0 at the first).
-    fn input_rates(&mut self, k: usize, h: f64, last_h: f64, extrapolate: bool) {
-        let (node, sources) = with_sources(&mut self.nodes, k);
-        for (rate, feed) in node.rates.iter_mut().zip(&node.feeds) {
-            let source = sources.get(feed.source);
-            let slope = if source.stepped {
-                Some((source.next[feed.slot] - source.now[feed.slot]) / h)
-            } else if !extrapolate {
-                None
-            } else if source.serves_derivatives {
-                Some(source.slopes[feed.slot])
-            } else if last_h > 0.0 {
-                Some((source.now[feed.slot] - source.last[feed.slot]) / last_h)
-            } else {
-                None
-            };
-            *rate = slope.map(|slope| feed.factor * slope);
-        }
-    }
-
-    /// Steps component `k` from `t` by `h` with its input slopes.
-    fn step_node(
-        &mut self,
-        k: usize,
-        t: f64,
-        h: f64,
-        last_h: f64,
-        extrapolate: bool,
-    ) -> Result<(), MasterError> {
-        self.input_rates(k, h, last_h, extrapolate);
-        let node = &mut self.nodes[k];
-        if !node.input_vrs.is_empty() {
-            if node.interpolates {
-                node.sloped_vrs.clear();
-                node.sloped_rates.clear();
-                for (vr, rate) in node.input_vrs.iter().zip(&node.rates) {
-                    if let Some(rate) = rate {
-                        node.sloped_vrs.push(*vr);
-                        node.sloped_rates.push(*rate);
-                    }
-                }
-                if !node.sloped_vrs.is_empty() {
-                    node.session
-                        .set_input_derivatives(&node.sloped_vrs, &node.sloped_rates)
-                        .map_err(in_component(&node.name))?;
-                }
-            } else {
-                // Without interpolation the input takes the value the slope leads to.
-                for (value, rate) in node.values.iter_mut().zip(&node.rates) {
-                    *value += rate.unwrap_or(0.0) * h;
-                }
-                node.session
-                    .set_reals(&node.input_vrs, &node.values)
-                    .map_err(in_component(&node.name))?;
-            }
-        }
-        node.session.step(t, h).map_err(in_component(&node.name))?;
-        node.session
-            .get_reals(&node.output_vrs, &mut node.next)
-            .map_err(in_component(&node.name))?;
-        node.stepped = true;
-        Ok(())
-    }
-
     /// Runs the system as `options` says, reporting to `observer`.
     pub fn run(
         &mut self,
@@ -466,6 +402,12 @@ impl<'p> CoSimulation<'p> {
                 options.start, options.stop, options.step
             )));
         }
+        if !(options.tolerance > 0.0 && options.tolerance < 1.0) {
+            return Err(MasterError::Experiment(format!(
+                "the tolerance {} is not in (0, 1)",
+                options.tolerance
+            )));
+        }
         let steps = (span / options.step).round().max(1.0);
         if steps > MAX_STEPS {
             return Err(MasterError::Experiment(format!(
@@ -475,74 +417,25 @@ impl<'p> CoSimulation<'p> {
             )));
         }
         let steps = steps as u64;
-        let h = span / steps as f64;
-        let mut recorded = self.recorded(&options.record)?;
+        let recorded = self.recorded(&options.record)?;
         let sets = self.parameter_sets()?;
-        for k in 0..self.nodes.len() {
-            let values = self.assignments(k, &sets)?;
-            let node = &mut self.nodes[k];
-            node.session
-                .enter_initialization(options.start, Some(options.stop), &values)
-                .map_err(in_component(&node.name))?;
-        }
-        self.make_consistent()?;
-        for node in &mut self.nodes {
-            node.session
-                .exit_initialization()
-                .map_err(in_component(&node.name))?;
-        }
-        self.make_consistent()?;
-        observer.begin(&options.record, steps)?;
-        let mut row = vec![0.0; options.record.len()];
-        self.record(options.start, &mut recorded, &mut row, observer)?;
-        let mut last_h = 0.0;
-        for n in 0..steps {
-            let t = options.start + n as f64 * h;
-            if options.extrapolate {
-                for node in &mut self.nodes {
-                    node.read_slopes()?;
-                }
-            }
-            match options.algorithm {
-                Algorithm::Jacobi => {
-                    for k in 0..self.nodes.len() {
-                        self.step_node(k, t, h, last_h, options.extrapolate)?;
-                        // Jacobi: nobody sees a value from after the step.
-                        self.nodes[k].stepped = false;
-                    }
-                }
-                Algorithm::GaussSeidel => {
-                    for i in 0..self.plan.step_order.len() {
-                        let k = self.plan.step_order[i];
-                        self.step_node(k, t, h, last_h, options.extrapolate)?;
-                    }
-                }
-            }
-            for node in &mut self.nodes {
-                std::mem::swap(&mut node.last, &mut node.now);
-                node.now.copy_from_slice(&node.next);
-                node.stepped = false;
-            }
-            for i in 0..self.plan.signal_order.len() {
-                let k = self.plan.signal_order[i];
-                self.set_inputs(k)?;
-                if self.nodes[k].feeds_through {
-                    self.nodes[k].read_outputs()?;
-                }
-            }
-            last_h = h;
-            self.record(
-                options.start + (n + 1) as f64 * h,
-                &mut recorded,
-                &mut row,
-                observer,
-            )?;
-            observer.progress(n + 1, steps);
-        }
-        for node in &mut self.nodes {
-            node.session.terminate().map_err(in_component(&node.name))?;
-        }
-        Ok(())
+        let assignments = (0..self.nodes.len())
+            .map(|k| self.assignments(k, &sets))
+            .collect::<Result<Vec<_>, _>>()?;
+        let mut run = Run {
+            plan: &self.plan,
+            nodes: RefCell::new(std::mem::take(&mut self.nodes)),
+            options,
+            steps,
+            h: span / steps as f64,
+        };
+        let mut recorder = Recorder {
+            recorded,
+            row: vec![0.0; options.record.len()],
+        };
+        let result = run.execute(&assignments, &mut recorder, observer);
+        self.nodes = run.nodes.into_inner();
+        result
     }
 
     /// Per component, the value references to record and their columns.
@@ -599,23 +492,233 @@ impl<'p> CoSimulation<'p> {
         }
         Ok(groups)
     }
+}
 
-    fn record(
+/// One run of a system: the nodes (shared with the strongly coupled part's
+/// solver callbacks, hence the cell), the steps and what is recorded.
+struct Run<'r, 'p> {
+    plan: &'r Plan,
+    nodes: RefCell<Vec<Node<'p>>>,
+    options: &'r CosimOptions,
+    steps: u64,
+    h: f64,
+}
+
+/// The recorded variables and the row they fill.
+struct Recorder {
+    recorded: Vec<Recorded>,
+    row: Vec<f64>,
+}
+
+impl Run<'_, '_> {
+    /// Initialises every component, runs every step and terminates.
+    fn execute(
         &mut self,
-        t: f64,
-        recorded: &mut [Recorded],
-        row: &mut [f64],
+        assignments: &[Vec<Assignment>],
+        recorder: &mut Recorder,
         observer: &mut dyn CosimObserver,
     ) -> Result<(), MasterError> {
-        for g in recorded.iter_mut() {
-            let node = &mut self.nodes[g.node];
+        let options = self.options;
+        {
+            let nodes = self.nodes.get_mut();
+            for (node, values) in nodes.iter_mut().zip(assignments) {
+                node.session
+                    .enter_initialization(options.start, Some(options.stop), values)
+                    .map_err(in_component(&node.name))?;
+            }
+            make_consistent(nodes, self.plan)?;
+            for node in nodes.iter_mut() {
+                node.session
+                    .exit_initialization()
+                    .map_err(in_component(&node.name))?;
+                if let Some(me) = node.me.as_mut() {
+                    me.settle(&mut node.session, options.start)
+                        .map_err(in_component(&node.name))?;
+                }
+            }
+            make_consistent(nodes, self.plan)?;
+        }
+        observer.begin(&options.record, self.steps)?;
+        self.record(options.start, recorder, observer)?;
+        if self.plan.model_exchange.iter().any(|me| *me) {
+            strong::run(self, recorder, observer)?;
+        } else {
+            for n in 0..self.steps {
+                self.communication_step(n, &mut |_, _| Ok(()), recorder, observer)?;
+            }
+        }
+        for node in self.nodes.get_mut() {
+            node.session.terminate().map_err(in_component(&node.name))?;
+        }
+        Ok(())
+    }
+
+    /// Communication step `n`: the strongly coupled part advances first
+    /// (`advance(t, t + h)`), then the Co-Simulation components step, then
+    /// every input is set in signal order and the point is recorded.
+    fn communication_step(
+        &self,
+        n: u64,
+        advance: &mut dyn FnMut(f64, f64) -> Result<(), MasterError>,
+        recorder: &mut Recorder,
+        observer: &mut dyn CosimObserver,
+    ) -> Result<(), MasterError> {
+        let (options, h) = (self.options, self.h);
+        let t = options.start + n as f64 * h;
+        let last_h = if n == 0 { 0.0 } else { h };
+        let strongly_coupled = self.plan.model_exchange.iter().any(|me| *me);
+        for node in self.nodes.borrow_mut().iter_mut() {
+            // The strongly coupled part extrapolates its Co-Simulation sources.
+            if options.extrapolate || (strongly_coupled && node.me.is_none()) {
+                node.read_slopes()?;
+            }
+        }
+        advance(t, options.start + (n + 1) as f64 * h)?;
+        let mut guard = self.nodes.borrow_mut();
+        let nodes = &mut *guard;
+        let weak = |k: &usize| nodes[*k].me.is_none();
+        match options.algorithm {
+            Algorithm::Jacobi => {
+                let order: Vec<usize> = (0..nodes.len()).filter(weak).collect();
+                for k in order {
+                    step_node(nodes, k, t, h, last_h, options.extrapolate)?;
+                    // Jacobi: nobody sees a value from after the step.
+                    nodes[k].stepped = false;
+                }
+            }
+            Algorithm::GaussSeidel => {
+                let order: Vec<usize> = self.plan.step_order.iter().copied().filter(weak).collect();
+                for k in order {
+                    step_node(nodes, k, t, h, last_h, options.extrapolate)?;
+                }
+            }
+        }
+        for node in nodes.iter_mut() {
+            std::mem::swap(&mut node.last, &mut node.now);
+            node.now.copy_from_slice(&node.next);
+            node.stepped = false;
+        }
+        for &k in &self.plan.signal_order {
+            set_inputs(nodes, k)?;
+            if nodes[k].feeds_through {
+                nodes[k].read_outputs()?;
+            }
+        }
+        drop(guard);
+        self.record(options.start + (n + 1) as f64 * h, recorder, observer)?;
+        observer.progress(n + 1, self.steps);
+        Ok(())
+    }
+
+    fn record(
+        &self,
+        t: f64,
+        recorder: &mut Recorder,
+        observer: &mut dyn CosimObserver,
+    ) -> Result<(), MasterError> {
+        let nodes = &mut *self.nodes.borrow_mut();
+        for g in recorder.recorded.iter_mut() {
+            let node = &mut nodes[g.node];
             node.session
                 .get_reals(&g.vrs, &mut g.values)
                 .map_err(in_component(&node.name))?;
             for (column, value) in g.columns.iter().zip(&g.values) {
-                row[*column] = *value;
+                recorder.row[*column] = *value;
             }
         }
-        observer.record(t, row)
+        observer.record(t, &recorder.row)
     }
+}
+
+/// Sets component `k`'s inputs from its sources' values `now`.
+fn set_inputs(nodes: &mut [Node<'_>], k: usize) -> Result<(), MasterError> {
+    let (node, sources) = with_sources(nodes, k);
+    if node.input_vrs.is_empty() {
+        return Ok(());
+    }
+    for (value, feed) in node.values.iter_mut().zip(&node.feeds) {
+        *value = feed.factor * sources.get(feed.source).now[feed.slot] + feed.offset;
+    }
+    node.session
+        .set_reals(&node.input_vrs, &node.values)
+        .map_err(in_component(&node.name))
+}
+
+/// Sets every input in signal order, reading the outputs that depend on them.
+fn make_consistent(nodes: &mut [Node<'_>], plan: &Plan) -> Result<(), MasterError> {
+    for node in nodes.iter_mut() {
+        node.read_outputs()?;
+    }
+    for &k in &plan.signal_order {
+        set_inputs(nodes, k)?;
+        if nodes[k].feeds_through {
+            nodes[k].read_outputs()?;
+        }
+    }
+    Ok(())
+}
+
+/// The slopes of component `k`'s inputs over the step of length `h` from
+/// `t`; `last_h` is the previous step (0 at the first).
+fn input_rates(nodes: &mut [Node<'_>], k: usize, h: f64, last_h: f64, extrapolate: bool) {
+    let (node, sources) = with_sources(nodes, k);
+    for (rate, feed) in node.rates.iter_mut().zip(&node.feeds) {
+        let source = sources.get(feed.source);
+        let slope = if source.stepped {
+            Some((source.next[feed.slot] - source.now[feed.slot]) / h)
+        } else if !extrapolate {
+            None
+        } else if source.serves_derivatives {
+            Some(source.slopes[feed.slot])
+        } else if last_h > 0.0 {
+            Some((source.now[feed.slot] - source.last[feed.slot]) / last_h)
+        } else {
+            None
+        };
+        *rate = slope.map(|slope| feed.factor * slope);
+    }
+}
+
+/// Steps component `k` from `t` by `h` with its input slopes.
+fn step_node(
+    nodes: &mut [Node<'_>],
+    k: usize,
+    t: f64,
+    h: f64,
+    last_h: f64,
+    extrapolate: bool,
+) -> Result<(), MasterError> {
+    input_rates(nodes, k, h, last_h, extrapolate);
+    let node = &mut nodes[k];
+    if !node.input_vrs.is_empty() {
+        if node.interpolates {
+            node.sloped_vrs.clear();
+            node.sloped_rates.clear();
+            for (vr, rate) in node.input_vrs.iter().zip(&node.rates) {
+                if let Some(rate) = rate {
+                    node.sloped_vrs.push(*vr);
+                    node.sloped_rates.push(*rate);
+                }
+            }
+            if !node.sloped_vrs.is_empty() {
+                node.session
+                    .set_input_derivatives(&node.sloped_vrs, &node.sloped_rates)
+                    .map_err(in_component(&node.name))?;
+            }
+        } else {
+            // Without interpolation the input takes the value the slope leads to.
+            for (value, rate) in node.values.iter_mut().zip(&node.rates) {
+                *value += rate.unwrap_or(0.0) * h;
+            }
+            node.session
+                .set_reals(&node.input_vrs, &node.values)
+                .map_err(in_component(&node.name))?;
+        }
+    }
+    node.session.step(t, h).map_err(in_component(&node.name))?;
+    node.session
+        .get_reals(&node.output_vrs, &mut node.next)
+        .map_err(in_component(&node.name))?;
+    node.stepped = true;
+    Ok(())
 }

@@ -12,7 +12,7 @@ pub mod ssd;
 pub mod ssv;
 pub mod study;
 
-pub use engine::{Algorithm, CoSimulation, CosimObserver, CosimOptions};
+pub use engine::{Algorithm, CoSimulation, CosimObserver, CosimOptions, DEFAULT_TOLERANCE};
 pub use observe::{CsvObserver, SeriesObserver};
 pub use package::SspPackage;
 pub use plan::Plan;

@@ -14,7 +14,9 @@
 //!   known once that component has stepped, and the later one interpolates
 //!   it). Components in a cycle of such connections keep the file order.
 
-use crate::cosim::ssd::{Connection, ConnectorKind, ConnectorType, SystemDescription, Unit};
+use crate::cosim::ssd::{
+    Connection, ConnectorKind, ConnectorType, Implementation, SystemDescription, Unit,
+};
 use crate::importer::description::{Causality, ValueKind};
 use crate::{Fmu, MasterError};
 
@@ -49,6 +51,9 @@ pub struct Plan {
     /// Per component: whether a connected output depends directly on a
     /// connected input (its outputs must be read again once its inputs are set).
     pub feeds_through: Vec<bool>,
+    /// Per component: whether it runs as Model Exchange, in the system's
+    /// strongly coupled part (`implementation="ModelExchange"`).
+    pub model_exchange: Vec<bool>,
 }
 
 /// `component.connector` for messages.
@@ -117,6 +122,38 @@ impl Plan {
                     "component name '{name}' must be non-empty and without '.' \
                      (recorded values are named component.variable)"
                 )));
+            }
+        }
+        let model_exchange = system
+            .components
+            .iter()
+            .map(|c| c.implementation == Implementation::ModelExchange)
+            .collect::<Vec<bool>>();
+        for (k, component) in system.components.iter().enumerate() {
+            let info = &fmus[k].info;
+            let refuse = |why: String| {
+                MasterError::Experiment(format!("component '{}': {why}", component.name))
+            };
+            if model_exchange[k] {
+                if info.me_identifier.is_none() {
+                    return Err(refuse(
+                        "the system asks for ModelExchange, and its FMU has no <ModelExchange>"
+                            .to_string(),
+                    ));
+                }
+                if info.event_indicators > 0 {
+                    return Err(refuse(format!(
+                        "its FMU has {} event indicators; the strongly coupled master handles \
+                         time events only: run it as CoSimulation",
+                        info.event_indicators
+                    )));
+                }
+            } else if info.cs_identifier.is_none() {
+                return Err(refuse(
+                    "its FMU has no <CoSimulation>: give the component \
+                     implementation=\"ModelExchange\""
+                        .to_string(),
+                ));
             }
         }
         let index = |name: &str| -> Result<usize, MasterError> {
@@ -313,6 +350,7 @@ impl Plan {
             signal_order,
             step_order,
             feeds_through,
+            model_exchange,
         })
     }
 }

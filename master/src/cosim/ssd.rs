@@ -87,6 +87,20 @@ pub struct Component {
     pub connectors: Vec<Connector>,
     /// Its parameter bindings, applied in order.
     pub parameter_bindings: Vec<ParameterBinding>,
+    /// The FMI interface the system asks for (`implementation`).
+    pub implementation: Implementation,
+}
+
+/// A component's `implementation` (SSP 1.0): which FMI interface runs it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Implementation {
+    /// `any` (the default): the master chooses; ours runs Co-Simulation.
+    Any,
+    /// `CoSimulation`.
+    CoSimulation,
+    /// `ModelExchange`: integrated with the system's other Model Exchange
+    /// components as one ODE (strongly coupled).
+    ModelExchange,
 }
 
 /// `ssc:LinearTransformation` of a connection: `end = factor * start + offset`.
@@ -260,11 +274,23 @@ impl SystemDescription {
                              (application/x-fmu-sharedlibrary) are supported"
                         ));
                     }
+                    let implementation = match get(&attrs, "implementation").as_deref() {
+                        None | Some("any") => Implementation::Any,
+                        Some("CoSimulation") => Implementation::CoSimulation,
+                        Some("ModelExchange") => Implementation::ModelExchange,
+                        Some(other) => {
+                            return Err(format!(
+                                "component '{name}' has implementation '{other}': one of any, \
+                                 CoSimulation, ModelExchange"
+                            ))
+                        }
+                    };
                     system.components.push(Component {
                         source: require(&attrs, "source", "ssd:Component")?,
                         name,
                         connectors: Vec::new(),
                         parameter_bindings: Vec::new(),
+                        implementation,
                     });
                     opened = Some(Scope::Component);
                 }

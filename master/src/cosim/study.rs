@@ -7,7 +7,7 @@
 use compressor_physics::model::cycle::coupled_through_cycle;
 use compressor_physics::model::{DriveCycle, Parameters};
 
-use crate::cosim::engine::{Algorithm, CoSimulation, CosimOptions};
+use crate::cosim::engine::{Algorithm, CoSimulation, CosimOptions, DEFAULT_TOLERANCE};
 use crate::cosim::observe::SeriesObserver;
 use crate::cosim::package::SspPackage;
 use crate::experiment::Series;
@@ -210,6 +210,7 @@ pub fn run_scheme(
         algorithm: scheme.algorithm,
         extrapolate: scheme.extrapolate,
         record: RECORDED.iter().map(|s| s.to_string()).collect(),
+        tolerance: DEFAULT_TOLERANCE,
     };
     let mut observer = SeriesObserver::default();
     CoSimulation::new(package)?.run(&options, &mut observer)?;

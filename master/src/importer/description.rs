@@ -132,6 +132,9 @@ pub struct VariableInfo {
     pub description: String,
     /// Declared type name (enumerations).
     pub declared_type: Option<String>,
+    /// The state this variable is the derivative of (0-based index into
+    /// the variables), from the `derivative` attribute.
+    pub derivative_of: Option<usize>,
 }
 
 /// An enumeration type: items as (name, value).
@@ -160,6 +163,15 @@ pub struct ModelInfo {
     pub cs_identifier: Option<String>,
     /// Co-Simulation capability flags as written.
     pub capabilities: Vec<(String, String)>,
+    /// Model Exchange `modelIdentifier`, if the FMU supports Model Exchange.
+    pub me_identifier: Option<String>,
+    /// Model Exchange capability flags as written.
+    pub me_capabilities: Vec<(String, String)>,
+    /// `numberOfEventIndicators`.
+    pub event_indicators: usize,
+    /// `<ModelStructure><Derivatives>`: each state derivative's variable
+    /// index (0-based), in the order of the continuous-state vector.
+    pub derivatives: Vec<usize>,
     /// Default experiment (start, stop, step) if given.
     pub default_experiment: (Option<f64>, Option<f64>, Option<f64>),
     /// Variables in file order.
@@ -187,6 +199,11 @@ pub(crate) fn attributes(e: &BytesStart) -> Result<Vec<(String, String)>, String
         .collect()
 }
 
+/// A 1-based variable index as written, 0-based.
+fn one_based(text: &str) -> Option<usize> {
+    text.parse::<usize>().ok()?.checked_sub(1)
+}
+
 /// The value of attribute `key`.
 pub(crate) fn get(attrs: &[(String, String)], key: &str) -> Option<String> {
     attrs.iter().find(|(k, _)| k == key).map(|(_, v)| v.clone())
@@ -203,6 +220,7 @@ impl ModelInfo {
         let mut simple_type: Option<String> = None;
         let mut seen_root = false;
         let mut in_outputs = false;
+        let mut in_derivatives = false;
         loop {
             let event = reader
                 .read_event()
@@ -224,6 +242,7 @@ impl ModelInfo {
                             simple_type = None;
                         }
                         b"Outputs" => in_outputs = false,
+                        b"Derivatives" => in_derivatives = false,
                         _ => {}
                     }
                     (None, false)
@@ -243,10 +262,24 @@ impl ModelInfo {
                         .unwrap_or_default();
                     info.description = get(&attrs, "description").unwrap_or_default();
                     info.generation_tool = get(&attrs, "generationTool").unwrap_or_default();
+                    info.event_indicators = match get(&attrs, "numberOfEventIndicators") {
+                        None => 0,
+                        Some(n) => n
+                            .parse()
+                            .map_err(|_| format!("numberOfEventIndicators '{n}' is not a count"))?,
+                    };
                 }
                 b"CoSimulation" => {
                     info.cs_identifier = get(&attrs, "modelIdentifier");
                     info.capabilities = attrs
+                        .iter()
+                        .filter(|(k, _)| k != "modelIdentifier")
+                        .cloned()
+                        .collect();
+                }
+                b"ModelExchange" => {
+                    info.me_identifier = get(&attrs, "modelIdentifier");
+                    info.me_capabilities = attrs
                         .iter()
                         .filter(|(k, _)| k != "modelIdentifier")
                         .cloned()
@@ -261,11 +294,16 @@ impl ModelInfo {
                     simple_type = get(&attrs, "name");
                 }
                 b"Outputs" => in_outputs = !is_empty,
+                b"Derivatives" => in_derivatives = !is_empty,
+                b"Unknown" if in_derivatives => {
+                    let text = get(&attrs, "index").unwrap_or_default();
+                    let index = one_based(&text)
+                        .ok_or_else(|| format!("a derivative Unknown has a bad index '{text}'"))?;
+                    info.derivatives.push(index);
+                }
                 b"Unknown" if in_outputs => {
                     let index = |text: &str| {
-                        text.parse::<usize>()
-                            .ok()
-                            .and_then(|i| i.checked_sub(1))
+                        one_based(text)
                             .ok_or_else(|| format!("an output Unknown has a bad index '{text}'"))
                     };
                     let output = index(&get(&attrs, "index").unwrap_or_default())?;
@@ -330,6 +368,11 @@ impl ModelInfo {
                         });
                         v.min = get(&attrs, "min").and_then(|x| x.parse().ok());
                         v.max = get(&attrs, "max").and_then(|x| x.parse().ok());
+                        if let Some(text) = get(&attrs, "derivative") {
+                            v.derivative_of = Some(one_based(&text).ok_or_else(|| {
+                                format!("{}: derivative '{text}' is not a variable index", v.name)
+                            })?);
+                        }
                     }
                 }
                 _ => {}
@@ -337,6 +380,18 @@ impl ModelInfo {
         }
         if !seen_root {
             return Err("modelDescription.xml has no fmiModelDescription element".to_string());
+        }
+        let n = info.variables.len();
+        for &d in &info.derivatives {
+            match info.variables.get(d).map(|v| v.derivative_of) {
+                Some(Some(state)) if state < n => {}
+                _ => {
+                    return Err(format!(
+                        "<Derivatives> lists variable {} that is not the derivative of a variable",
+                        d + 1
+                    ))
+                }
+            }
         }
         Ok(info)
     }
@@ -376,6 +431,25 @@ impl ModelInfo {
     /// Whether the capability flag `name` is `true`.
     pub fn can(&self, name: &str) -> bool {
         self.capability(name) == Some("true")
+    }
+
+    /// Whether the `<ModelExchange>` capability flag `name` is `true`.
+    pub fn me_can(&self, name: &str) -> bool {
+        self.me_capabilities
+            .iter()
+            .any(|(k, v)| k == name && v == "true")
+    }
+
+    /// The continuous states in the order of the state vector: each
+    /// state's and its derivative's variable.
+    pub fn continuous_states(&self) -> Vec<(&VariableInfo, &VariableInfo)> {
+        self.derivatives
+            .iter()
+            .filter_map(|&d| {
+                let derivative = self.variables.get(d)?;
+                Some((self.variables.get(derivative.derivative_of?)?, derivative))
+            })
+            .collect()
     }
 
     /// The inputs the output `name` depends on directly (by name), from

@@ -1,4 +1,5 @@
-//! The master's only `unsafe`: one FMI 2.0 Co-Simulation instance called
+//! The master's only `unsafe`: one FMI 2.0 instance (Co-Simulation or Model
+//! Exchange) called
 //! through the function table the `fmi` crate loaded (fmi-sys bindings), with
 //! the master's own callbacks so that every instance keeps its own log.
 
@@ -115,16 +116,32 @@ extern "C" fn suspension_master_log_sink(
     let _ = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| log.push(message)));
 }
 
-/// The functions a Co-Simulation instance needs, checked when it is made.
-fn missing_function(b: &raw::Fmi2Binding) -> Option<&'static str> {
-    exports(b)
-        .iter()
-        .find(|(name, ok)| !ok && NEEDED.contains(name))
-        .map(|(name, _)| *name)
+/// Which FMI 2.0 interface an instance serves.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Interface {
+    /// Co-Simulation: the FMU steps itself (`fmi2DoStep`).
+    CoSimulation,
+    /// Model Exchange: the importer's solver integrates the FMU's states.
+    ModelExchange,
 }
 
-/// The functions a master session calls; an FMU may lack the others.
-const NEEDED: [&str; 13] = [
+/// The functions an instance of `interface` needs, checked when it is made.
+fn missing_function(b: &raw::Fmi2Binding, interface: Interface) -> Option<&'static str> {
+    let common = exports(b)
+        .into_iter()
+        .find(|(name, ok)| !ok && NEEDED.contains(name))
+        .map(|(name, _)| name);
+    common.or_else(|| match interface {
+        Interface::CoSimulation => b.fmi2DoStep.is_err().then_some("fmi2DoStep"),
+        Interface::ModelExchange => model_exchange_exports(b)
+            .into_iter()
+            .find(|(_, ok)| !ok)
+            .map(|(name, _)| name),
+    })
+}
+
+/// The common functions a master session calls; an FMU may lack the others.
+const NEEDED: [&str; 12] = [
     "fmi2Instantiate",
     "fmi2FreeInstance",
     "fmi2SetupExperiment",
@@ -137,8 +154,44 @@ const NEEDED: [&str; 13] = [
     "fmi2SetInteger",
     "fmi2SetBoolean",
     "fmi2SetString",
-    "fmi2DoStep",
 ];
+
+/// The Model Exchange functions a strongly coupled run calls.
+fn model_exchange_exports(b: &raw::Fmi2Binding) -> [(&'static str, bool); 9] {
+    [
+        ("fmi2SetTime", b.fmi2SetTime.is_ok()),
+        ("fmi2SetContinuousStates", b.fmi2SetContinuousStates.is_ok()),
+        ("fmi2GetContinuousStates", b.fmi2GetContinuousStates.is_ok()),
+        ("fmi2GetDerivatives", b.fmi2GetDerivatives.is_ok()),
+        (
+            "fmi2GetNominalsOfContinuousStates",
+            b.fmi2GetNominalsOfContinuousStates.is_ok(),
+        ),
+        ("fmi2EnterEventMode", b.fmi2EnterEventMode.is_ok()),
+        ("fmi2NewDiscreteStates", b.fmi2NewDiscreteStates.is_ok()),
+        (
+            "fmi2EnterContinuousTimeMode",
+            b.fmi2EnterContinuousTimeMode.is_ok(),
+        ),
+        (
+            "fmi2CompletedIntegratorStep",
+            b.fmi2CompletedIntegratorStep.is_ok(),
+        ),
+    ]
+}
+
+/// What `fmi2NewDiscreteStates` reports.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct EventInfo {
+    /// Another event iteration is needed.
+    pub new_discrete_states_needed: bool,
+    /// The FMU asks to end the run.
+    pub terminate_simulation: bool,
+    /// The continuous states changed: read them again.
+    pub values_of_continuous_states_changed: bool,
+    /// The next time event, if any.
+    pub next_event_time: Option<f64>,
+}
 
 /// Every common and Co-Simulation function of FMI 2.0 and whether the
 /// library exports it.
@@ -236,15 +289,16 @@ fn c_string(text: &str) -> Result<CString, InstantiateError> {
 }
 
 impl Instance {
-    /// `fmi2Instantiate` as Co-Simulation, not visible, debug logging off
+    /// `fmi2Instantiate` for `interface`, not visible, debug logging off
     /// (errors and warnings still reach the instance's log).
     pub fn new(
         binding: raw::Fmi2Binding,
+        interface: Interface,
         name: &str,
         guid: &str,
         resources: &str,
     ) -> Result<Instance, InstantiateError> {
-        if let Some(function) = missing_function(&binding) {
+        if let Some(function) = missing_function(&binding, interface) {
             return Err(InstantiateError::Missing(function));
         }
         let (name, guid, resources) = (c_string(name)?, c_string(guid)?, c_string(resources)?);
@@ -261,7 +315,10 @@ impl Instance {
         let component = unsafe {
             binding.fmi2Instantiate(
                 name.as_ptr(),
-                raw::fmi2Type_fmi2CoSimulation,
+                match interface {
+                    Interface::CoSimulation => raw::fmi2Type_fmi2CoSimulation,
+                    Interface::ModelExchange => raw::fmi2Type_fmi2ModelExchange,
+                },
                 guid.as_ptr(),
                 resources.as_ptr(),
                 &*callbacks,
@@ -417,6 +474,117 @@ impl Instance {
     pub fn do_step(&mut self, t: f64, h: f64) -> Status {
         // SAFETY: a live component; plain values.
         unsafe { self.binding.fmi2DoStep(self.component, t, h, 1) }
+    }
+
+    /// `fmi2SetTime` (Model Exchange).
+    pub fn set_time(&mut self, t: f64) -> Status {
+        // SAFETY: a live Model Exchange component (its functions were checked).
+        unsafe { self.binding.fmi2SetTime(self.component, t) }
+    }
+
+    /// `fmi2SetContinuousStates` (Model Exchange).
+    pub fn set_continuous_states(&mut self, x: &[f64]) -> Status {
+        // SAFETY: x holds x.len() values.
+        unsafe {
+            self.binding
+                .fmi2SetContinuousStates(self.component, x.as_ptr(), x.len())
+        }
+    }
+
+    /// `fmi2GetContinuousStates` (Model Exchange).
+    pub fn get_continuous_states(&mut self, x: &mut [f64]) -> Status {
+        // SAFETY: x is writable for x.len() values.
+        unsafe {
+            self.binding
+                .fmi2GetContinuousStates(self.component, x.as_mut_ptr(), x.len())
+        }
+    }
+
+    /// `fmi2GetDerivatives` (Model Exchange).
+    pub fn get_derivatives(&mut self, dx: &mut [f64]) -> Status {
+        // SAFETY: dx is writable for dx.len() values.
+        unsafe {
+            self.binding
+                .fmi2GetDerivatives(self.component, dx.as_mut_ptr(), dx.len())
+        }
+    }
+
+    /// `fmi2GetNominalsOfContinuousStates` (Model Exchange).
+    pub fn get_nominals(&mut self, nominals: &mut [f64]) -> Status {
+        // SAFETY: nominals is writable for nominals.len() values.
+        unsafe {
+            self.binding.fmi2GetNominalsOfContinuousStates(
+                self.component,
+                nominals.as_mut_ptr(),
+                nominals.len(),
+            )
+        }
+    }
+
+    /// `fmi2EnterEventMode` (Model Exchange).
+    pub fn enter_event_mode(&mut self) -> Status {
+        // SAFETY: a live Model Exchange component.
+        unsafe { self.binding.fmi2EnterEventMode(self.component) }
+    }
+
+    /// `fmi2NewDiscreteStates` (Model Exchange).
+    pub fn new_discrete_states(&mut self) -> (Status, EventInfo) {
+        let mut info = raw::fmi2EventInfo::default();
+        // SAFETY: info is a writable event-info struct.
+        let status = unsafe {
+            self.binding
+                .fmi2NewDiscreteStates(self.component, &mut info)
+        };
+        let info = EventInfo {
+            new_discrete_states_needed: info.newDiscreteStatesNeeded != 0,
+            terminate_simulation: info.terminateSimulation != 0,
+            values_of_continuous_states_changed: info.valuesOfContinuousStatesChanged != 0,
+            next_event_time: (info.nextEventTimeDefined != 0).then_some(info.nextEventTime),
+        };
+        (status, info)
+    }
+
+    /// `fmi2EnterContinuousTimeMode` (Model Exchange).
+    pub fn enter_continuous_time_mode(&mut self) -> Status {
+        // SAFETY: a live Model Exchange component.
+        unsafe { self.binding.fmi2EnterContinuousTimeMode(self.component) }
+    }
+
+    /// `fmi2CompletedIntegratorStep` without FMU-state rollback: the
+    /// status and whether the FMU asks for event mode or for termination.
+    pub fn completed_integrator_step(&mut self) -> (Status, bool, bool) {
+        let (mut enter, mut terminate) = (0, 0);
+        // SAFETY: both flags are writable fmi2Booleans.
+        let status = unsafe {
+            self.binding
+                .fmi2CompletedIntegratorStep(self.component, 1, &mut enter, &mut terminate)
+        };
+        (status, enter != 0, terminate != 0)
+    }
+
+    /// `fmi2GetDirectionalDerivative`, or None when the library lacks it:
+    /// the unknowns' changes for the knowns' changes `seed`.
+    pub fn get_directional_derivative(
+        &mut self,
+        unknowns: &[u32],
+        knowns: &[u32],
+        seed: &[f64],
+        out: &mut [f64],
+    ) -> Option<Status> {
+        self.binding.fmi2GetDirectionalDerivative.as_ref().ok()?;
+        let (n_known, n_unknown) = (knowns.len().min(seed.len()), unknowns.len().min(out.len()));
+        // SAFETY: knowns and seed hold n_known values, unknowns and out n_unknown.
+        Some(unsafe {
+            self.binding.fmi2GetDirectionalDerivative(
+                self.component,
+                unknowns.as_ptr(),
+                n_unknown,
+                knowns.as_ptr(),
+                n_known,
+                seed.as_ptr(),
+                out.as_mut_ptr(),
+            )
+        })
     }
 }
 

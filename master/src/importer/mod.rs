@@ -16,7 +16,7 @@ use fmi::fmi2::import::Fmi2Import;
 use fmi::traits::FmiImport;
 
 pub use description::{Causality, ModelInfo, ValueKind, Variability, VariableInfo};
-pub use ffi::{missing_cs_functions, LogMessage};
+pub use ffi::{missing_cs_functions, EventInfo, Interface, LogMessage};
 pub use session::{Assignment, Session, Value};
 
 use crate::MasterError;
@@ -52,7 +52,8 @@ pub struct Fmu {
     pub path: PathBuf,
     /// Its model description as the master reads it.
     pub info: ModelInfo,
-    /// The Co-Simulation model identifier (the library's name).
+    /// The Co-Simulation model identifier (the library's name), or the
+    /// Model Exchange one for an FMU without Co-Simulation.
     pub identifier: String,
     /// The `fmi` crate's import (owns the extraction directory).
     pub import: Fmi2Import,
@@ -108,12 +109,21 @@ impl Fmu {
             }
             v => return Err(fail(format!("fmiVersion '{v}' is not 2.0"))),
         }
-        let identifier = info.cs_identifier.clone().ok_or_else(|| {
-            fail("no Co-Simulation interface (Model Exchange only is not supported)".to_string())
-        })?;
-        let binary = format!("binaries/linux64/{identifier}.so");
-        if archive.by_name(&binary).is_err() {
-            return Err(fail(format!("no binary for linux64 ({binary})")));
+        let identifier = info
+            .cs_identifier
+            .clone()
+            .or_else(|| info.me_identifier.clone())
+            .ok_or_else(|| {
+                fail("it declares neither Co-Simulation nor Model Exchange".to_string())
+            })?;
+        for id in [&info.cs_identifier, &info.me_identifier]
+            .into_iter()
+            .flatten()
+        {
+            let binary = format!("binaries/linux64/{id}.so");
+            if archive.by_name(&binary).is_err() {
+                return Err(fail(format!("no binary for linux64 ({binary})")));
+            }
         }
         let dir = tempfile::Builder::new()
             .prefix("suspension-fmu")

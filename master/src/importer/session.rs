@@ -7,7 +7,7 @@ use std::ffi::CString;
 use fmi::traits::FmiImport;
 
 use crate::importer::description::{Causality, ValueKind, VariableInfo};
-use crate::importer::ffi::{self, InstantiateError, LogMessage, Status};
+use crate::importer::ffi::{self, EventInfo, InstantiateError, Interface, LogMessage, Status};
 use crate::importer::Fmu;
 use crate::MasterError;
 
@@ -170,18 +170,40 @@ pub struct Session<'f> {
 impl<'f> Session<'f> {
     /// Instantiates `fmu` for Co-Simulation as `name`.
     pub fn new(fmu: &'f Fmu, name: &str) -> Result<Session<'f>, MasterError> {
+        Session::with_interface(fmu, name, Interface::CoSimulation)
+    }
+
+    /// Instantiates `fmu` for Model Exchange as `name`: an importer's solver
+    /// integrates its continuous states ([`Session::derivatives`]).
+    pub fn model_exchange(fmu: &'f Fmu, name: &str) -> Result<Session<'f>, MasterError> {
+        Session::with_interface(fmu, name, Interface::ModelExchange)
+    }
+
+    fn with_interface(
+        fmu: &'f Fmu,
+        name: &str,
+        interface: Interface,
+    ) -> Result<Session<'f>, MasterError> {
         let refused = |detail: String| MasterError::Fmu {
             instance: name.to_string(),
             call: "fmi2Instantiate",
             message: format!("cannot instantiate {}: {detail}", fmu.path.display()),
         };
+        let identifier = match interface {
+            Interface::CoSimulation => fmu.info.cs_identifier.as_ref().ok_or_else(|| {
+                refused("it has no Co-Simulation interface (Model Exchange only)".to_string())
+            })?,
+            Interface::ModelExchange => fmu.info.me_identifier.as_ref().ok_or_else(|| {
+                refused("it has no Model Exchange interface (Co-Simulation only)".to_string())
+            })?,
+        };
         let binding = fmu
             .import
-            .binding(&fmu.identifier)
+            .binding(identifier)
             .map_err(|e| refused(format!("cannot load its library: {e}")))?;
         let resources = fmu.import.canonical_resource_path_string();
-        let instance =
-            ffi::Instance::new(binding, name, &fmu.info.guid, &resources).map_err(|e| match e {
+        let instance = ffi::Instance::new(binding, interface, name, &fmu.info.guid, &resources)
+            .map_err(|e| match e {
                 InstantiateError::Missing(function) => {
                     refused(format!("its library does not export {function}"))
                 }
@@ -359,6 +381,98 @@ impl<'f> Session<'f> {
         let before = self.instance.log().count();
         let s = self.instance.get_real(vrs, out);
         self.check("fmi2GetReal", before, s)
+    }
+
+    /// `fmi2SetTime` (Model Exchange).
+    pub fn set_time(&mut self, t: f64) -> Result<(), MasterError> {
+        let before = self.instance.log().count();
+        let s = self.instance.set_time(t);
+        self.check("fmi2SetTime", before, s)
+    }
+
+    /// `fmi2SetContinuousStates` (Model Exchange).
+    pub fn set_states(&mut self, x: &[f64]) -> Result<(), MasterError> {
+        let before = self.instance.log().count();
+        let s = self.instance.set_continuous_states(x);
+        self.check("fmi2SetContinuousStates", before, s)
+    }
+
+    /// `fmi2GetContinuousStates` (Model Exchange).
+    pub fn states(&mut self, x: &mut [f64]) -> Result<(), MasterError> {
+        let before = self.instance.log().count();
+        let s = self.instance.get_continuous_states(x);
+        self.check("fmi2GetContinuousStates", before, s)
+    }
+
+    /// `fmi2GetDerivatives` (Model Exchange).
+    pub fn derivatives(&mut self, dx: &mut [f64]) -> Result<(), MasterError> {
+        let before = self.instance.log().count();
+        let s = self.instance.get_derivatives(dx);
+        self.check("fmi2GetDerivatives", before, s)
+    }
+
+    /// `fmi2GetNominalsOfContinuousStates` (Model Exchange).
+    pub fn nominals(&mut self, nominals: &mut [f64]) -> Result<(), MasterError> {
+        let before = self.instance.log().count();
+        let s = self.instance.get_nominals(nominals);
+        self.check("fmi2GetNominalsOfContinuousStates", before, s)
+    }
+
+    /// `fmi2EnterEventMode` (Model Exchange).
+    pub fn enter_event_mode(&mut self) -> Result<(), MasterError> {
+        let before = self.instance.log().count();
+        let s = self.instance.enter_event_mode();
+        self.check("fmi2EnterEventMode", before, s)
+    }
+
+    /// `fmi2NewDiscreteStates` (Model Exchange).
+    pub fn new_discrete_states(&mut self) -> Result<EventInfo, MasterError> {
+        let before = self.instance.log().count();
+        let (s, info) = self.instance.new_discrete_states();
+        self.check("fmi2NewDiscreteStates", before, s)?;
+        Ok(info)
+    }
+
+    /// `fmi2EnterContinuousTimeMode` (Model Exchange).
+    pub fn enter_continuous_time_mode(&mut self) -> Result<(), MasterError> {
+        let before = self.instance.log().count();
+        let s = self.instance.enter_continuous_time_mode();
+        self.check("fmi2EnterContinuousTimeMode", before, s)
+    }
+
+    /// `fmi2CompletedIntegratorStep` (Model Exchange): whether the FMU asks
+    /// for event mode, and whether it asks to end the run.
+    pub fn completed_integrator_step(&mut self) -> Result<(bool, bool), MasterError> {
+        let before = self.instance.log().count();
+        let (s, enter, terminate) = self.instance.completed_integrator_step();
+        self.check("fmi2CompletedIntegratorStep", before, s)?;
+        Ok((enter, terminate))
+    }
+
+    /// `fmi2GetDirectionalDerivative`: the changes of `unknowns` for the
+    /// changes `seed` of `knowns`.
+    pub fn directional_derivative(
+        &mut self,
+        unknowns: &[u32],
+        knowns: &[u32],
+        seed: &[f64],
+        out: &mut [f64],
+    ) -> Result<(), MasterError> {
+        let before = self.instance.log().count();
+        match self
+            .instance
+            .get_directional_derivative(unknowns, knowns, seed, out)
+        {
+            Some(s) => self.check("fmi2GetDirectionalDerivative", before, s),
+            None => Err(MasterError::Fmu {
+                instance: self.name.clone(),
+                call: "fmi2GetDirectionalDerivative",
+                message: format!(
+                    "{} does not export fmi2GetDirectionalDerivative",
+                    self.fmu.path.display()
+                ),
+            }),
+        }
     }
 
     /// Back to the freshly instantiated state.

@@ -63,6 +63,11 @@ pub struct SystemLayout {
     /// starts at the drive's standstill, also in engines that do not pass
     /// inputs during initialisation).
     pub input_starts: &'static [(&'static str, &'static str, f64)],
+    /// Strongly coupled: every component is `implementation="ModelExchange"`
+    /// and integrated with the others as one ODE (in OMSimulator, one CVODE
+    /// solver named in the OpenModelica annotation, at this relative
+    /// tolerance).
+    pub model_exchange: Option<f64>,
 }
 
 const BASE: [&str; 6] = [
@@ -145,12 +150,28 @@ pub const REFRIGERATOR: SystemLayout = SystemLayout {
         ("compressor", "crank.speed", 0.0),
         ("compressor", "crank.speedRate", 0.0),
     ],
+    model_exchange: None,
 };
+
+/// The refrigerator system strongly coupled: the same components and
+/// connections, each a Model Exchange FMU, integrated as one ODE.
+pub const REFRIGERATOR_ME: SystemLayout = SystemLayout {
+    name: "refrigerator-me",
+    description: "The refrigerator system strongly coupled: motor (the drive), compressor and \
+         housing (the shell) as Model Exchange FMUs integrated together as one ODE",
+    model_exchange: Some(1e-10),
+    ..REFRIGERATOR
+};
+
+/// The name of the OMSimulator solver of a strongly coupled system.
+const OMS_SOLVER: &str = "strong";
 
 const SSD: &str = "http://ssp-standard.org/SSP1/SystemStructureDescription";
 const SSC: &str = "http://ssp-standard.org/SSP1/SystemStructureCommon";
 const SSV: &str = "http://ssp-standard.org/SSP1/SystemStructureParameterValues";
 const OSP: &str = "http://opensimulationplatform.com/SSP/OSPAnnotations";
+const OMS: &str =
+    "https://raw.githubusercontent.com/OpenModelica/OMSimulator/master/schema/oms.xsd";
 
 type Xml = Writer<Vec<u8>>;
 
@@ -229,12 +250,18 @@ impl SystemLayout {
                 )));
             }
         }
-        w.create_element("ssd:SystemStructureDescription")
+        let root = w
+            .create_element("ssd:SystemStructureDescription")
             .with_attribute(("xmlns:ssd", SSD))
             .with_attribute(("xmlns:ssc", SSC))
             .with_attribute(("xmlns:ssv", SSV))
-            .with_attribute(("xmlns:osp", OSP))
-            .with_attribute(("version", "1.0"))
+            .with_attribute(("xmlns:osp", OSP));
+        let root = if self.model_exchange.is_some() {
+            root.with_attribute(("xmlns:oms", OMS))
+        } else {
+            root
+        };
+        root.with_attribute(("version", "1.0"))
             .with_attribute(("name", self.name))
             .with_attribute((
                 "generationTool",
@@ -247,7 +274,7 @@ impl SystemLayout {
                     .write_inner_content(|w| {
                         w.create_element("ssd:Elements").write_inner_content(|w| {
                             for (c, connectors) in &components {
-                                write_component(w, c, connectors)?;
+                                write_component(w, c, connectors, self.model_exchange.is_some())?;
                             }
                             Ok(())
                         })?;
@@ -265,6 +292,17 @@ impl SystemLayout {
                                 }
                                 Ok(())
                             })?;
+                        if let Some(tolerance) = self.model_exchange {
+                            let tolerance = tolerance.to_string();
+                            write_oms_solver(
+                                w,
+                                &[
+                                    ("name", OMS_SOLVER),
+                                    ("method", "cvode"),
+                                    ("relativeTolerance", &tolerance),
+                                ],
+                            )?;
+                        }
                         Ok(())
                     })?;
                 write_units(w, "ssd:Units", &used_units)?;
@@ -403,48 +441,80 @@ impl SystemLayout {
     }
 }
 
-fn write_component(
-    w: &mut Xml,
-    c: &ComponentLayout,
-    connectors: &[Variable<()>],
-) -> std::io::Result<()> {
-    w.create_element("ssd:Component")
-        .with_attribute(("name", c.name))
-        .with_attribute(("type", "application/x-fmu-sharedlibrary"))
-        .with_attribute(("source", format!("resources/{}.fmu", c.model).as_str()))
+/// OMSimulator's solver annotation (`oms:SimulationInformation`): on the
+/// system it declares a solver, on a component it names the one it runs in.
+fn write_oms_solver(w: &mut Xml, attributes: &[(&str, &str)]) -> std::io::Result<()> {
+    w.create_element("ssd:Annotations")
         .write_inner_content(|w| {
-            w.create_element("ssd:Connectors")
+            w.create_element("ssc:Annotation")
+                .with_attribute(("type", "org.openmodelica"))
                 .write_inner_content(|w| {
-                    for v in connectors {
-                        let kind = if v.causality == Causality::Input {
-                            "input"
-                        } else {
-                            "output"
-                        };
-                        w.create_element("ssd:Connector")
-                            .with_attribute(("name", v.name))
-                            .with_attribute(("kind", kind))
-                            .write_inner_content(|w| {
-                                let real = w.create_element("ssc:Real");
-                                if v.unit.is_empty() {
-                                    real.write_empty()?;
-                                } else {
-                                    real.with_attribute(("unit", v.unit)).write_empty()?;
-                                }
-                                Ok(())
-                            })?;
-                    }
-                    Ok(())
-                })?;
-            w.create_element("ssd:ParameterBindings")
-                .write_inner_content(|w| {
-                    w.create_element("ssd:ParameterBinding")
-                        .with_attribute(("source", parameter_file(c).as_str()))
-                        .write_empty()?;
+                    w.create_element("oms:Annotations")
+                        .write_inner_content(|w| {
+                            w.create_element("oms:SimulationInformation")
+                                .with_attributes(attributes.iter().copied())
+                                .write_empty()?;
+                            Ok(())
+                        })?;
                     Ok(())
                 })?;
             Ok(())
         })?;
+    Ok(())
+}
+
+fn write_component(
+    w: &mut Xml,
+    c: &ComponentLayout,
+    connectors: &[Variable<()>],
+    model_exchange: bool,
+) -> std::io::Result<()> {
+    let element = w
+        .create_element("ssd:Component")
+        .with_attribute(("name", c.name))
+        .with_attribute(("type", "application/x-fmu-sharedlibrary"))
+        .with_attribute(("source", format!("resources/{}.fmu", c.model).as_str()));
+    let element = if model_exchange {
+        element.with_attribute(("implementation", "ModelExchange"))
+    } else {
+        element
+    };
+    element.write_inner_content(|w| {
+        w.create_element("ssd:Connectors")
+            .write_inner_content(|w| {
+                for v in connectors {
+                    let kind = if v.causality == Causality::Input {
+                        "input"
+                    } else {
+                        "output"
+                    };
+                    w.create_element("ssd:Connector")
+                        .with_attribute(("name", v.name))
+                        .with_attribute(("kind", kind))
+                        .write_inner_content(|w| {
+                            let real = w.create_element("ssc:Real");
+                            if v.unit.is_empty() {
+                                real.write_empty()?;
+                            } else {
+                                real.with_attribute(("unit", v.unit)).write_empty()?;
+                            }
+                            Ok(())
+                        })?;
+                }
+                Ok(())
+            })?;
+        w.create_element("ssd:ParameterBindings")
+            .write_inner_content(|w| {
+                w.create_element("ssd:ParameterBinding")
+                    .with_attribute(("source", parameter_file(c).as_str()))
+                    .write_empty()?;
+                Ok(())
+            })?;
+        if model_exchange {
+            write_oms_solver(w, &[("name", OMS_SOLVER)])?;
+        }
+        Ok(())
+    })?;
     Ok(())
 }
 

@@ -3,7 +3,7 @@
 
 use std::path::PathBuf;
 
-use suspension_master::package::ssp::REFRIGERATOR;
+use suspension_master::package::ssp::{REFRIGERATOR, REFRIGERATOR_ME};
 
 use crate::files::write_text;
 use crate::CliResult;
@@ -21,13 +21,22 @@ pub struct Args {
     /// under this folder (the committed copy is `systems/refrigerator/`).
     #[arg(long, value_name = "DIR")]
     write_files: Option<PathBuf>,
+    /// The strongly coupled variant: every component Model Exchange,
+    /// integrated as one ODE (`systems/refrigerator-me.ssp`).
+    #[arg(long)]
+    model_exchange: bool,
 }
 
 /// Runs `suspension build-ssp`.
 pub fn run(args: &Args) -> CliResult<()> {
-    let size = REFRIGERATOR.build(&args.fmu_dir, &args.output)?;
+    let layout = if args.model_exchange {
+        REFRIGERATOR_ME
+    } else {
+        REFRIGERATOR
+    };
+    let size = layout.build(&args.fmu_dir, &args.output)?;
     if let Some(dir) = &args.write_files {
-        for (path, text) in REFRIGERATOR.files()? {
+        for (path, text) in layout.files()? {
             write_text(&dir.join(path), &text)?;
         }
     }

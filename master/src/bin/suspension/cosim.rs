@@ -32,6 +32,12 @@ pub struct Args {
     /// (fmi2SetRealInputDerivatives, for components that interpolate).
     #[arg(long)]
     extrapolate: bool,
+    /// Relative tolerance of the integration of the system's Model Exchange
+    /// components (implementation="ModelExchange"), which are integrated
+    /// together as one ODE; absolute tolerances are this times each state's
+    /// nominal value.
+    #[arg(long, default_value_t = suspension_master::cosim::DEFAULT_TOLERANCE)]
+    tolerance: f64,
     /// What to record, comma separated `component.variable`; default: every
     /// output connector of the .ssd.
     #[arg(long, value_name = "COMPONENT.NAME,...")]
@@ -78,6 +84,7 @@ pub fn run(args: &Args) -> CliResult<()> {
         algorithm: args.algorithm.parse()?,
         extrapolate: args.extrapolate,
         record,
+        tolerance: args.tolerance,
     };
     if let Some(path) = &args.output {
         crate::files::refuse_input_overwrite(path, &[&args.system])?;

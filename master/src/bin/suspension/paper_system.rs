@@ -11,7 +11,9 @@ use compressor_physics::model::spectrum::{Peak, Window};
 use compressor_physics::model::{presets, DriveCycle};
 use compressor_physics::optimize::spring::Limits;
 use suspension_master::cosim::study::{markdown, study};
-use suspension_master::cosim::{Algorithm, CoSimulation, CosimOptions, SeriesObserver, SspPackage};
+use suspension_master::cosim::{
+    Algorithm, CoSimulation, CosimOptions, SeriesObserver, SspPackage, DEFAULT_TOLERANCE,
+};
 use suspension_master::Series;
 
 use crate::plot::{charts, Chart, Curve};
@@ -64,6 +66,7 @@ pub fn section(system: &Path, out: &Path) -> CliResult<String> {
         algorithm: Algorithm::GaussSeidel,
         extrapolate: true,
         record: RECORDED.iter().map(|s| s.to_string()).collect(),
+        tolerance: DEFAULT_TOLERANCE,
     };
     let mut observer = SeriesObserver::default();
     CoSimulation::new(&package)?.run(&options, &mut observer)?;
