@@ -1,5 +1,8 @@
-"""Times the refrigerator system (systems/refrigerator.ssp or argv[1]) in
-libcosim (libcosimpy) and FMPy's simulate_ssp: ns per communication step,
+"""Times the refrigerator system (the package argv[1]) in libcosim
+(libcosimpy) and FMPy's simulate_ssp, or with `--omsimulator CS.ssp
+ME.ssp` in OMSimulator (fixed step on the co-simulated package, CVODE at a
+relative tolerance of 1e-10 and at most the step on the strongly coupled
+one; run by the Python that has OMSimulator): ns per communication step,
 best of 3, at the package's 1 ms step over STOP seconds. Called by
 `cargo bench --bench cosim`; prints one `engine ns_per_step` line each."""
 
@@ -36,7 +39,37 @@ def fmpy(path):
     return best / round(STOP / H) * 1e9
 
 
+def omsimulator(path, strong):
+    import os
+    import tempfile
+    from OMSimulator import SSP
+
+    best = float("inf")
+    with tempfile.TemporaryDirectory() as tmp:
+        for _ in range(3):
+            instance = SSP(path).instantiate()
+            instance.setResultFile(os.path.join(tmp, "run.csv"))
+            instance.setStopTime(STOP)
+            if strong:
+                instance.setTolerance(1e-10)
+                instance.setVariableStepSize(1e-6, 1e-12, H)
+                instance.setLoggingInterval(H)
+            else:
+                instance.setFixedStepSize(H)
+            start = time.perf_counter()
+            instance.initialize()
+            instance.simulate()
+            instance.terminate()
+            best = min(best, time.perf_counter() - start)
+            instance.delete()
+    return best / round(STOP / H) * 1e9
+
+
 if __name__ == "__main__":
-    path = sys.argv[1]
-    print(f"libcosim {libcosim(path):.0f}")
-    print(f"fmpy {fmpy(path):.0f}")
+    if sys.argv[1] == "--omsimulator":
+        print(f"omsimulator-cs {omsimulator(sys.argv[2], False):.0f}")
+        print(f"omsimulator-me {omsimulator(sys.argv[3], True):.0f}")
+    else:
+        path = sys.argv[1]
+        print(f"libcosim {libcosim(path):.0f}")
+        print(f"fmpy {fmpy(path):.0f}")

@@ -511,6 +511,10 @@ fn paper_reproduces_the_tables_and_writes_the_report() {
     suspension_master::package::ssp::REFRIGERATOR
         .build(Path::new(env!("CARGO_TARGET_TMPDIR")), &system)
         .unwrap();
+    let strong = tmp("paper-refrigerator-me.ssp");
+    suspension_master::package::ssp::REFRIGERATOR_ME
+        .build(Path::new(env!("CARGO_TARGET_TMPDIR")), &strong)
+        .unwrap();
     let text = ok(&[
         "paper",
         "--fmu",
@@ -519,6 +523,8 @@ fn paper_reproduces_the_tables_and_writes_the_report() {
         p(&out),
         "--system",
         p(&system),
+        "--strong-system",
+        p(&strong),
     ]);
     let row = |label: &str| {
         text.lines()
@@ -545,18 +551,19 @@ fn paper_reproduces_the_tables_and_writes_the_report() {
     // The system's steady cabinet force RMS is the exact coupled solution's
     // to the co-simulation error of Gauss-Seidel with extrapolation at 1 ms
     // (docs/cosim.md: 4.1 % in the worst phase; the report's window, 1 s to
-    // switch-off, holds part of the start's transient).
+    // switch-off, holds part of the start's transient), and strongly
+    // coupled to the solver's tolerance (1e-6 with the printed digits).
     let line = report
         .lines()
         .find(|l| l.starts_with("| cabinet force RMS, steady phase"))
         .expect("the system section");
-    let reported: f64 = line
+    let cells: Vec<f64> = line
         .trim_end_matches(" |")
-        .rsplit("| ")
-        .next()
-        .unwrap()
-        .parse()
-        .unwrap();
+        .split(" | ")
+        .skip(1)
+        .map(|cell| cell.parse().unwrap())
+        .collect();
+    let (reported, strongly_coupled) = (cells[0], cells[1]);
     let (time, rows) =
         suspension_master::cosim::study::reference(&presets::paper(), 6.0, 1e-3).unwrap();
     let steady: Vec<f64> = time
@@ -569,6 +576,10 @@ fn paper_reproduces_the_tables_and_writes_the_report() {
     assert!(
         (reported - exact).abs() <= 0.05 * exact,
         "{reported} against {exact}"
+    );
+    assert!(
+        (strongly_coupled - exact).abs() <= 1e-6 * exact,
+        "{strongly_coupled} against {exact}"
     );
     assert!(report.contains("| observed order |"));
 }

@@ -14,7 +14,9 @@ use suspension_master::cosim::study::{self, reference, RECORDED};
 use suspension_master::cosim::{
     Algorithm, CoSimulation, CosimOptions, SeriesObserver, SspPackage, DEFAULT_TOLERANCE,
 };
-use suspension_master::package::ssp::{REFRIGERATOR, REFRIGERATOR_ME};
+use suspension_master::package::ssp::{
+    ComponentLayout, SystemLayout, REFRIGERATOR, REFRIGERATOR_ME,
+};
 
 /// The strongly coupled package built from this test binary's FMUs.
 fn package_path() -> &'static Path {
@@ -101,6 +103,89 @@ fn the_communication_step_does_not_change_the_strongly_coupled_run() {
     // where values are recorded, not how the system is coupled.
     let worst = worst_error(package_path(), 4e-3, 1.2, Algorithm::Jacobi);
     assert!(worst < 1e-6, "worst error {worst:e} of the peak");
+}
+
+/// The drive and CompressorInShell (the pair in one FMU) strongly coupled.
+const IN_SHELL: SystemLayout = SystemLayout {
+    name: "in-shell",
+    description: "The drive and the compressor in its shell as one Model Exchange FMU",
+    components: &[
+        REFRIGERATOR.components[0],
+        ComponentLayout {
+            name: "pair",
+            model: "CompressorInShell",
+            observed: &[
+                "cabinet.Fx",
+                "cabinet.Fy",
+                "cabinet.Fz",
+                "shellSensor.ax",
+                "shellSensor.ay",
+                "shellSensor.az",
+            ],
+        },
+    ],
+    connections: &[(
+        "motor",
+        &["crank.speed", "crank.speedRate"],
+        "pair",
+        &["crank.speed", "crank.speedRate"],
+    )],
+    input_starts: &[
+        ("pair", "crank.speed", 0.0),
+        ("pair", "crank.speedRate", 0.0),
+    ],
+    ..REFRIGERATOR_ME
+};
+
+#[test]
+fn the_strongly_coupled_pair_equals_compressor_in_shell() {
+    // Two Model Exchange FMUs coupled through 18 signals against one FMU
+    // that holds the same pair: the same system, so the same run, up to
+    // the solver's tolerance, through the whole cycle.
+    let params = presets::paper();
+    let stop = study::windows(&DriveCycle::new(&params))[2].2;
+    let run = |path: &Path, recorded: Vec<String>| {
+        let package = SspPackage::open(path).unwrap();
+        let options = CosimOptions {
+            start: 0.0,
+            stop,
+            step: 1e-3,
+            algorithm: Algorithm::GaussSeidel,
+            extrapolate: false,
+            record: recorded,
+            tolerance: DEFAULT_TOLERANCE,
+        };
+        let mut observer = SeriesObserver::default();
+        CoSimulation::new(&package)
+            .unwrap()
+            .run(&options, &mut observer)
+            .unwrap();
+        observer.series
+    };
+    let pair = run(
+        package_path(),
+        RECORDED.iter().map(|s| s.to_string()).collect(),
+    );
+    let one = run(
+        &common::system_package(&IN_SHELL, "in-shell.ssp"),
+        RECORDED
+            .iter()
+            .map(|s| s.replace("housing.", "pair."))
+            .collect(),
+    );
+    for (a, b) in pair.columns.iter().zip(&one.columns) {
+        let peak = b
+            .iter()
+            .map(|x| x.abs())
+            .fold(0.0, f64::max)
+            .max(f64::MIN_POSITIVE);
+        let worst = a
+            .iter()
+            .zip(b)
+            .map(|(x, y)| (x - y).abs() / peak)
+            .fold(0.0, f64::max);
+        assert!(worst < 1e-6, "worst difference {worst:e} of the peak");
+    }
 }
 
 /// The strongly coupled package's files in a folder, with `edit` applied to its `.ssd`.

@@ -568,8 +568,9 @@ impl Run<'_, '_> {
         let last_h = if n == 0 { 0.0 } else { h };
         let strongly_coupled = self.plan.model_exchange.iter().any(|me| *me);
         for node in self.nodes.borrow_mut().iter_mut() {
-            // The strongly coupled part extrapolates its Co-Simulation sources.
-            if options.extrapolate || (strongly_coupled && node.me.is_none()) {
+            // Only Co-Simulation components serve output derivatives; the
+            // strongly coupled part extrapolates its Co-Simulation sources.
+            if node.me.is_none() && (options.extrapolate || strongly_coupled) {
                 node.read_slopes()?;
             }
         }

@@ -29,6 +29,10 @@ pub struct Args {
     /// (`scripts/build` writes it).
     #[arg(long, default_value = "systems/refrigerator.ssp")]
     system: PathBuf,
+    /// The same system strongly coupled, run beside it (`scripts/build`
+    /// writes it).
+    #[arg(long, default_value = "systems/refrigerator-me.ssp")]
+    strong_system: PathBuf,
 }
 
 /// One line of the comparison.
@@ -363,7 +367,7 @@ pub fn run(args: &Args) -> CliResult<()> {
     let _ = writeln!(md, "* **Table 3's K** does not follow from Table 5's initial wire with any steel; d = 1.8 mm would give it. Table 3's D = 12.2 mm is 13.9 - 1.7: one of them is an inner diameter.");
     let _ = writeln!(md, "* **The Table 6 initial RMS** agree by construction: three unknowns (piston mass, unbalance, sensor offset) were fitted to those three numbers. That is a calibration, not a validation.\n");
     let _ = writeln!(md, "## Plots\n\n![Table 2 spectra](table2-spectra.svg)\n\n![Fig. 11 initial](fig11-initial.svg)\n\n![Fig. 11 optimum](fig11-optimum.svg)");
-    md += &crate::paper_system::section(&args.system, &args.out)?;
+    md += &crate::paper_system::section(&args.system, &args.strong_system, &args.out)?;
     write_text(&args.out.join("report.md"), &md)?;
     println!("\nwrote {}", args.out.join("report.md").display());
     Ok(())

@@ -1,8 +1,9 @@
 //! The refrigerator system's part of `suspension paper`: one thermostat
 //! cycle of drive, compressor and shell through the co-simulation master,
 //! the cabinet force over time and its spectrum, the start and stop
-//! transients with the spring-top excursion against the clearance, and the
-//! co-simulation error table (docs/cosim.md).
+//! transients with the spring-top excursion against the clearance, the
+//! same cycle strongly coupled (`systems/refrigerator-me.ssp`) beside it, and
+//! the co-simulation error table (docs/cosim.md).
 
 use std::fmt::Write as _;
 use std::path::Path;
@@ -10,7 +11,9 @@ use std::path::Path;
 use compressor_physics::model::spectrum::{Peak, Window};
 use compressor_physics::model::{presets, DriveCycle};
 use compressor_physics::optimize::spring::Limits;
-use suspension_master::cosim::study::{markdown, study};
+use suspension_master::cosim::study::{
+    self, markdown, reference, reference_at, run_scheme, study, Scheme,
+};
 use suspension_master::cosim::{
     Algorithm, CoSimulation, CosimOptions, SeriesObserver, SspPackage, DEFAULT_TOLERANCE,
 };
@@ -51,14 +54,9 @@ fn peak(values: &[f64]) -> f64 {
     values.iter().fold(0.0, |m, x| m.max(x.abs()))
 }
 
-/// Runs the system at `system` for one cycle, writes the plots into `out`
-/// and returns the report's section.
-pub fn section(system: &Path, out: &Path) -> CliResult<String> {
-    let package = SspPackage::open(system)
-        .map_err(|e| format!("{e} (scripts/build writes systems/refrigerator.ssp)"))?;
-    let params = presets::paper();
-    let cycle = DriveCycle::new(&params);
-    let stop = cycle.period();
+/// `package` (`what` names it in messages) through `stop` seconds at 1 ms:
+/// Gauss-Seidel with extrapolation for its co-simulated components.
+fn cycle_run(package: &SspPackage, stop: f64) -> CliResult<Series> {
     let options = CosimOptions {
         start: 0.0,
         stop,
@@ -69,22 +67,70 @@ pub fn section(system: &Path, out: &Path) -> CliResult<String> {
         tolerance: DEFAULT_TOLERANCE,
     };
     let mut observer = SeriesObserver::default();
-    CoSimulation::new(&package)?.run(&options, &mut observer)?;
-    let run = observer.series;
-    let clearance = Limits::default().clearance;
+    CoSimulation::new(package)?.run(&options, &mut observer)?;
+    Ok(observer.series)
+}
 
-    // Cabinet force over the cycle, with the crank speed.
+fn open(path: &Path, layout: &str) -> CliResult<SspPackage> {
+    Ok(SspPackage::open(path).map_err(|e| format!("{e} (scripts/build writes {layout})"))?)
+}
+
+/// The magnitude of the cabinet force at every point of `run`.
+fn cabinet_force(run: &Series) -> CliResult<Vec<f64>> {
     let (fx, fy, fz) = (
-        column(&run, "housing.cabinet.Fx")?,
-        column(&run, "housing.cabinet.Fy")?,
-        column(&run, "housing.cabinet.Fz")?,
+        column(run, "housing.cabinet.Fx")?,
+        column(run, "housing.cabinet.Fy")?,
+        column(run, "housing.cabinet.Fz")?,
     );
-    let force: Vec<f64> = fx
+    Ok(fx
         .iter()
         .zip(fy)
         .zip(fz)
         .map(|((x, y), z)| (x * x + y * y + z * z).sqrt())
+        .collect())
+}
+
+/// What the report gives of one run: the steady cabinet force RMS (1 s to
+/// switch-off), its peak, and the start's and stop's peak excursion [mm].
+fn summary(run: &Series, cycle: &DriveCycle) -> CliResult<[f64; 4]> {
+    let force = cabinet_force(run)?;
+    let in_steady: Vec<f64> = run
+        .time
+        .iter()
+        .zip(&force)
+        .filter(|(t, _)| **t >= 1.0 && **t < cycle.on_time)
+        .map(|(_, f)| f * f)
         .collect();
+    let steady_rms = (in_steady.iter().sum::<f64>() / in_steady.len().max(1) as f64).sqrt();
+    let excursion = |from: f64, to: f64| -> CliResult<f64> {
+        Ok(1e3
+            * peak(column(
+                &between(run, from, to),
+                "compressor.mount.excursion",
+            )?))
+    };
+    Ok([
+        steady_rms,
+        peak(&force),
+        excursion(0.0, 1.5)?,
+        excursion(cycle.on_time - 0.2, cycle.on_time + 1.5)?,
+    ])
+}
+
+/// Runs the system at `system` for one cycle, and the strongly coupled one
+/// at `strong`, writes the plots into `out` and returns the report's section.
+pub fn section(system: &Path, strong: &Path, out: &Path) -> CliResult<String> {
+    let package = open(system, "systems/refrigerator.ssp")?;
+    let strong_package = open(strong, "systems/refrigerator-me.ssp")?;
+    let params = presets::paper();
+    let cycle = DriveCycle::new(&params);
+    let stop = cycle.period();
+    let run = cycle_run(&package, stop)?;
+    let strong_run = cycle_run(&strong_package, stop)?;
+    let clearance = Limits::default().clearance;
+
+    // Cabinet force over the cycle, with the crank speed.
+    let force = cabinet_force(&run)?;
     let speed = column(&run, "motor.crank.speed")?;
     charts(
         &out.join("system-cabinet.svg"),
@@ -167,15 +213,19 @@ pub fn section(system: &Path, out: &Path) -> CliResult<String> {
     )?;
 
     let table = markdown(&study(&package, &params)?);
-    // |F_cab| over the points of the steady window.
-    let in_steady: Vec<f64> = run
-        .time
-        .iter()
-        .zip(&force)
-        .filter(|(t, _)| **t >= 1.0 && **t < cycle.on_time)
-        .map(|(_, f)| f * f)
-        .collect();
-    let steady_rms = in_steady.iter().sum::<f64>() / in_steady.len().max(1) as f64;
+    let windows = study::windows(&cycle);
+    let exact = reference(&params, windows[2].2, study::STEPS[study::STEPS.len() - 1])?;
+    let exact = reference_at(&exact, study::STEPS[study::STEPS.len() - 1], 1e-3, &windows);
+    let strong_errors = run_scheme(
+        &strong_package,
+        Scheme::ALL[2],
+        1e-3,
+        windows[2].2,
+        &windows,
+    )?
+    .errors(&exact);
+    let co_simulated = summary(&run, &cycle)?;
+    let strongly_coupled = summary(&strong_run, &cycle)?;
     let mut md = String::new();
     let _ = writeln!(
         md,
@@ -192,30 +242,33 @@ pub fn section(system: &Path, out: &Path) -> CliResult<String> {
         tau = cycle.coast_time_constant,
         off = cycle.off_time,
     );
-    let _ = writeln!(md, "| quantity | value |\n|---|---|");
     let _ = writeln!(
         md,
-        "| cabinet force RMS, steady phase (1 s to switch-off) [N] | {:.4} |",
-        steady_rms.sqrt()
+        "Beside it, `systems/refrigerator-me.ssp`: the same components as Model Exchange FMUs, \
+         integrated together as one ODE (strongly coupled, BDF at a relative tolerance of \
+         {DEFAULT_TOLERANCE:e}), which has no co-simulation error.\n"
     );
     let _ = writeln!(
         md,
-        "| peak cabinet force over the cycle [N] | {:.4} |",
-        peak(&force)
+        "| quantity | co-simulated | strongly coupled |\n|---|---|---|"
     );
+    let rows = [
+        "cabinet force RMS, steady phase (1 s to switch-off) [N]",
+        "peak cabinet force over the cycle [N]",
+        "peak spring-top excursion, start [mm]",
+        "peak spring-top excursion, stop [mm]",
+    ];
+    for (k, quantity) in rows.iter().enumerate() {
+        let _ = writeln!(
+            md,
+            "| {quantity} | {:.7} | {:.7} |",
+            co_simulated[k], strongly_coupled[k]
+        );
+    }
     let _ = writeln!(
         md,
-        "| peak spring-top excursion, start [mm] | {:.3} |",
-        peak(&start_mm)
-    );
-    let _ = writeln!(
-        md,
-        "| peak spring-top excursion, stop [mm] | {:.3} |",
-        peak(&stop_mm)
-    );
-    let _ = writeln!(
-        md,
-        "| clearance to the shell (the optimiser's default, an assumption) [mm] | {:.1} |\n",
+        "| clearance to the shell (the optimiser's default, an assumption) [mm] | {:.1} | {:.1} |\n",
+        1e3 * clearance,
         1e3 * clearance
     );
     let _ = writeln!(md, "The excursion is the spring tops' displacement from static equilibrium (`mount.excursion`).\n");
@@ -226,6 +279,12 @@ pub fn section(system: &Path, out: &Path) -> CliResult<String> {
     );
     let _ = writeln!(md, "Relative error of the cabinet force RMS / of the peak shell acceleration over the start, the steady phase and the coast-down (the largest of the three), per scheme of the Rust master (`suspension cosim-study`; docs/cosim.md explains it):\n");
     md += &table;
+    let _ = writeln!(
+        md,
+        "\nStrongly coupled (`systems/refrigerator-me.ssp`, at any communication step): \
+         {:.2e} / {:.2e}.",
+        strong_errors.0, strong_errors.1
+    );
     Ok(md)
 }
 
