@@ -56,10 +56,16 @@ def schema(name):
     return etree.XMLSchema(etree.parse(os.path.join(os.path.dirname(fmpy.ssp.__file__), "schema", name)))
 
 
-def test_the_package_files_are_valid_against_the_ssp_schemas():
+@pytest.mark.parametrize("system", ["refrigerator", "refrigerator-me"])
+def test_the_package_files_are_valid_against_the_ssp_schemas(system):
+    """Both packages: the co-simulated one and the strongly coupled one
+    (whose OMSimulator annotation sits in an ssc:Annotation, as SSP allows)."""
     ssd = schema("SystemStructureDescription.xsd")
     ssv = schema("SystemStructureParameterValues.xsd")
-    with zipfile.ZipFile(package()) as z:
+    path = os.path.join(ROOT, "systems", system + ".ssp")
+    assert os.path.isfile(path), f"{path} is missing: run scripts/test, which builds it (scripts/build)"
+    files = os.path.join(ROOT, "systems", system)
+    with zipfile.ZipFile(path) as z:
         names = z.namelist()
         assert "SystemStructure.ssd" in names
         documents = {n: z.read(n) for n in names if n.endswith((".ssd", ".ssv"))}
@@ -69,7 +75,7 @@ def test_the_package_files_are_valid_against_the_ssp_schemas():
         checker = ssd if name.endswith(".ssd") else ssv
         assert checker.validate(doc), (name, checker.error_log)
         # The committed copy is the packaged one.
-        with open(os.path.join(FILES, name), "rb") as f:
+        with open(os.path.join(files, name), "rb") as f:
             assert f.read() == text, name
     # A broken document is refused: the check can fail.
     bad = documents["SystemStructure.ssd"].replace(b'kind="input"', b'kind="bogus"', 1)
