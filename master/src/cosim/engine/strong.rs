@@ -16,7 +16,10 @@
 //!   A component without `providesDirectionalDerivative` makes the whole
 //!   product a finite difference of the right-hand side.
 //! * Time events (`nextEventTime`) end an integration: every component goes
-//!   through event mode, and the solver restarts from the new states.
+//!   through event mode, and the solver restarts from the new states. After
+//!   each accepted step, `fmi2CompletedIntegratorStep` goes to every
+//!   component, unless each says it needs none
+//!   (`completedIntegratorStepNotNeeded`).
 //!   Components with event indicators are refused ([`crate::cosim::Plan`]).
 
 use std::cell::{Cell, RefCell};
@@ -50,6 +53,8 @@ pub(super) struct MeParts {
     /// The connected outputs at the latest evaluation.
     live: Vec<f64>,
     exact_jacobian: bool,
+    /// Whether it needs `fmi2CompletedIntegratorStep` (it may say it does not).
+    completion_needed: bool,
     next_event: Option<f64>,
 }
 
@@ -72,6 +77,7 @@ impl MeParts {
             output_changes: Vec::new(),
             live: Vec::new(),
             exact_jacobian: fmu.info.me_can("providesDirectionalDerivative"),
+            completion_needed: !fmu.info.me_can("completedIntegratorStepNotNeeded"),
             next_event: None,
         }
     }
@@ -122,6 +128,8 @@ struct Cluster {
     /// The ODE's size.
     n: usize,
     exact_jacobian: bool,
+    /// Whether any member needs `fmi2CompletedIntegratorStep`.
+    completion_needed: bool,
 }
 
 fn parts<'a>(node: &'a Node<'_>) -> &'a MeParts {
@@ -142,11 +150,13 @@ impl Cluster {
             n += node.me.as_ref().map_or(0, MeParts::states);
         }
         let exact_jacobian = members.iter().all(|&k| parts(&nodes[k]).exact_jacobian);
+        let completion_needed = members.iter().any(|&k| parts(&nodes[k]).completion_needed);
         Cluster {
             members,
             offsets,
             n,
             exact_jacobian,
+            completion_needed,
         }
     }
 
@@ -522,6 +532,7 @@ pub(super) fn run(
     let mut lines: Vec<(f64, f64)> = Vec::new();
     let mut advance = |t: f64, t_end: f64| -> Result<(), MasterError> {
         let h = t_end - t;
+        let slack = 1e-12 * h.max(t_end.abs());
         let restart = {
             let nodes = &*run.nodes.borrow();
             let mut restart = false;
@@ -566,10 +577,15 @@ pub(super) fn run(
         }
         loop {
             let next_event = cluster.next_event(&run.nodes.borrow());
+            // A time event at the step's end (within rounding) is handled
+            // there, so that the point records what follows it.
             let (stop, timed) = match next_event {
-                Some(event) if event < t_end - 1e-12 * h.max(t_end.abs()) => (event, true),
+                Some(event) if event <= t_end + slack => {
+                    (event.min(t_end).max(solver.state().t), true)
+                }
                 _ => (t_end, false),
             };
+            let at_end = stop >= t_end - slack;
             let mut stepped_event = false;
             if stop > solver.state().t {
                 solver
@@ -580,32 +596,36 @@ pub(super) fn run(
                         .step()
                         .map_err(|e| solver_failed(e, solver.state().t))?;
                     let at = solver.state().t;
-                    x.copy_from_slice(&solver.state().y.clone_as_vec());
-                    if cluster.completed(&mut run.nodes.borrow_mut(), at, t, &x)? {
-                        // A step event: handled where the step ended.
-                        cluster.handle_events(&mut run.nodes.borrow_mut(), at, &mut x)?;
-                        restart_at!(at);
-                        if at < stop {
-                            solver
-                                .set_stop_time(stop)
-                                .map_err(|e| solver_failed(e, stop))?;
-                            continue;
+                    if cluster.completion_needed {
+                        x.copy_from_slice(&solver.state().y.clone_as_vec());
+                        if cluster.completed(&mut run.nodes.borrow_mut(), at, t, &x)? {
+                            // A step event: handled where the step ended.
+                            cluster.handle_events(&mut run.nodes.borrow_mut(), at, &mut x)?;
+                            restart_at!(at);
+                            if at < stop {
+                                solver
+                                    .set_stop_time(stop)
+                                    .map_err(|e| solver_failed(e, stop))?;
+                                continue;
+                            }
+                            stepped_event = true;
                         }
-                        stepped_event = true;
                     }
                     if matches!(reason, OdeSolverStopReason::TstopReached) || at >= stop {
                         break;
                     }
                 }
             }
-            x.copy_from_slice(&solver.state().y.clone_as_vec());
-            cluster.evaluate(&mut run.nodes.borrow_mut(), stop, t, &x)?;
-            if timed && !stepped_event {
-                cluster.handle_events(&mut run.nodes.borrow_mut(), stop, &mut x)?;
-                restart_at!(stop);
-                continue;
+            if !stepped_event {
+                x.copy_from_slice(&solver.state().y.clone_as_vec());
+                cluster.evaluate(&mut run.nodes.borrow_mut(), stop, t, &x)?;
+                if timed {
+                    cluster.handle_events(&mut run.nodes.borrow_mut(), stop, &mut x)?;
+                    // Also evaluates the outputs after the event.
+                    restart_at!(stop);
+                }
             }
-            if !timed {
+            if at_end {
                 break;
             }
         }
