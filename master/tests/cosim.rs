@@ -305,3 +305,45 @@ fn no_variable_name_has_a_part_named_like_its_component_or_system() {
         }
     }
 }
+
+#[test]
+fn a_component_fed_back_through_its_own_state_output_runs() {
+    // The compressor's own displacement into its shell input: a loop
+    // through a state (cg.x depends on no input), so no algebraic loop. It
+    // runs (it panicked once, reading its source among the others).
+    let dir = edited_system("self-fed", |ssd| {
+        ssd.replace(
+            r#"<ssd:Connection startElement="housing" startConnector="shell.x" endElement="compressor" endConnector="shell.x"/>"#,
+            r#"<ssd:Connection startElement="compressor" startConnector="cg.x" endElement="compressor" endConnector="shell.x"/>"#,
+        )
+    });
+    let package = SspPackage::open(&dir).unwrap();
+    for algorithm in [Algorithm::Jacobi, Algorithm::GaussSeidel] {
+        for extrapolate in [false, true] {
+            let options = CosimOptions {
+                start: 0.0,
+                stop: 0.3,
+                step: 1e-3,
+                algorithm,
+                extrapolate,
+                record: vec![
+                    "compressor.cg.x".to_string(),
+                    "compressor.shell.x".to_string(),
+                ],
+                tolerance: DEFAULT_TOLERANCE,
+            };
+            let mut observer = SeriesObserver::default();
+            CoSimulation::new(&package)
+                .unwrap()
+                .run(&options, &mut observer)
+                .unwrap();
+            let series = observer.series;
+            let (cg, shell) = (series.columns[0].clone(), series.columns[1].clone());
+            assert!(cg.iter().all(|x| x.is_finite()) && cg.iter().any(|x| *x != 0.0));
+            // Each communication point sets the input from the output.
+            for n in 1..cg.len() {
+                assert_eq!(shell[n], cg[n], "{algorithm:?} {extrapolate}: point {n}");
+            }
+        }
+    }
+}

@@ -294,3 +294,36 @@ fn a_model_exchange_component_whose_fmu_has_no_model_exchange_is_refused() {
         "{message}"
     );
 }
+
+#[test]
+fn a_model_exchange_component_fed_back_through_its_own_state_output_runs() {
+    // The compressor's displacement into its own shell input, strongly
+    // coupled: the input is the state's output at every evaluation.
+    let dir = edited("strong-self-fed", |ssd| {
+        ssd.replace(
+            r#"<ssd:Connection startElement="housing" startConnector="shell.x" endElement="compressor" endConnector="shell.x"/>"#,
+            r#"<ssd:Connection startElement="compressor" startConnector="cg.x" endElement="compressor" endConnector="shell.x"/>"#,
+        )
+    });
+    let package = SspPackage::open(&dir).unwrap();
+    let options = CosimOptions {
+        start: 0.0,
+        stop: 0.3,
+        step: 1e-3,
+        algorithm: Algorithm::GaussSeidel,
+        extrapolate: false,
+        record: vec![
+            "compressor.cg.x".to_string(),
+            "compressor.shell.x".to_string(),
+        ],
+        tolerance: DEFAULT_TOLERANCE,
+    };
+    let mut observer = SeriesObserver::default();
+    CoSimulation::new(&package)
+        .unwrap()
+        .run(&options, &mut observer)
+        .unwrap();
+    let series = observer.series;
+    assert!(series.columns[0].iter().any(|x| *x != 0.0));
+    assert_eq!(series.columns[0], series.columns[1]);
+}

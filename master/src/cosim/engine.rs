@@ -173,7 +173,32 @@ impl Node<'_> {
     }
 }
 
-/// The components other than one, by their index in the system.
+/// A component's connected outputs as an input's slope reads them.
+#[derive(Clone, Copy)]
+struct Outputs<'a> {
+    now: &'a [f64],
+    next: &'a [f64],
+    last: &'a [f64],
+    slopes: &'a [f64],
+    stepped: bool,
+    serves_derivatives: bool,
+}
+
+impl<'a> Outputs<'a> {
+    fn of(node: &'a Node<'_>) -> Outputs<'a> {
+        Outputs {
+            now: &node.now,
+            next: &node.next,
+            last: &node.last,
+            slopes: &node.slopes,
+            stepped: node.stepped,
+            serves_derivatives: node.serves_derivatives,
+        }
+    }
+}
+
+/// The components other than one, by their index in the system (a
+/// component's own outputs are read from its node, never through this).
 struct Sources<'a, 'p> {
     before: &'a [Node<'p>],
     after: &'a [Node<'p>],
@@ -638,7 +663,13 @@ fn set_inputs(nodes: &mut [Node<'_>], k: usize) -> Result<(), MasterError> {
         return Ok(());
     }
     for (value, feed) in node.values.iter_mut().zip(&node.feeds) {
-        *value = feed.factor * sources.get(feed.source).now[feed.slot] + feed.offset;
+        // A component may feed itself through a state output.
+        let now = if feed.source == k {
+            &node.now
+        } else {
+            &sources.get(feed.source).now
+        };
+        *value = feed.factor * now[feed.slot] + feed.offset;
     }
     node.session
         .set_reals(&node.input_vrs, &node.values)
@@ -663,8 +694,21 @@ fn make_consistent(nodes: &mut [Node<'_>], plan: &Plan) -> Result<(), MasterErro
 /// `t`; `last_h` is the previous step (0 at the first).
 fn input_rates(nodes: &mut [Node<'_>], k: usize, h: f64, last_h: f64, extrapolate: bool) {
     let (node, sources) = with_sources(nodes, k);
+    let own = Outputs {
+        now: &node.now,
+        next: &node.next,
+        last: &node.last,
+        slopes: &node.slopes,
+        stepped: node.stepped,
+        serves_derivatives: node.serves_derivatives,
+    };
     for (rate, feed) in node.rates.iter_mut().zip(&node.feeds) {
-        let source = sources.get(feed.source);
+        // A component may feed itself through a state output.
+        let source = if feed.source == k {
+            own
+        } else {
+            Outputs::of(sources.get(feed.source))
+        };
         let slope = if source.stepped {
             Some((source.next[feed.slot] - source.now[feed.slot]) / h)
         } else if !extrapolate {

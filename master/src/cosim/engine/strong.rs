@@ -230,7 +230,13 @@ impl Cluster {
             if node.input_vrs.is_empty() {
                 continue;
             }
+            let own = &node.me.as_ref().expect("a member").live;
             for (value, feed) in node.values.iter_mut().zip(&node.feeds) {
+                if feed.source == k {
+                    // Fed back from its own state output.
+                    *value = feed.factor * own[feed.slot] + feed.offset;
+                    continue;
+                }
                 let source = sources.get(feed.source);
                 let at = match source.me.as_ref() {
                     Some(me) => me.live[feed.slot],
@@ -278,9 +284,12 @@ impl Cluster {
             return self.difference_quotient(nodes, t, origin, x, v, out);
         }
         self.evaluate(nodes, t, origin, x)?;
-        // Outputs that do not feed through change with the states alone.
+        // Outputs that do not feed through change with the states alone
+        // (and a component fed back from its own state outputs needs those
+        // before its own product).
         for &k in &self.members {
-            if !nodes[k].feeds_through {
+            let self_fed = nodes[k].feeds.iter().any(|f| f.source == k);
+            if !nodes[k].feeds_through || self_fed {
                 let range = self.range(nodes, k);
                 let node = &mut nodes[k];
                 let me = node.me.as_mut().expect("a member");
@@ -305,11 +314,15 @@ impl Cluster {
             let me = node.me.as_mut().expect("a member");
             me.seed[..nx].copy_from_slice(&v[range.clone()]);
             for (seed, feed) in me.seed[nx..].iter_mut().zip(&node.feeds) {
-                *seed = sources
-                    .get(feed.source)
-                    .me
-                    .as_ref()
-                    .map_or(0.0, |source| feed.factor * source.output_changes[feed.slot]);
+                *seed = if feed.source == k {
+                    feed.factor * me.output_changes[feed.slot]
+                } else {
+                    sources
+                        .get(feed.source)
+                        .me
+                        .as_ref()
+                        .map_or(0.0, |source| feed.factor * source.output_changes[feed.slot])
+                };
             }
             let through = if node.feeds_through {
                 me.unknowns.len()
