@@ -418,7 +418,7 @@ pub trait Fmu {
     /// `fmi2CompletedIntegratorStep`.
     fn completed_integrator_step(&mut self) -> CallResult<StepCompletion>;
     /// `fmi2GetFMUstate` and serialisation: the instance as bytes.
-    fn save(&self) -> CallResult<Vec<u8>>;
+    fn save(&mut self) -> CallResult<Vec<u8>>;
     /// `fmi2SetFMUstate`: restores bytes made by [`Fmu::save`] for the same
     /// model and interface, in this or another instance or process. Refused
     /// bytes leave the instance as it was.
@@ -828,7 +828,7 @@ impl<E: Engine> Fmu for Instance<E> {
         })
     }
 
-    fn save(&self) -> CallResult<Vec<u8>> {
+    fn save(&mut self) -> CallResult<Vec<u8>> {
         self.check_call(Call::SaveState, "fmi2GetFMUstate")?;
         snapshot::encode::<E>(self.guid, &self.clock, &self.engine.save())
             .map_err(|e| error(format!("fmi2GetFMUstate: {e}")))

@@ -53,6 +53,11 @@
 // (the coupled step ran twice as slow that way).
 #![allow(clippy::op_ref)]
 
+mod deferred;
+
+pub use deferred::StepSquares;
+use deferred::{PendingSquares, SquareSink};
+
 use std::cell::Cell;
 use std::f64::consts::TAU;
 
@@ -332,6 +337,12 @@ pub struct LinearCore<const N: usize, const U: usize, const Y: usize> {
     sys: LinearSystem<N, U, Y>,
     /// `(alpha per u0, alpha per u1, beta per u1)` of the input's particular solution.
     particular: Option<Box<[SMatrix<f64, N, U>; 3]>>,
+    /// The particular solution's outputs `a = H alpha + D_u u0` per u0 and
+    /// per u1, `b = H beta + D_u u1` per u1, each one product.
+    particular_outputs: Option<Box<[SMatrix<f64, Y, U>; 3]>>,
+    /// Square integrals summed in parts, not yet evaluated (see
+    /// [`LinearCore::step_in_parts`]).
+    pending: PendingSquares<N, Y>,
     propagators: Vec<Propagator<N, U, Y>>,
     periodic: Option<Periodic<N, Y>>,
     /// `(angle, sin, cos)` of the last step's end, for the outputs.
@@ -360,9 +371,15 @@ where
             let per_rate = lu.solve(&beta).ok_or_else(singular)?;
             Some(Box::new([per_value, per_rate, beta]))
         };
+        let particular_outputs = particular.as_ref().map(|part| {
+            let (h, d) = (&sys.output_state, &sys.output_input);
+            Box::new([h * part[0] + d, h * part[1], h * part[2] + d])
+        });
         Ok(LinearCore {
             sys,
             particular,
+            particular_outputs,
+            pending: PendingSquares::empty(),
             propagators: Vec::new(),
             periodic: None,
             trig: Cell::new((0.0, 0.0, 1.0)),
@@ -546,6 +563,43 @@ where
         integral: Option<&mut [f64; Y]>,
         solver: Option<PeriodicSolver<N, Y>>,
     ) -> Result<(), ModelError> {
+        let sink = match integral {
+            Some(out) => SquareSink::Now(out),
+            None => SquareSink::Nowhere,
+        };
+        self.step_into(x, angle, h, speed, input, sink, solver)
+    }
+
+    /// [`LinearCore::step`] with the square integrals left in parts: the
+    /// step writes into `parts` what [`LinearCore::add_squares`] sums, and
+    /// the transient's quadratic forms are evaluated once per batch of steps
+    /// (or when read), not per step. The same integrals to rounding.
+    #[allow(clippy::too_many_arguments)]
+    pub fn step_in_parts(
+        &mut self,
+        x: &mut SVector<f64, N>,
+        angle: &mut f64,
+        h: f64,
+        speed: SpeedLaw,
+        input: Option<&InputRamp<U>>,
+        parts: &mut StepSquares<N, Y>,
+        solver: Option<PeriodicSolver<N, Y>>,
+    ) -> Result<(), ModelError> {
+        self.step_into(x, angle, h, speed, input, SquareSink::Parts(parts), solver)
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    #[inline(always)]
+    fn step_into(
+        &mut self,
+        x: &mut SVector<f64, N>,
+        angle: &mut f64,
+        h: f64,
+        speed: SpeedLaw,
+        input: Option<&InputRamp<U>>,
+        sink: SquareSink<'_, N, Y>,
+        solver: Option<PeriodicSolver<N, Y>>,
+    ) -> Result<(), ModelError> {
         if !(h > 0.0 && h.is_finite()) {
             return Err(ModelError::InvalidRequest(format!(
                 "step size h = {h} s must be positive and finite"
@@ -558,14 +612,22 @@ where
             )));
         }
         if let Some(ramp) = input {
-            if let Some(bad) = ramp
+            // `v * 0` is 0 for every finite v and NaN otherwise: one pass
+            // without a branch per value; the message then finds the culprit.
+            let poisoned = ramp
                 .value
                 .iter()
                 .chain(ramp.rate.iter())
-                .find(|v| !v.is_finite())
-            {
+                .fold(0.0, |acc, v| acc + v * 0.0);
+            if poisoned != 0.0 {
+                let bad = ramp
+                    .value
+                    .iter()
+                    .chain(ramp.rate.iter())
+                    .find(|v| !v.is_finite());
                 return Err(ModelError::InvalidRequest(format!(
-                    "input value or derivative {bad} must be finite"
+                    "input value or derivative {} must be finite",
+                    bad.copied().unwrap_or(f64::NAN)
                 )));
             }
         }
@@ -575,9 +637,19 @@ where
         if self.sys.excitation.is_some()
             && (!speed.is_constant() || self.periodic_at(omega, solver).is_err())
         {
-            self.step_varying(x, angle, h, speed, input, integral)
+            match sink {
+                SquareSink::Nowhere => self.step_varying(x, angle, h, speed, input, None),
+                SquareSink::Now(out) => self.step_varying(x, angle, h, speed, input, Some(out)),
+                SquareSink::Parts(parts) => {
+                    // The quadrature's integral is direct.
+                    let mut out = [0.0; Y];
+                    self.step_varying(x, angle, h, speed, input, Some(&mut out))?;
+                    *parts = StepSquares::direct(out);
+                    Ok(())
+                }
+            }
         } else {
-            self.step_constant(x, angle, h, omega, input, integral)
+            self.step_constant(x, angle, h, omega, input, sink)
         }
     }
 
@@ -590,7 +662,7 @@ where
         h: f64,
         omega: f64,
         input: Option<&InputRamp<U>>,
-        integral: Option<&mut [f64; Y]>,
+        sink: SquareSink<'_, N, Y>,
     ) -> Result<(), ModelError> {
         let propagator = self.propagator(h, input.is_some());
         let next_angle = wrap_angle(*angle + omega * h);
@@ -621,8 +693,14 @@ where
         if let (Some(ramp), Some(maps)) = (input, &self.propagators[propagator].ramp) {
             x1 += mat_vec(&maps.value, &ramp.value) + mat_vec(&maps.rate, &ramp.rate);
         }
-        if let Some(out) = integral {
-            self.constant_square_integral(propagator, *angle, &transient, input, out)?;
+        match sink {
+            SquareSink::Nowhere => {}
+            SquareSink::Now(out) => {
+                self.constant_square_integral(propagator, *angle, &transient, input, out)?
+            }
+            SquareSink::Parts(parts) => {
+                self.constant_square_parts(propagator, *angle, &transient, input, parts)?
+            }
         }
         self.trig.set((next_angle, sin, cos));
         self.rotated = 0;
@@ -732,6 +810,8 @@ where
     #[cold]
     #[inline(never)]
     fn build_periodic_square(&mut self, p: usize) -> Result<usize, ModelError> {
+        // The pending squares' terms may be the ones evicted below.
+        self.settle_squares();
         let h = self.propagators[p].h;
         if self.periodic.is_none() {
             // Nothing periodic drives the system: a zero periodic part.
@@ -921,6 +1001,8 @@ where
     #[cold]
     #[inline(never)]
     fn build_propagator(&mut self, h: f64, found: Option<usize>, with_input: bool) -> usize {
+        // The pending squares' matrices may be the ones evicted below.
+        self.settle_squares();
         let index = match found {
             Some(i) => i,
             None => {
@@ -979,6 +1061,8 @@ where
         omega: f64,
         solver: Option<PeriodicSolver<N, Y>>,
     ) -> Result<(), ModelError> {
+        // The pending squares' terms belong to the solution replaced below.
+        self.settle_squares();
         let coefficients = match solver {
             Some(solve) => solve(omega)?,
             None => self.generic_periodic(omega)?,

@@ -223,7 +223,7 @@ impl<B: ExplicitBlock> Engine for ExplicitEngine<B> {
         Ok(())
     }
 
-    fn save(&self) -> ExplicitState<B> {
+    fn save(&mut self) -> ExplicitState<B> {
         ExplicitState {
             values: self.values.clone(),
             piece: self.piece,

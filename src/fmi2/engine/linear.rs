@@ -18,7 +18,7 @@ use std::marker::PhantomData;
 
 use compressor_physics::blocks::{Interface, LinearBlock, LinearPlant, Role, Setting};
 use compressor_physics::model::excitation::Excitation;
-use compressor_physics::model::linear::{InputRamp, LinearCore, PeriodicCoefficients};
+use compressor_physics::model::linear::{InputRamp, LinearCore, PeriodicCoefficients, StepSquares};
 use compressor_physics::model::{ModelError, StartMode};
 use nalgebra::{Const, DimMin, SMatrix, SVector};
 use num_complex::Complex64;
@@ -72,6 +72,8 @@ struct Reads<const N: usize> {
     state: Option<SVector<f64, N>>,
     /// The output groups.
     groups: Vec<Option<[f64; 6]>>,
+    /// The square integrals with the core's pending steps.
+    squares: Option<RunningSquares>,
 }
 
 impl<const N: usize> Reads<N> {
@@ -79,6 +81,7 @@ impl<const N: usize> Reads<N> {
     #[inline]
     fn clear(&mut self) {
         self.state = None;
+        self.squares = None;
         self.outputs_changed();
     }
 
@@ -326,6 +329,38 @@ where
         Ok(values)
     }
 
+    /// The square integrals now: the running ones with the steps the core
+    /// sums in parts and has not evaluated yet (nothing changes: reads do
+    /// not move the rounding of later steps), kept until the next step.
+    fn square_integrals(&mut self) -> &RunningSquares {
+        let squares = match self.reads.squares.take() {
+            Some(kept) => kept,
+            None => {
+                let mut squares = self.squares.clone();
+                if let Some(built) = &self.built {
+                    let unsettled = built.core.unsettled_squares();
+                    for (total, value) in squares.integral.iter_mut().zip(&unsettled) {
+                        *total += value;
+                    }
+                }
+                squares
+            }
+        };
+        self.reads.squares.insert(squares)
+    }
+
+    /// Evaluates the core's pending square integrals into the running ones
+    /// (before the core is dropped or the state saved).
+    fn settle_squares(&mut self) {
+        if let Some(built) = self.built.as_mut() {
+            built.core.settle_squares();
+            if let Some(settled) = built.core.take_settled_squares() {
+                self.squares.add(&settled);
+                self.reads.squares = None;
+            }
+        }
+    }
+
     /// The time-average RMS values cover so far [s].
     fn duration(&self, clock: &Clock) -> f64 {
         rms_duration(self.values.rms_start, clock)
@@ -352,7 +387,7 @@ where
                 }
             }
             Role::CrankRotationRate => self.omega(),
-            Role::SquareIntegral(k) => self.squares.integral[index(k)],
+            Role::SquareIntegral(k) => self.square_integrals().integral[index(k)],
             Role::SquareRate(k) => {
                 if self.counts(clock) {
                     let (g, row) = Self::squared_row(index(k));
@@ -361,11 +396,15 @@ where
                     0.0
                 }
             }
-            Role::Rms(k) => self.squares.rms(index(k), self.duration(clock)),
+            Role::Rms(k) => {
+                let duration = self.duration(clock);
+                self.square_integrals().rms(index(k), duration)
+            }
             Role::CombinedRms(first, count) => {
                 let first = index(first);
-                self.squares
-                    .combined(first..first + index(count), self.duration(clock))
+                let duration = self.duration(clock);
+                self.square_integrals()
+                    .combined(first..first + index(count), duration)
             }
             Role::Value(value) => {
                 let x = self.state(clock)?;
@@ -448,7 +487,7 @@ where
         clock: &Clock,
         h: f64,
         law: compressor_physics::model::linear::SpeedLaw,
-        integral: &mut [f64; Y],
+        integral: &mut StepSquares<N, Y>,
     ) -> Result<(SVector<f64, N>, f64), String> {
         self.materialize().map_err(|e| e.to_string())?;
         let inputs = &self.values.inputs;
@@ -485,13 +524,13 @@ where
                 value: r.value + r.rate * uncounted,
                 rate: r.rate,
             });
-            core.step(
+            core.step_in_parts(
                 &mut x,
                 &mut angle,
                 h - uncounted,
                 law.after(uncounted),
                 ramp.as_ref(),
-                Some(integral),
+                integral,
                 Some(&solver),
             )
             .map_err(|e| e.to_string())?;
@@ -506,7 +545,7 @@ where
         clock: &Clock,
         h: f64,
         omega: f64,
-        integral: &mut [f64; Y],
+        parts: &mut StepSquares<N, Y>,
     ) -> Result<f64, String> {
         let uncounted = uncounted(self.values.rms_start, clock, h);
         let mut angle = self.angle;
@@ -519,14 +558,16 @@ where
                 .map_err(|e| e.to_string())?;
         }
         if uncounted < h {
+            let mut integral = [0.0; Y];
             core.step_on_periodic(
                 &mut angle,
                 h - uncounted,
                 omega,
-                Some(integral),
+                Some(&mut integral),
                 Some(&solver),
             )
             .map_err(|e| e.to_string())?;
+            *parts = StepSquares::direct(integral);
         }
         Ok(angle)
     }
@@ -570,6 +611,7 @@ where
             reads: Reads {
                 state: None,
                 groups: vec![None; B::GROUPS.len()],
+                squares: None,
             },
             still: true,
             block: PhantomData,
@@ -609,6 +651,8 @@ where
             .all(|(role, value)| !matches!(role, Role::Input(_)) || *value == 0.0);
         for (role, value) in changes {
             if self.values.write(*role, *value)? {
+                // The pending square integrals need the plant they were summed with.
+                self.settle_squares();
                 self.built = None;
             }
         }
@@ -654,6 +698,9 @@ where
             self.periodic = Some(self.omega());
         }
         self.squares = RunningSquares::zero(Y);
+        if let Some(built) = self.built.as_mut() {
+            built.core.discard_squares();
+        }
         let begin = rms_begin(self.values.rms_start, clock);
         self.counting = kind == Kind::ModelExchange && clock.start_time >= begin;
         self.reads.clear();
@@ -669,7 +716,7 @@ where
                 .inputs
                 .check_step(h, input_name::<B, N, U, Y, R>)?;
         }
-        let mut integral = [0.0; Y];
+        let mut integral = StepSquares::none();
         let on_periodic = self
             .periodic
             .filter(|omega| *omega == crank.law.omega && crank.law.is_constant() && self.still);
@@ -677,7 +724,7 @@ where
             Some(omega) => self.angle = self.step_periodic(clock, h, omega, &mut integral)?,
             None => {
                 let (x, angle) = self.step_general(clock, h, crank.law, &mut integral)?;
-                if !(bounded(x.iter()) && integral.iter().all(|v| v.is_finite())) {
+                if !(bounded(x.iter()) && integral.is_finite()) {
                     return Err(format!(
                         "the step from {} s by {h} s gives a state that is not finite; \
                          nothing was changed",
@@ -693,7 +740,12 @@ where
             self.still = self.values.inputs.is_still();
         }
         self.rotation += crank.law.at(h).0;
-        self.squares.add(&integral);
+        if let Some(built) = self.built.as_mut() {
+            built.core.add_squares(&integral);
+            if let Some(settled) = built.core.take_settled_squares() {
+                self.squares.add(&settled);
+            }
+        }
         self.reads.clear();
         Ok(())
     }
@@ -850,7 +902,7 @@ where
         let u = self.plant_input().map_err(|e| e.to_string())?;
         let counting = self.counts(clock);
         let duration = self.duration(clock);
-        let squares = self.squares.clone();
+        let squares = self.square_integrals().clone();
         let built = self.built().map_err(|e| e.to_string())?;
         let (sin, cos) = built.core.sin_cos(angle);
         let plant = &built.plant;
@@ -914,7 +966,10 @@ where
         Ok(())
     }
 
-    fn save(&self) -> LinearState {
+    /// The core's pending square integrals are evaluated first, here and in
+    /// the state alike: a restored run continues as this one does.
+    fn save(&mut self) -> LinearState {
+        self.settle_squares();
         // On the periodic solution the state is the solution's at the angle.
         let x = match self.periodic {
             Some(omega) => self

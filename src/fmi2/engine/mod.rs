@@ -123,8 +123,9 @@ pub trait Engine: Sized + 'static {
         out: &mut [f64],
     ) -> Result<(), String>;
 
-    /// The engine's part of an FMU state.
-    fn save(&self) -> Self::Saved;
+    /// The engine's part of an FMU state (work it has left pending is done
+    /// first, so that the instance continues as a restored one does).
+    fn save(&mut self) -> Self::Saved;
 
     /// The engine from saved values, each checked (finite, in range,
     /// consistent with `clock`); refused values give an error.
