@@ -616,8 +616,9 @@ where
             // without a branch per value; the message then finds the culprit.
             let poisoned = ramp
                 .value
+                .as_slice()
                 .iter()
-                .chain(ramp.rate.iter())
+                .chain(ramp.rate.as_slice())
                 .fold(0.0, |acc, v| acc + v * 0.0);
             if poisoned != 0.0 {
                 let bad = ramp
@@ -680,7 +681,7 @@ where
             let propagator = &self.propagators[propagator];
             // On the periodic solution the transient is exactly +0: its
             // product is known (the same bits, without the product's work).
-            x1 = if transient.iter().all(|t| t.to_bits() == 0) {
+            x1 = if transient.as_slice().iter().all(|t| t.to_bits() == 0) {
                 end + propagator.zero_response
             } else {
                 end + mat_vec(&propagator.transition, &transient)
@@ -690,6 +691,8 @@ where
             transient = *x;
             x1 = &self.propagators[propagator].transition * transient;
         }
+        // (Not `x_p + alpha + beta h + Phi (x - x_p - alpha)`: alpha can
+        // dwarf the transient, and the state would lose its last digits.)
         if let (Some(ramp), Some(maps)) = (input, &self.propagators[propagator].ramp) {
             x1 += mat_vec(&maps.value, &ramp.value) + mat_vec(&maps.rate, &ramp.rate);
         }

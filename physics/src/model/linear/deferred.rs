@@ -143,6 +143,7 @@ where
         let z3 = z2 * z;
         let z4 = z2 * z2;
         // The input's particular solution alpha + beta s and its output a + b s.
+        // The input's particular solution alpha + beta s and its output a + b s.
         let polynomial = match (input, &self.particular, &self.particular_outputs) {
             (Some(ramp), Some(part), Some(outputs)) => {
                 let alpha =
@@ -158,7 +159,7 @@ where
             Some((alpha, _, _)) => transient - alpha,
             None => *transient,
         };
-        let moving = d.iter().any(|x| *x != 0.0);
+        let moving = d.as_slice().iter().any(|x| *x != 0.0);
         if moving && self.propagators[p].gramians.is_none() {
             let sys = &self.sys;
             self.propagators[p].gramians = Some(super::boxed_out_of_line(|| {
@@ -166,9 +167,14 @@ where
             }));
         }
         let propagator = &self.propagators[p];
+        // `H Psi_j d`: the transient's products with the polynomial part.
+        let moment_d = match (&polynomial, &propagator.ramp) {
+            (Some(_), Some(maps)) => maps.moments.map(|m| super::mat_vec(&m, &d)),
+            _ => [SVector::zeros(); 2],
+        };
         for (axis, total) in parts.direct.iter_mut().enumerate() {
             let mut value = square.periodic_part(axis, z, z2, z3, z4);
-            if let (Some((_, a, b)), Some(maps)) = (&polynomial, &propagator.ramp) {
+            if let (Some((_, a, b)), Some(_)) = (&polynomial, &propagator.ramp) {
                 let (a, b) = (a[axis], b[axis]);
                 // (a + b s)^2, its products with the periodic part and the transient.
                 value += h * (a * a + h * (a * b + h * b * b / 3.0));
@@ -176,9 +182,7 @@ where
                 let [p1, p2] = periodic.output[axis];
                 value +=
                     2.0 * (p1 * z * (e0_1 * a + e1_1 * b) + p2 * z2 * (e0_2 * a + e1_2 * b)).re;
-                value += 2.0
-                    * (a * maps.moments[0].row(axis).dot(&d.transpose())
-                        + b * maps.moments[1].row(axis).dot(&d.transpose()));
+                value += 2.0 * (a * moment_d[0][axis] + b * moment_d[1][axis]);
             }
             *total = value;
         }
