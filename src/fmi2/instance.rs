@@ -10,6 +10,8 @@
 use compressor_physics::blocks::table::LOG_CATEGORIES;
 use compressor_physics::blocks::{Causality, Role, ValueType, Variability, Variable};
 
+use compressor_physics::blocks::rows::INPUT_LIMIT;
+
 use crate::fmi2::clock::Clock;
 use crate::fmi2::engine::values::validate;
 use crate::fmi2::engine::{name_of, Engine, EventInfo};
@@ -284,6 +286,72 @@ impl<E: Engine> Instance<E> {
                 .collect::<CallResult<Vec<_>>>()?;
             apply(self, &checked)
         }
+    }
+
+    /// The importer's call between steps, `fmi2SetReal` of raw inputs only,
+    /// each within the declared range: checked and handed to the engine in
+    /// one pass, without the general path's roles. `None` when any value is
+    /// something else (the general path then checks all and names the culprit).
+    #[inline]
+    fn set_raw_inputs(
+        &mut self,
+        function: &str,
+        vrs: &[u32],
+        values: &dyn Fn(usize) -> f64,
+    ) -> Option<CallResult> {
+        if vrs.len() > SET_INLINE {
+            return None;
+        }
+        let mut inputs = [(0u8, 0.0); SET_INLINE];
+        for (k, (slot, vr)) in inputs.iter_mut().zip(vrs).enumerate() {
+            let v = self.table.get(*vr as usize)?;
+            let (Role::Input(index), Causality::Input) = (v.role, v.causality) else {
+                return None;
+            };
+            let value = values(k);
+            if !(value.is_finite() && value.abs() <= INPUT_LIMIT) {
+                return None;
+            }
+            *slot = (index, value);
+        }
+        Some(
+            self.engine
+                .write_raw_inputs(&inputs[..vrs.len()])
+                .map_err(|e| error(format!("{function}: {e}"))),
+        )
+    }
+
+    /// `fmi2SetRealInputDerivatives` of raw inputs only, first order, each
+    /// finite, as [`Instance::set_raw_inputs`] takes their values.
+    #[inline]
+    fn set_raw_input_rates(
+        &mut self,
+        function: &str,
+        vrs: &[u32],
+        orders: &[i32],
+        values: &[f64],
+    ) -> Option<CallResult> {
+        let n = vrs.len();
+        if n > SET_INLINE || orders.len() != n || values.len() != n {
+            return None;
+        }
+        let mut rates = [(0u8, 0.0); SET_INLINE];
+        for (slot, ((vr, order), value)) in rates.iter_mut().zip(vrs.iter().zip(orders).zip(values))
+        {
+            let v = self.table.get(*vr as usize)?;
+            let (Role::Input(index), Causality::Input) = (v.role, v.causality) else {
+                return None;
+            };
+            if *order != 1 || !value.is_finite() {
+                return None;
+            }
+            *slot = (index, *value);
+        }
+        Some(
+            self.engine
+                .set_raw_input_rates(&rates[..n])
+                .map_err(|e| error(format!("{function}: {e}"))),
+        )
     }
 
     /// Checks that `call` belongs to this instance's interface and is legal
@@ -592,6 +660,11 @@ impl<E: Engine> Fmu for Instance<E> {
         values: &dyn Fn(usize) -> f64,
     ) -> CallResult {
         self.check_call(kind.set_call(), function)?;
+        if kind == CallKind::Real {
+            if let Some(done) = self.set_raw_inputs(function, vrs, values) {
+                return done;
+            }
+        }
         self.checked_then(
             vrs.len(),
             values,
@@ -605,6 +678,9 @@ impl<E: Engine> Fmu for Instance<E> {
         self.check_call(Call::SetInputDerivatives, function)?;
         if !E::interface().capabilities.can_interpolate_inputs {
             return Err(self.unsupported(function, "canInterpolateInputs is false"));
+        }
+        if let Some(done) = self.set_raw_input_rates(function, vrs, orders, values) {
+            return done;
         }
         let n = vrs.len().min(orders.len()).min(values.len());
         self.checked_then(

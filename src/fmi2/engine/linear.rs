@@ -664,6 +664,22 @@ where
         Ok(())
     }
 
+    fn write_raw_inputs(&mut self, inputs: &[(u8, f64)]) -> Result<(), String> {
+        self.values
+            .inputs
+            .write(inputs, &mut self.still, |v| &mut v.value)?;
+        self.reads.outputs_changed();
+        Ok(())
+    }
+
+    fn set_raw_input_rates(&mut self, rates: &[(u8, f64)]) -> Result<(), String> {
+        self.values
+            .inputs
+            .write(rates, &mut self.still, |v| &mut v.rate)?;
+        self.reads.outputs_changed();
+        Ok(())
+    }
+
     /// The first derivatives of `crank.speed` [Hz/s], `crank.speedRate`
     /// [Hz/s2] or raw inputs for the next step only. An input ramps
     /// linearly over that step; afterwards it reads the ramp's end value
@@ -724,7 +740,7 @@ where
             Some(omega) => self.angle = self.step_periodic(clock, h, omega, &mut integral)?,
             None => {
                 let (x, angle) = self.step_general(clock, h, crank.law, &mut integral)?;
-                if !(bounded(x.iter()) && integral.is_finite()) {
+                if !(bounded(x.as_slice()) && integral.is_finite()) {
                     return Err(format!(
                         "the step from {} s by {h} s gives a state that is not finite; \
                          nothing was changed",

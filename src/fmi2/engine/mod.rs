@@ -69,6 +69,21 @@ pub trait Engine: Sized + 'static {
     fn set_input_derivatives(&mut self, changes: &[(Role<Self::Value>, f64)])
         -> Result<(), String>;
 
+    /// Writes raw input values `(k, value)` of [`Role::Input`]`(k)`, each
+    /// checked in range (the importer's call between steps): what
+    /// [`Engine::write`] does with them, without the other roles' cases.
+    fn write_raw_inputs(&mut self, inputs: &[(u8, f64)]) -> Result<(), String> {
+        let changes: Vec<_> = inputs.iter().map(|(k, v)| (Role::Input(*k), *v)).collect();
+        self.write(&changes)
+    }
+
+    /// Sets raw inputs' first derivatives `(k, rate)`, each checked finite:
+    /// what [`Engine::set_input_derivatives`] does with them.
+    fn set_raw_input_rates(&mut self, rates: &[(u8, f64)]) -> Result<(), String> {
+        let changes: Vec<_> = rates.iter().map(|(k, v)| (Role::Input(*k), *v)).collect();
+        self.set_input_derivatives(&changes)
+    }
+
     /// The highest order of `fmi2GetRealOutputDerivatives` served (0: none).
     fn max_output_derivative_order() -> u32 {
         Self::interface().capabilities.max_output_derivative_order

@@ -92,6 +92,30 @@ impl RampedInputs {
         }
     }
 
+    /// Writes `(k, value)` into the values or the rates (`which`); a
+    /// non-zero one ends rest (`still`). Every index is checked first:
+    /// on error nothing is written.
+    #[inline]
+    pub fn write(
+        &mut self,
+        changes: &[(u8, f64)],
+        still: &mut bool,
+        which: impl Fn(&mut RampedInputs) -> &mut Vec<f64>,
+    ) -> Result<(), String> {
+        let slots = which(self);
+        let n = slots.len();
+        if let Some((k, _)) = changes.iter().find(|(k, _)| usize::from(*k) >= n) {
+            return Err(format!("input {k} is not one of this block's"));
+        }
+        let mut zero = true;
+        for (k, value) in changes {
+            slots[usize::from(*k)] = *value;
+            zero &= *value == 0.0;
+        }
+        *still &= zero;
+        Ok(())
+    }
+
     /// Whether every value and every rate is zero.
     pub fn is_still(&self) -> bool {
         self.value.iter().chain(&self.rate).all(|x| *x == 0.0)
@@ -105,11 +129,13 @@ impl RampedInputs {
     /// Checks that the ramps stay within the declared range over a step of
     /// `h`; `names` gives the inputs' names for the message.
     pub fn check_step(&self, h: f64, names: impl Fn(usize) -> String) -> Result<(), String> {
-        if self.held() {
-            // The values hold: each was checked when it was set.
+        // (A held value is its own end, checked when it was set.) Not NaN,
+        // finite and in range at once; the refusal then finds the culprit.
+        let ramps = self.value.iter().zip(&self.rate);
+        if ramps.clone().all(|(v, r)| (v + r * h).abs() <= INPUT_LIMIT) {
             return Ok(());
         }
-        for (k, (value, rate)) in self.value.iter().zip(&self.rate).enumerate() {
+        for (k, (value, rate)) in ramps.enumerate() {
             let end = value + rate * h;
             if !(end.is_finite() && end.abs() <= INPUT_LIMIT) {
                 return Err(format!(
@@ -123,12 +149,15 @@ impl RampedInputs {
 
     /// Moves the values to the end of a step of `h` and holds them there.
     pub fn advance(&mut self, h: f64) {
-        for (value, rate) in self.value.iter_mut().zip(self.rate.iter_mut()) {
-            if *rate != 0.0 {
-                *value += *rate * h;
-                *rate = 0.0;
-            }
+        for (value, rate) in self.value.iter_mut().zip(&self.rate) {
+            // A held value keeps its bits (the sign of a zero too).
+            *value = if *rate != 0.0 {
+                *value + *rate * h
+            } else {
+                *value
+            };
         }
+        self.rate.iter_mut().for_each(|r| *r = 0.0);
     }
 
     /// Every value finite and in range, the right count: what a restored state must satisfy.
