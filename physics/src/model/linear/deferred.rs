@@ -169,7 +169,11 @@ where
         let propagator = &self.propagators[p];
         // `H Psi_j d`: the transient's products with the polynomial part.
         let moment_d = match (&polynomial, &propagator.ramp) {
-            (Some(_), Some(maps)) => maps.moments.map(|m| super::mat_vec(&m, &d)),
+            // (Indexed, not `moments.map`: that copies both matrices.)
+            (Some(_), Some(maps)) => [
+                super::mat_vec(&maps.moments[0], &d),
+                super::mat_vec(&maps.moments[1], &d),
+            ],
             _ => [SVector::zeros(); 2],
         };
         for (axis, total) in parts.direct.iter_mut().enumerate() {
