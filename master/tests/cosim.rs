@@ -311,12 +311,7 @@ fn a_component_fed_back_through_its_own_state_output_runs() {
     // The compressor's own displacement into its shell input: a loop
     // through a state (cg.x depends on no input), so no algebraic loop. It
     // runs (it panicked once, reading its source among the others).
-    let dir = edited_system("self-fed", |ssd| {
-        ssd.replace(
-            r#"<ssd:Connection startElement="housing" startConnector="shell.x" endElement="compressor" endConnector="shell.x"/>"#,
-            r#"<ssd:Connection startElement="compressor" startConnector="cg.x" endElement="compressor" endConnector="shell.x"/>"#,
-        )
-    });
+    let dir = edited_system("self-fed", common::fed_back_from_its_own_state);
     let package = SspPackage::open(&dir).unwrap();
     for algorithm in [Algorithm::Jacobi, Algorithm::GaussSeidel] {
         for extrapolate in [false, true] {

@@ -17,6 +17,7 @@ use suspension_master::cosim::{
 use suspension_master::package::ssp::{
     ComponentLayout, SystemLayout, REFRIGERATOR, REFRIGERATOR_ME,
 };
+use suspension_master::Series;
 
 /// The strongly coupled package built from this test binary's FMUs.
 fn package_path() -> &'static Path {
@@ -44,10 +45,8 @@ fn fine_reference(stop: f64, h: f64) -> (Vec<f64>, Vec<[f64; 6]>) {
     )
 }
 
-/// `package` run strongly coupled at the communication step `h` to `stop`,
-/// recording the study's signals, and the run's worst error against the
-/// exact coupled solution, per signal relative to its peak.
-fn worst_error(package: &Path, h: f64, stop: f64, algorithm: Algorithm) -> f64 {
+/// `package` run at the communication step `h` to `stop`, recording `record`.
+fn run(package: &Path, h: f64, stop: f64, algorithm: Algorithm, record: &[String]) -> Series {
     let package = SspPackage::open(package).unwrap();
     let options = CosimOptions {
         start: 0.0,
@@ -55,7 +54,7 @@ fn worst_error(package: &Path, h: f64, stop: f64, algorithm: Algorithm) -> f64 {
         step: h,
         algorithm,
         extrapolate: false,
-        record: RECORDED.iter().map(|s| s.to_string()).collect(),
+        record: record.to_vec(),
         tolerance: DEFAULT_TOLERANCE,
     };
     let mut observer = SeriesObserver::default();
@@ -63,11 +62,23 @@ fn worst_error(package: &Path, h: f64, stop: f64, algorithm: Algorithm) -> f64 {
         .unwrap()
         .run(&options, &mut observer)
         .unwrap();
+    observer.series
+}
+
+/// The study's recorded signals, named in component `housing`.
+fn recorded() -> Vec<String> {
+    RECORDED.iter().map(|s| s.to_string()).collect()
+}
+
+/// `package` run strongly coupled at the communication step `h` to `stop`,
+/// recording the study's signals, and the run's worst error against the
+/// exact coupled solution, per signal relative to its peak.
+fn worst_error(package: &Path, h: f64, stop: f64, algorithm: Algorithm) -> f64 {
+    let series = run(package, h, stop, algorithm, &recorded());
     // The reference follows the coast-down's exponential speed by chords of
     // its fine steps (h / 64 here): its own phase error, below
     // 2 pi f_n h_f^2 / (8 tau), is then below 1e-7 rad, a tenth of what is tested.
     let (time, exact) = fine_reference(stop, h);
-    let series = &observer.series;
     assert_eq!(series.time.len(), time.len());
     let mut worst: f64 = 0.0;
     for (column, name) in RECORDED.iter().enumerate() {
@@ -144,34 +155,22 @@ fn the_strongly_coupled_pair_equals_compressor_in_shell() {
     // the solver's tolerance, through the whole cycle.
     let params = presets::paper();
     let stop = study::windows(&DriveCycle::new(&params))[2].2;
-    let run = |path: &Path, recorded: Vec<String>| {
-        let package = SspPackage::open(path).unwrap();
-        let options = CosimOptions {
-            start: 0.0,
-            stop,
-            step: 1e-3,
-            algorithm: Algorithm::GaussSeidel,
-            extrapolate: false,
-            record: recorded,
-            tolerance: DEFAULT_TOLERANCE,
-        };
-        let mut observer = SeriesObserver::default();
-        CoSimulation::new(&package)
-            .unwrap()
-            .run(&options, &mut observer)
-            .unwrap();
-        observer.series
-    };
     let pair = run(
         package_path(),
-        RECORDED.iter().map(|s| s.to_string()).collect(),
+        1e-3,
+        stop,
+        Algorithm::GaussSeidel,
+        &recorded(),
     );
     let one = run(
         &common::system_package(&IN_SHELL, "in-shell.ssp"),
-        RECORDED
+        1e-3,
+        stop,
+        Algorithm::GaussSeidel,
+        &RECORDED
             .iter()
             .map(|s| s.replace("housing.", "pair."))
-            .collect(),
+            .collect::<Vec<_>>(),
     );
     for (a, b) in pair.columns.iter().zip(&one.columns) {
         let peak = b
@@ -299,31 +298,9 @@ fn a_model_exchange_component_whose_fmu_has_no_model_exchange_is_refused() {
 fn a_model_exchange_component_fed_back_through_its_own_state_output_runs() {
     // The compressor's displacement into its own shell input, strongly
     // coupled: the input is the state's output at every evaluation.
-    let dir = edited("strong-self-fed", |ssd| {
-        ssd.replace(
-            r#"<ssd:Connection startElement="housing" startConnector="shell.x" endElement="compressor" endConnector="shell.x"/>"#,
-            r#"<ssd:Connection startElement="compressor" startConnector="cg.x" endElement="compressor" endConnector="shell.x"/>"#,
-        )
-    });
-    let package = SspPackage::open(&dir).unwrap();
-    let options = CosimOptions {
-        start: 0.0,
-        stop: 0.3,
-        step: 1e-3,
-        algorithm: Algorithm::GaussSeidel,
-        extrapolate: false,
-        record: vec![
-            "compressor.cg.x".to_string(),
-            "compressor.shell.x".to_string(),
-        ],
-        tolerance: DEFAULT_TOLERANCE,
-    };
-    let mut observer = SeriesObserver::default();
-    CoSimulation::new(&package)
-        .unwrap()
-        .run(&options, &mut observer)
-        .unwrap();
-    let series = observer.series;
+    let dir = edited("strong-self-fed", common::fed_back_from_its_own_state);
+    let names = ["compressor.cg.x", "compressor.shell.x"].map(String::from);
+    let series = run(&dir, 1e-3, 0.3, Algorithm::GaussSeidel, &names);
     assert!(series.columns[0].iter().any(|x| *x != 0.0));
     assert_eq!(series.columns[0], series.columns[1]);
 }

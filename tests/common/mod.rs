@@ -279,6 +279,18 @@ pub fn assert_committed(
     }
 }
 
+/// The refrigerator system's `.ssd` with the compressor's shell input
+/// `shell.x` fed from its own displacement `cg.x` (a loop through a state)
+/// instead of the shell's.
+pub fn fed_back_from_its_own_state(ssd: &str) -> String {
+    let from = r#"<ssd:Connection startElement="housing" startConnector="shell.x" endElement="compressor" endConnector="shell.x"/>"#;
+    assert!(ssd.contains(from), "the .ssd connects housing.shell.x");
+    ssd.replace(
+        from,
+        r#"<ssd:Connection startElement="compressor" startConnector="cg.x" endElement="compressor" endConnector="shell.x"/>"#,
+    )
+}
+
 /// The CompressorSuspension FMU.
 pub fn fmu() -> &'static Path {
     model("CompressorSuspension").path()
