@@ -9,7 +9,7 @@ mod common;
 use std::path::{Path, PathBuf};
 use std::sync::OnceLock;
 
-use compressor_physics::model::{presets, DriveCycle};
+use compressor_physics::model::{presets, DriveCycle, Parameters};
 use suspension_master::cosim::study::{self, reference, RECORDED};
 use suspension_master::cosim::{
     Algorithm, CoSimulation, CosimOptions, SeriesObserver, SspPackage, DEFAULT_TOLERANCE,
@@ -35,10 +35,15 @@ fn committed_package_files_are_the_generated_ones() {
     );
 }
 
-/// The exact coupled solution at the multiples of `h` to `stop`.
+/// The exact coupled solution of the paper preset at the multiples of `h` to `stop`.
 fn fine_reference(stop: f64, h: f64) -> (Vec<f64>, Vec<[f64; 6]>) {
+    fine_reference_of(&presets::paper(), stop, h)
+}
+
+/// The exact coupled solution of `params` at the multiples of `h` to `stop`.
+fn fine_reference_of(params: &Parameters, stop: f64, h: f64) -> (Vec<f64>, Vec<[f64; 6]>) {
     const SUBSAMPLES: usize = 8;
-    let (time, rows) = reference(&presets::paper(), stop, h / SUBSAMPLES as f64).unwrap();
+    let (time, rows) = reference(params, stop, h / SUBSAMPLES as f64).unwrap();
     (
         time.into_iter().step_by(SUBSAMPLES).collect(),
         rows.into_iter().step_by(SUBSAMPLES).collect(),
@@ -189,22 +194,78 @@ fn the_strongly_coupled_pair_equals_compressor_in_shell() {
 
 /// The strongly coupled package's files in a folder, with `edit` applied to its `.ssd`.
 fn edited(name: &str, edit: impl Fn(&str) -> String) -> PathBuf {
+    edited_files(name, |path, text| {
+        if path.ends_with(".ssd") {
+            edit(text)
+        } else {
+            text.to_string()
+        }
+    })
+}
+
+/// The strongly coupled package's files in a folder, each `(path, text)` through `edit`.
+fn edited_files(name: &str, edit: impl Fn(&str, &str) -> String) -> PathBuf {
     let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join(name);
     let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(dir.join("resources")).unwrap();
     for (path, text) in REFRIGERATOR_ME.files().unwrap() {
-        let text = if path.ends_with(".ssd") {
-            edit(&text)
-        } else {
-            text
-        };
-        std::fs::write(dir.join(&path), text).unwrap();
+        std::fs::write(dir.join(&path), edit(&path, &text)).unwrap();
     }
     for c in REFRIGERATOR.components {
         let fmu = common::model(c.model).path();
         std::fs::copy(fmu, dir.join(format!("resources/{}.fmu", c.model))).unwrap();
     }
     dir
+}
+
+#[test]
+fn edited_parameter_sets_move_the_run_as_the_exact_solution_says() {
+    // One value in each component's .ssv: the heavier body, the stiffer
+    // grommets and the slower drive must each reach its FMU for the run to
+    // equal the exact solution of the edited parameters.
+    let edits = [
+        ("resources/compressor.ssv", "body.mass", "5.49", 9.0),
+        ("resources/housing.ssv", "grommet.kz", "150000", 450000.0),
+        ("resources/motor.ssv", "drive.nominalSpeed", "50", 30.0),
+    ];
+    let dir = edited_files("strong-edited", |path, text| {
+        let mut text = text.to_string();
+        for (file, name, old, new) in edits {
+            if path == file {
+                let at = text.find(&format!(r#"name="{name}""#)).unwrap();
+                let value = at + text[at..].find(&format!(r#"value="{old}""#)).unwrap();
+                text.replace_range(value..value + old.len() + 8, &format!(r#"value="{new}""#));
+            }
+        }
+        text
+    });
+    let mut params = presets::paper();
+    for (_, name, _, value) in edits {
+        params.set_named(name, value).unwrap();
+    }
+    let (h, stop) = (1e-3, 1.5);
+    let series = run(&dir, h, stop, Algorithm::GaussSeidel, &recorded());
+    let (_, exact) = fine_reference_of(&params, stop, h);
+    let (_, unedited) = fine_reference(stop, h);
+    let (mut worst, mut moved): (f64, f64) = (0.0, 0.0);
+    for (column, values) in series.columns.iter().enumerate() {
+        let peak = exact
+            .iter()
+            .map(|row| row[column].abs())
+            .fold(0.0, f64::max);
+        if peak == 0.0 {
+            continue;
+        }
+        for (n, value) in values.iter().enumerate() {
+            worst = worst.max((value - exact[n][column]).abs() / peak);
+            moved = moved.max((value - unedited[n][column]).abs() / peak);
+        }
+    }
+    assert!(worst < 1e-6, "worst error {worst:e} of the peak");
+    assert!(
+        moved > 0.1,
+        "the edits moved the run by only {moved:e} of the peak"
+    );
 }
 
 #[test]
