@@ -108,6 +108,16 @@ impl MeParts {
                 )));
             }
             if !info.new_discrete_states_needed {
+                if let Some(next) = info
+                    .next_event_time
+                    .filter(|next| next.is_nan() || *next <= t)
+                {
+                    // Time would not advance past it: refused, not looped on.
+                    return Err(MasterError::Experiment(format!(
+                        "after its event at t = {t} s the FMU gives its next time event at \
+                         t = {next} s, not later"
+                    )));
+                }
                 session.enter_continuous_time_mode()?;
                 self.next_event = info.next_event_time;
                 return Ok(());
