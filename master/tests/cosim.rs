@@ -128,28 +128,12 @@ fn plain_jacobi_converges_at_first_order_with_the_crank_rate_connected() {
 
 /// A copy of the package's files in a folder, with `edit` applied to its `.ssd`.
 fn edited_system(name: &str, edit: impl Fn(&str) -> String) -> PathBuf {
-    edited_files(name, |path, text| {
-        if path.ends_with(".ssd") {
-            edit(text)
-        } else {
-            text.to_string()
-        }
-    })
+    common::edited_system(&REFRIGERATOR, name, edit)
 }
 
 /// A copy of the package's files in a folder, each `(path, text)` through `edit`.
 fn edited_files(name: &str, edit: impl Fn(&str, &str) -> String) -> PathBuf {
-    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join(name);
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(dir.join("resources")).unwrap();
-    for (path, text) in REFRIGERATOR.files().unwrap() {
-        std::fs::write(dir.join(&path), edit(&path, &text)).unwrap();
-    }
-    for c in REFRIGERATOR.components {
-        let fmu = common::model(c.model).path();
-        std::fs::copy(fmu, dir.join(format!("resources/{}.fmu", c.model))).unwrap();
-    }
-    dir
+    common::edited_package(&REFRIGERATOR, name, edit)
 }
 
 fn refusal(dir: &Path) -> String {

@@ -194,28 +194,12 @@ fn the_strongly_coupled_pair_equals_compressor_in_shell() {
 
 /// The strongly coupled package's files in a folder, with `edit` applied to its `.ssd`.
 fn edited(name: &str, edit: impl Fn(&str) -> String) -> PathBuf {
-    edited_files(name, |path, text| {
-        if path.ends_with(".ssd") {
-            edit(text)
-        } else {
-            text.to_string()
-        }
-    })
+    common::edited_system(&REFRIGERATOR_ME, name, edit)
 }
 
 /// The strongly coupled package's files in a folder, each `(path, text)` through `edit`.
 fn edited_files(name: &str, edit: impl Fn(&str, &str) -> String) -> PathBuf {
-    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join(name);
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(dir.join("resources")).unwrap();
-    for (path, text) in REFRIGERATOR_ME.files().unwrap() {
-        std::fs::write(dir.join(&path), edit(&path, &text)).unwrap();
-    }
-    for c in REFRIGERATOR.components {
-        let fmu = common::model(c.model).path();
-        std::fs::copy(fmu, dir.join(format!("resources/{}.fmu", c.model))).unwrap();
-    }
-    dir
+    common::edited_package(&REFRIGERATOR_ME, name, edit)
 }
 
 #[test]

@@ -279,6 +279,41 @@ pub fn assert_committed(
     }
 }
 
+/// A copy of `layout`'s package files in the test folder `name`, each
+/// `(path, text)` through `edit`, with this test binary's FMUs.
+pub fn edited_package(
+    layout: &suspension_master::package::ssp::SystemLayout,
+    name: &str,
+    edit: impl Fn(&str, &str) -> String,
+) -> PathBuf {
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join(name);
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(dir.join("resources")).unwrap();
+    for (path, text) in layout.files().unwrap() {
+        std::fs::write(dir.join(&path), edit(&path, &text)).unwrap();
+    }
+    for c in layout.components {
+        let fmu = model(c.model).path();
+        std::fs::copy(fmu, dir.join(format!("resources/{}.fmu", c.model))).unwrap();
+    }
+    dir
+}
+
+/// [`edited_package`] with `edit` applied to the `.ssd` only.
+pub fn edited_system(
+    layout: &suspension_master::package::ssp::SystemLayout,
+    name: &str,
+    edit: impl Fn(&str) -> String,
+) -> PathBuf {
+    edited_package(layout, name, |path, text| {
+        if path.ends_with(".ssd") {
+            edit(text)
+        } else {
+            text.to_string()
+        }
+    })
+}
+
 /// The refrigerator system's `.ssd` with the compressor's shell input
 /// `shell.x` fed from its own displacement `cg.x` (a loop through a state)
 /// instead of the shell's.

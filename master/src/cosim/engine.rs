@@ -694,18 +694,11 @@ fn make_consistent(nodes: &mut [Node<'_>], plan: &Plan) -> Result<(), MasterErro
 /// `t`; `last_h` is the previous step (0 at the first).
 fn input_rates(nodes: &mut [Node<'_>], k: usize, h: f64, last_h: f64, extrapolate: bool) {
     let (node, sources) = with_sources(nodes, k);
-    let own = Outputs {
-        now: &node.now,
-        next: &node.next,
-        last: &node.last,
-        slopes: &node.slopes,
-        stepped: node.stepped,
-        serves_derivatives: node.serves_derivatives,
-    };
-    for (rate, feed) in node.rates.iter_mut().zip(&node.feeds) {
+    for i in 0..node.feeds.len() {
+        let feed = node.feeds[i];
         // A component may feed itself through a state output.
         let source = if feed.source == k {
-            own
+            Outputs::of(node)
         } else {
             Outputs::of(sources.get(feed.source))
         };
@@ -720,7 +713,7 @@ fn input_rates(nodes: &mut [Node<'_>], k: usize, h: f64, last_h: f64, extrapolat
         } else {
             None
         };
-        *rate = slope.map(|slope| feed.factor * slope);
+        node.rates[i] = slope.map(|slope| feed.factor * slope);
     }
 }
 
