@@ -334,7 +334,7 @@ impl DesignSet {
     /// Designs from a CSV file: a header of variable names, one design a row.
     pub fn from_csv(fmu: &Fmu, path: &Path) -> Result<DesignSet, MasterError> {
         let bad = |reason: String| MasterError::input(path, reason);
-        let bytes = std::fs::read(path).map_err(|e| bad(format!("cannot read: {e}")))?;
+        let bytes = crate::files::read_bounded(path, crate::files::DATA_LIMIT).map_err(bad)?;
         let identity = format!("csv {}", digest(&bytes));
         let mut reader = csv::Reader::from_reader(bytes.as_slice());
         let names: Vec<String> = reader

@@ -1,14 +1,18 @@
 //! The one error type of the master library. Every message is one line that
 //! names the value, the file or the FMU call at fault; none names a
-//! command-line option.
+//! command-line option. Text from files is printed with its control
+//! characters escaped, so a name with a newline or an escape sequence
+//! keeps the message one printable line.
 
 use std::path::PathBuf;
+
+use crate::files::{printable, quoted};
 
 /// Why the master refused or failed.
 #[derive(Debug, thiserror::Error)]
 pub enum MasterError {
     /// The file is not an FMU this master can load.
-    #[error("{}: {reason}", path.display())]
+    #[error("{}: {}", printable(&path.display().to_string()), printable(reason))]
     NotLoadable {
         /// The FMU file.
         path: PathBuf,
@@ -16,10 +20,10 @@ pub enum MasterError {
         reason: String,
     },
     /// A variable name, kind or value the FMU does not accept.
-    #[error("{0}")]
+    #[error("{}", printable(.0))]
     Variable(String),
     /// An FMU call failed; the message is the FMU's own where it logged one.
-    #[error("{message}")]
+    #[error("{}", printable(message))]
     Fmu {
         /// The instance name.
         instance: String,
@@ -29,7 +33,7 @@ pub enum MasterError {
         message: String,
     },
     /// A component of a co-simulated system failed or refused a call.
-    #[error("component '{component}': {source}")]
+    #[error("component {}: {source}", quoted(component))]
     Component {
         /// The component's name in the system.
         component: String,
@@ -37,16 +41,16 @@ pub enum MasterError {
         source: Box<MasterError>,
     },
     /// An experiment that cannot run (times, steps).
-    #[error("{0}")]
+    #[error("{}", printable(.0))]
     Experiment(String),
     /// Designs that cannot be generated or read.
-    #[error("{0}")]
+    #[error("{}", printable(.0))]
     Designs(String),
     /// Chunk files that do not merge into one sweep.
-    #[error("{0}")]
+    #[error("{}", printable(.0))]
     Merge(String),
     /// An input file that cannot be read.
-    #[error("{}: {reason}", path.display())]
+    #[error("{}: {}", printable(&path.display().to_string()), printable(reason))]
     Input {
         /// The file.
         path: PathBuf,
@@ -54,7 +58,7 @@ pub enum MasterError {
         reason: String,
     },
     /// A file that cannot be written.
-    #[error("cannot write {}: {source}", path.display())]
+    #[error("cannot write {}: {source}", printable(&path.display().to_string()))]
     Write {
         /// The file.
         path: PathBuf,

@@ -69,7 +69,9 @@ impl InputSeries {
     /// Reads `time,value` rows after a header from a CSV file.
     pub fn from_csv(fmu: &Fmu, name: &str, path: &Path) -> Result<InputSeries, MasterError> {
         let bad = |reason: String| MasterError::input(path, reason);
-        let mut reader = csv::Reader::from_path(path).map_err(|e| bad(e.to_string()))?;
+        let file = crate::files::open_regular(path).map_err(&bad)?;
+        let mut reader =
+            csv::Reader::from_reader(std::io::Read::take(file, crate::files::DATA_LIMIT));
         let (mut time, mut value) = (Vec::new(), Vec::new());
         for (row, record) in reader.records().enumerate() {
             let line = row + 2;

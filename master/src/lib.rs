@@ -9,6 +9,9 @@
 //! * [`designs`]: grids, Latin hypercubes and CSV designs, typed against the
 //!   FMU; [`pool`]: the one worker pool, an instance per worker reused through
 //!   `fmi2Reset`; [`sweep`]: metrics of many designs, chunks and merge;
+//! * [`files`]: the one layer every command reads its inputs and opens its
+//!   outputs through (regular files, bounded archives, whole XML documents,
+//!   outputs never over inputs, printable names);
 //! * [`optimize`]: the spring GA evaluated through the pool, with the library
 //!   or through an FMU; [`package`]: builds the FMU archive.
 //!
@@ -21,6 +24,7 @@ pub mod cosim;
 pub mod designs;
 pub mod error;
 pub mod experiment;
+pub mod files;
 pub mod importer;
 pub mod optimize;
 pub mod package;

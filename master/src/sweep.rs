@@ -355,8 +355,8 @@ struct ChunkFile {
 }
 
 fn read_chunk(path: &Path) -> Result<ChunkFile, MasterError> {
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| MasterError::input(path, format!("cannot read: {e}")))?;
+    let text = crate::files::read_text(path, crate::files::DATA_LIMIT)
+        .map_err(|e| MasterError::input(path, e))?;
     let mut lines = text.lines();
     let header = lines
         .next()

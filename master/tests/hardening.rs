@@ -197,19 +197,7 @@ fn no_command_writes_over_a_file_it_reads() {
     assert_eq!(bytes(&other), b"someone's file");
 
     let part = tmp("part.csv");
-    let out = suspension(&[
-        "sweep",
-        &fmu,
-        "--grid",
-        "spring.K=3000:4000:2",
-        "--stop",
-        "0.01",
-        "--chunk",
-        "0/1",
-        "-o",
-        part.to_str().unwrap(),
-    ]);
-    assert!(out.status.success());
+    cli::sweep_chunk(&fmu, &part);
     let before = bytes(&part);
     let line = fails(&[
         "merge",

@@ -2,12 +2,11 @@
 //! extracted, like an FMU) or a folder holding `SystemStructure.ssd`; reads
 //! the system, opens every component's FMU and reads the parameter sets.
 
-use std::io::Read;
 use std::path::{Path, PathBuf};
 
 use crate::cosim::ssd::SystemDescription;
 use crate::cosim::ssv::ParameterSet;
-use crate::importer::{check_entries, extract, ArchiveLimits};
+use crate::files::{check_entries, extract, open_regular, quoted, read_text, ArchiveLimits};
 use crate::{Fmu, MasterError};
 
 /// The `.ssd` at the root of every package.
@@ -33,10 +32,10 @@ impl SspPackage {
             path: path.to_path_buf(),
             reason,
         };
-        let (root, extracted) = if path.is_dir() {
+        let (root, extracted) = if std::fs::metadata(path).is_ok_and(|m| m.is_dir()) {
             (path.to_path_buf(), None)
         } else {
-            let file = std::fs::File::open(path).map_err(|e| fail(format!("cannot open: {e}")))?;
+            let file = open_regular(path).map_err(fail)?;
             let mut archive = zip::ZipArchive::new(file)
                 .map_err(|e| fail(format!("not an SSP package: not a zip archive ({e})")))?;
             let limits = ArchiveLimits::default();
@@ -54,7 +53,7 @@ impl SspPackage {
                 .map_err(|e| fail(format!("cannot extract: {e}")))?;
             (dir.path().to_path_buf(), Some(dir))
         };
-        let text = read_text(&root.join(SYSTEM_STRUCTURE)).map_err(fail)?;
+        let text = read_text(&root.join(SYSTEM_STRUCTURE), TEXT_LIMIT).map_err(fail)?;
         let system = SystemDescription::parse(&text)
             .map_err(|e| fail(format!("{SYSTEM_STRUCTURE}: {e}")))?;
         if system.components.is_empty() {
@@ -65,9 +64,10 @@ impl SspPackage {
         let mut fmus = Vec::with_capacity(system.components.len());
         for c in &system.components {
             let fmu_path = inside(&root, &c.source)
-                .map_err(|e| fail(format!("component '{}': {e}", c.name)))?;
+                .map_err(|e| fail(format!("component {}: {e}", quoted(&c.name))))?;
             fmus.push(
-                Fmu::open(&fmu_path).map_err(|e| fail(format!("component '{}': {e}", c.name)))?,
+                Fmu::open(&fmu_path)
+                    .map_err(|e| fail(format!("component {}: {e}", quoted(&c.name))))?,
             );
         }
         Ok(SspPackage {
@@ -83,9 +83,10 @@ impl SspPackage {
     pub fn parameter_set(&self, source: &str) -> Result<ParameterSet, MasterError> {
         let fail = |reason: String| MasterError::NotLoadable {
             path: self.path.clone(),
-            reason: format!("parameter set {source}: {reason}"),
+            reason: format!("parameter set {}: {reason}", quoted(source)),
         };
-        let text = read_text(&inside(&self.root, source).map_err(fail)?).map_err(fail)?;
+        let text =
+            read_text(&inside(&self.root, source).map_err(fail)?, TEXT_LIMIT).map_err(fail)?;
         ParameterSet::parse(&text).map_err(fail)
     }
 }
@@ -99,28 +100,17 @@ fn inside(root: &Path, relative: &str) -> Result<PathBuf, String> {
             .components()
             .any(|c| !matches!(c, std::path::Component::Normal(_)));
     if escapes || relative.contains("://") {
-        return Err(format!("'{relative}' is not a path inside the package"));
+        return Err(format!(
+            "{} is not a path inside the package",
+            quoted(relative)
+        ));
     }
     let full = root.join(path);
-    if !full.is_file() {
-        return Err(format!("'{relative}' is not in the package"));
+    if std::fs::symlink_metadata(&full).is_err() {
+        return Err(format!("{} is not in the package", quoted(relative)));
     }
     Ok(full)
 }
 
 /// Largest .ssd or .ssv read.
 const TEXT_LIMIT: u64 = 16 << 20;
-
-fn read_text(path: &Path) -> Result<String, String> {
-    let mut text = String::new();
-    std::fs::File::open(path)
-        .and_then(|f| f.take(TEXT_LIMIT + 1).read_to_string(&mut text))
-        .map_err(|e| format!("cannot read {}: {e}", path.display()))?;
-    if text.len() as u64 > TEXT_LIMIT {
-        return Err(format!(
-            "{} is larger than the limit of {TEXT_LIMIT} bytes",
-            path.display()
-        ));
-    }
-    Ok(text)
-}

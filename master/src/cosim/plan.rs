@@ -17,6 +17,7 @@
 use crate::cosim::ssd::{
     Connection, ConnectorKind, ConnectorType, Implementation, SystemDescription, Unit,
 };
+use crate::files::quoted;
 use crate::importer::description::{Causality, ValueKind};
 use crate::{Fmu, MasterError};
 
@@ -89,6 +90,29 @@ fn unit_of(
     }
 }
 
+/// Refuses a unit the .ssd defines under a name an FMU defines otherwise:
+/// one name, two units, and values would be converted by the wrong one.
+fn same_units(system: &SystemDescription, fmus: &[Fmu]) -> Result<(), String> {
+    for unit in &system.units {
+        for (component, fmu) in system.components.iter().zip(fmus) {
+            let Some(own) = fmu.info.units.iter().find(|u| u.name == unit.name) else {
+                continue;
+            };
+            if !unit.same_as(own) {
+                return Err(format!(
+                    "unit {} is {} in the .ssd but {} in the FMU of component {}: \
+                     define it as the FMU does or give it another name",
+                    quoted(&unit.name),
+                    unit.definition(),
+                    own.definition(),
+                    quoted(&component.name)
+                ));
+            }
+        }
+    }
+    Ok(())
+}
+
 /// `(factor, offset)` from `from` to `to`; an error names what is missing or incompatible.
 fn conversion(system: &SystemDescription, from: &str, to: &str) -> Result<(f64, f64), String> {
     if from == to {
@@ -110,6 +134,7 @@ fn conversion(system: &SystemDescription, from: &str, to: &str) -> Result<(f64, 
 impl Plan {
     /// Checks `system`'s connections against `fmus` (in component order).
     pub fn new(system: &SystemDescription, fmus: &[Fmu]) -> Result<Plan, MasterError> {
+        same_units(system, fmus).map_err(MasterError::Experiment)?;
         let names: Vec<String> = system.components.iter().map(|c| c.name.clone()).collect();
         for (k, name) in names.iter().enumerate() {
             if names[..k].contains(name) {

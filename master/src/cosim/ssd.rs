@@ -5,9 +5,12 @@
 //! (nested systems, system-level connectors, non-FMU components) is refused
 //! with the element's name.
 
+use crate::files::xml::Document;
 use quick_xml::events::Event;
-use quick_xml::Reader;
 
+pub use crate::importer::description::Unit;
+
+use crate::files::quoted;
 use crate::importer::description::{attributes, get};
 
 /// The kind of a connector (`ssd:Connector kind`).
@@ -127,19 +130,6 @@ pub struct Connection {
     pub transformation: Option<LinearTransformation>,
 }
 
-/// A unit definition (`ssc:Unit`): SI base-unit exponents and `factor`, `offset`.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Unit {
-    /// Its name.
-    pub name: String,
-    /// Exponents of kg, m, s, A, K, mol, cd, rad.
-    pub exponents: [i32; 8],
-    /// `value_SI = factor * value + offset`.
-    pub factor: f64,
-    /// See `factor`.
-    pub offset: f64,
-}
-
 /// The system of an `.ssd`.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct SystemDescription {
@@ -174,10 +164,10 @@ fn require(attrs: &[(String, String)], key: &str, element: &str) -> Result<Strin
 fn number(attrs: &[(String, String)], key: &str, default: f64) -> Result<f64, String> {
     match get(attrs, key) {
         None => Ok(default),
-        Some(text) => text
-            .trim()
-            .parse()
-            .map_err(|_| format!("{key} = '{text}' is not a number")),
+        Some(text) => match text.trim().parse::<f64>() {
+            Ok(v) if v.is_finite() => Ok(v),
+            _ => Err(format!("{key} = {} is not a finite number", quoted(&text))),
+        },
     }
 }
 
@@ -195,7 +185,7 @@ enum Scope {
 impl SystemDescription {
     /// Reads an `.ssd` document.
     pub fn parse(xml: &str) -> Result<SystemDescription, String> {
-        let mut reader = Reader::from_str(xml);
+        let mut document = Document::new(xml, "the .ssd");
         let mut system = SystemDescription::default();
         let mut scopes = vec![Scope::Root];
         let mut systems = 0;
@@ -204,9 +194,7 @@ impl SystemDescription {
         // step is read.
         let mut annotation = 0usize;
         loop {
-            let event = reader
-                .read_event()
-                .map_err(|e| format!("the .ssd is not well-formed XML: {e}"))?;
+            let event = document.next_event()?;
             let (e, empty) = match &event {
                 Event::Start(e) => (e.clone(), false),
                 Event::Empty(e) => (e.clone(), true),
@@ -237,8 +225,14 @@ impl SystemDescription {
             }
             if annotation > 0 {
                 if name.as_ref() == b"FixedStepAlgorithm" {
-                    system.default_step = Some(number(&attrs, "baseStepSize", f64::NAN)?)
-                        .filter(|h| h.is_finite() && *h > 0.0);
+                    let step = number(&attrs, "baseStepSize", f64::NAN)?;
+                    if !(step.is_finite() && step > 0.0) {
+                        return Err(format!(
+                            "the experiment's baseStepSize = {step} s must be a finite step \
+                             greater than 0"
+                        ));
+                    }
+                    system.default_step = Some(step);
                 }
                 continue;
             }
@@ -407,37 +401,39 @@ impl SystemDescription {
                     ))
                 }
                 (b"Unit", Scope::Root | Scope::System) => {
-                    system.units.push(Unit {
-                        name: require(&attrs, "name", "ssc:Unit")?,
-                        exponents: [0; 8],
-                        factor: 1.0,
-                        offset: 0.0,
-                    });
+                    system
+                        .units
+                        .push(Unit::named(require(&attrs, "name", "ssc:Unit")?));
                     opened = Some(Scope::Unit);
                 }
                 (b"BaseUnit", Scope::Unit) => {
                     if let Some(u) = system.units.last_mut() {
-                        for (k, key) in ["kg", "m", "s", "A", "K", "mol", "cd", "rad"]
-                            .iter()
-                            .enumerate()
-                        {
-                            u.exponents[k] = number(&attrs, key, 0.0)? as i32;
-                        }
-                        u.factor = number(&attrs, "factor", 1.0)?;
-                        u.offset = number(&attrs, "offset", 0.0)?;
+                        u.read_base(&attrs)?;
                     }
                 }
                 (b"DefaultExperiment", _) => {
                     let time = |key: &str| -> Result<Option<f64>, String> {
-                        get(&attrs, key)
-                            .map(|t| {
-                                t.trim()
-                                    .parse()
-                                    .map_err(|_| format!("{key} = '{t}' is not a number"))
-                            })
-                            .transpose()
+                        let Some(text) = get(&attrs, key) else {
+                            return Ok(None);
+                        };
+                        match text.trim().parse::<f64>() {
+                            Ok(t) if t.is_finite() => Ok(Some(t)),
+                            _ => Err(format!(
+                                "the experiment's {key} = {} is not a finite time in s",
+                                quoted(&text)
+                            )),
+                        }
                     };
-                    system.default_experiment = (time("startTime")?, time("stopTime")?);
+                    let (start, stop) = (time("startTime")?, time("stopTime")?);
+                    if let (Some(start), Some(stop)) = (start, stop) {
+                        if stop <= start {
+                            return Err(format!(
+                                "the experiment's stopTime = {stop} s must be later than its \
+                                 startTime = {start} s"
+                            ));
+                        }
+                    }
+                    system.default_experiment = (start, stop);
                 }
                 _ => {}
             }

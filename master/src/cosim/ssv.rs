@@ -1,7 +1,7 @@
 //! Reads an SSP 1.0 parameter set (`.ssv`): named values, each typed.
 
+use crate::files::xml::Document;
 use quick_xml::events::Event;
-use quick_xml::Reader;
 
 use crate::importer::description::{attributes, get};
 
@@ -32,14 +32,12 @@ pub struct ParameterSet {
 impl ParameterSet {
     /// Reads an `.ssv` document.
     pub fn parse(xml: &str) -> Result<ParameterSet, String> {
-        let mut reader = Reader::from_str(xml);
+        let mut document = Document::new(xml, "the .ssv");
         let mut set = ParameterSet::default();
         let mut current: Option<String> = None;
         let mut seen_root = false;
         loop {
-            let event = reader
-                .read_event()
-                .map_err(|e| format!("the .ssv is not well-formed XML: {e}"))?;
+            let event = document.next_event()?;
             let e = match &event {
                 Event::Start(e) | Event::Empty(e) => e.clone(),
                 Event::End(e) if e.local_name().as_ref() == b"Parameter" => {

@@ -4,8 +4,8 @@
 
 use std::fmt;
 
+use crate::files::xml::Document;
 use quick_xml::events::{BytesStart, Event};
-use quick_xml::Reader;
 
 use crate::MasterError;
 
@@ -182,6 +182,107 @@ pub struct ModelInfo {
     /// into `variables`) and the indices it depends on directly (`None`: no
     /// `dependencies` attribute, so it may depend on every input).
     pub output_dependencies: Vec<(usize, Option<Vec<usize>>)>,
+    /// `<UnitDefinitions>`.
+    pub units: Vec<Unit>,
+}
+
+/// The SI base units of a unit definition's exponents, in order.
+pub const BASE_UNITS: [&str; 8] = ["kg", "m", "s", "A", "K", "mol", "cd", "rad"];
+
+/// A unit definition (FMI 2.0 `Unit`, SSP `ssc:Unit`): SI base-unit
+/// exponents and `value_SI = factor * value + offset`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Unit {
+    /// Its name.
+    pub name: String,
+    /// Exponents of kg, m, s, A, K, mol, cd, rad.
+    pub exponents: [i32; 8],
+    /// `value_SI = factor * value + offset`.
+    pub factor: f64,
+    /// See `factor`.
+    pub offset: f64,
+}
+
+impl Unit {
+    /// The unit `name` before its base units are read: dimensionless, factor 1.
+    pub fn named(name: String) -> Unit {
+        Unit {
+            name,
+            exponents: [0; 8],
+            factor: 1.0,
+            offset: 0.0,
+        }
+    }
+
+    /// Reads a `BaseUnit` element's attributes: integer exponents, a finite
+    /// non-zero factor, a finite offset.
+    pub(crate) fn read_base(&mut self, attrs: &[(String, String)]) -> Result<(), String> {
+        let unit = crate::files::quoted(&self.name);
+        for (k, key) in BASE_UNITS.iter().enumerate() {
+            if let Some(text) = get(attrs, key) {
+                self.exponents[k] = text.trim().parse().map_err(|_| {
+                    format!(
+                        "unit {unit}: {key} = {} is not an integer exponent",
+                        crate::files::quoted(&text)
+                    )
+                })?;
+            }
+        }
+        let number = |key: &str, default: f64| -> Result<f64, String> {
+            let Some(text) = get(attrs, key) else {
+                return Ok(default);
+            };
+            match text.trim().parse::<f64>() {
+                Ok(v) if v.is_finite() => Ok(v),
+                _ => Err(format!(
+                    "unit {unit}: {key} = {} is not a finite number",
+                    crate::files::quoted(&text)
+                )),
+            }
+        };
+        self.factor = number("factor", 1.0)?;
+        self.offset = number("offset", 0.0)?;
+        if self.factor == 0.0 {
+            return Err(format!("unit {unit}: factor = 0 maps every value to one"));
+        }
+        Ok(())
+    }
+
+    /// Whether `other` is the same unit: the same exponents, factor and
+    /// offset to rounding.
+    pub fn same_as(&self, other: &Unit) -> bool {
+        let close = |a: f64, b: f64| (a - b).abs() <= 1e-12 * a.abs().max(b.abs()).max(1.0);
+        self.exponents == other.exponents
+            && close(self.factor, other.factor)
+            && close(self.offset, other.offset)
+    }
+
+    /// The definition for messages: `factor * kg m2 s-2 + offset`.
+    pub fn definition(&self) -> String {
+        let mut base: Vec<String> = BASE_UNITS
+            .iter()
+            .zip(self.exponents)
+            .filter(|(_, e)| *e != 0)
+            .map(|(name, e)| {
+                if e == 1 {
+                    name.to_string()
+                } else {
+                    format!("{name}{e}")
+                }
+            })
+            .collect();
+        if base.is_empty() {
+            base.push("1".to_string());
+        }
+        let mut text = base.join(" ");
+        if self.factor != 1.0 {
+            text = format!("{} {text}", self.factor);
+        }
+        if self.offset != 0.0 {
+            text = format!("{text} + {}", self.offset);
+        }
+        text
+    }
 }
 
 /// An element's attributes by local name (a namespace prefix dropped), values unescaped.
@@ -212,7 +313,7 @@ pub(crate) fn get(attrs: &[(String, String)], key: &str) -> Option<String> {
 impl ModelInfo {
     /// Reads a model description.
     pub fn parse(xml: &str) -> Result<ModelInfo, String> {
-        let mut reader = Reader::from_str(xml);
+        let mut document = Document::new(xml, "modelDescription.xml");
         let mut info = ModelInfo::default();
         let mut current: Option<VariableInfo> = None;
         let mut enumeration: Option<EnumerationInfo> = None;
@@ -222,9 +323,7 @@ impl ModelInfo {
         let mut in_outputs = false;
         let mut in_derivatives = false;
         loop {
-            let event = reader
-                .read_event()
-                .map_err(|e| format!("modelDescription.xml is not well-formed XML: {e}"))?;
+            let event = document.next_event()?;
             let (element, is_empty) = match &event {
                 Event::Start(e) => (Some(e.clone()), false),
                 Event::Empty(e) => (Some(e.clone()), true),
@@ -292,6 +391,15 @@ impl ModelInfo {
                 }
                 b"SimpleType" => {
                     simple_type = get(&attrs, "name");
+                }
+                b"Unit" => {
+                    let name = get(&attrs, "name").ok_or("a Unit has no name attribute")?;
+                    info.units.push(Unit::named(name));
+                }
+                b"BaseUnit" => {
+                    if let Some(unit) = info.units.last_mut() {
+                        unit.read_base(&attrs)?;
+                    }
                 }
                 b"Outputs" => in_outputs = !is_empty,
                 b"Derivatives" => in_derivatives = !is_empty,

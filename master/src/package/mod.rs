@@ -156,10 +156,10 @@ pub fn build_model_fmu(
     output: &Path,
 ) -> Result<usize, MasterError> {
     let model = model(identifier)?;
-    let binary = std::fs::read(library).map_err(|e| {
+    let binary = crate::files::read_bounded(library, crate::files::DATA_LIMIT).map_err(|e| {
         MasterError::input(
             library,
-            format!("cannot read the FMU library: {e} (build it with `cargo build --release`)"),
+            format!("{e} (build the FMU library with `cargo build --release`)"),
         )
     })?;
     check_library(library, &binary)?;

@@ -423,12 +423,10 @@ impl SystemLayout {
         }
         for c in self.components {
             let source = fmu_dir.join(format!("{}.fmu", c.model));
-            let bytes = std::fs::read(&source).map_err(|e| {
-                MasterError::input(
-                    &source,
-                    format!("cannot read the FMU ({e}): run scripts/build first"),
-                )
-            })?;
+            let bytes =
+                crate::files::read_bounded(&source, crate::files::DATA_LIMIT).map_err(|e| {
+                    MasterError::input(&source, format!("{e}: run scripts/build first"))
+                })?;
             // The FMUs are zips already: stored, not compressed again.
             let stored = options.compression_method(CompressionMethod::Stored);
             zip.start_file(format!("resources/{}.fmu", c.model), stored)

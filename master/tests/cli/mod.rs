@@ -47,3 +47,19 @@ pub fn tmp(name: &str) -> PathBuf {
 pub fn p(path: &Path) -> &str {
     path.to_str().unwrap()
 }
+
+/// Writes the one chunk of a small sweep of `fmu` to `path` (a file `merge` takes).
+pub fn sweep_chunk(fmu: &str, path: &Path) {
+    ok(&[
+        "sweep",
+        fmu,
+        "--grid",
+        "spring.K=3000:4000:2",
+        "--stop",
+        "0.01",
+        "--chunk",
+        "0/1",
+        "-o",
+        p(path),
+    ]);
+}

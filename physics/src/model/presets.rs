@@ -49,12 +49,45 @@ fn syntax_error(source: &str, e: &toml::de::Error) -> String {
     }
 }
 
-/// Loads a built-in preset by name, or a preset TOML file by path.
+/// Largest preset file read [bytes].
+pub const FILE_LIMIT: u64 = 1 << 20;
+
+/// A reader of preset files: the text of the file at a path, or why not.
+pub type FileReader<'a> = &'a dyn Fn(&std::path::Path) -> Result<String, String>;
+
+/// Loads a built-in preset by name, or a preset TOML file by path (a
+/// regular file of at most [`FILE_LIMIT`] bytes).
 pub fn load(name_or_path: &str) -> Result<Parameters, ModelError> {
-    load_depth(name_or_path, 0)
+    load_with(name_or_path, &read_regular)
 }
 
-fn load_depth(name_or_path: &str, depth: usize) -> Result<Parameters, ModelError> {
+/// [`load`] with the preset files (the preset and its bases) read by `read`.
+pub fn load_with(name_or_path: &str, read: FileReader<'_>) -> Result<Parameters, ModelError> {
+    load_depth(name_or_path, 0, read)
+}
+
+/// The text of `path` when it is a regular file of at most [`FILE_LIMIT`] bytes.
+fn read_regular(path: &std::path::Path) -> Result<String, String> {
+    use std::io::Read;
+    let meta = std::fs::metadata(path).map_err(|e| e.to_string())?;
+    if !meta.is_file() {
+        return Err("not a regular file".to_string());
+    }
+    let mut text = String::new();
+    std::fs::File::open(path)
+        .and_then(|f| f.take(FILE_LIMIT + 1).read_to_string(&mut text))
+        .map_err(|e| e.to_string())?;
+    if text.len() as u64 > FILE_LIMIT {
+        return Err(format!("larger than the limit of {FILE_LIMIT} bytes"));
+    }
+    Ok(text)
+}
+
+fn load_depth(
+    name_or_path: &str,
+    depth: usize,
+    read: FileReader<'_>,
+) -> Result<Parameters, ModelError> {
     let error = |reason: String| ModelError::Preset {
         preset: name_or_path.to_string(),
         reason,
@@ -66,7 +99,7 @@ fn load_depth(name_or_path: &str, depth: usize) -> Result<Parameters, ModelError
     let source = match text(name_or_path) {
         Some(t) => t,
         None => {
-            owned = std::fs::read_to_string(name_or_path).map_err(|e| {
+            owned = read(std::path::Path::new(name_or_path)).map_err(|e| {
                 let names: Vec<&str> = BUILT_IN.iter().map(|(n, _)| *n).collect();
                 error(format!(
                     "not a built-in preset ({}) and not a readable file: {e}",
@@ -86,7 +119,7 @@ fn load_depth(name_or_path: &str, depth: usize) -> Result<Parameters, ModelError
         }
     }
     let mut params = match document.get("base") {
-        Some(toml::Value::String(base)) => load_depth(base, depth + 1)?,
+        Some(toml::Value::String(base)) => load_depth(base, depth + 1, read)?,
         Some(other) => return Err(error(format!("base = {other} must be a preset name"))),
         None => Parameters::unfilled(),
     };

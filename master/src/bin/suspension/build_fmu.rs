@@ -5,7 +5,7 @@ use std::path::PathBuf;
 
 use suspension_master::package;
 
-use crate::files::{refuse_input_overwrite, write_text};
+use crate::files::{outputs, write_text};
 use crate::CliResult;
 
 /// Options of `suspension build-fmu`.
@@ -39,10 +39,13 @@ pub fn run(args: &Args) -> CliResult<()> {
         .output
         .clone()
         .unwrap_or_else(|| PathBuf::from(format!("fmu/{}.fmu", model.identifier)));
-    refuse_input_overwrite(&output, &[&library])?;
+    let layer = outputs(
+        &[&library],
+        &[Some(output.as_path()), args.write_description.as_deref()],
+    )?;
     let size = package::build_model_fmu(model.identifier, &library, &output)?;
     if let Some(path) = &args.write_description {
-        write_text(path, model.description)?;
+        write_text(&layer, path, model.description)?;
     }
     println!("wrote {} ({size} bytes)", output.display());
     Ok(())

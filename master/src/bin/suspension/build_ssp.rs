@@ -5,7 +5,7 @@ use std::path::PathBuf;
 
 use suspension_master::package::ssp::{REFRIGERATOR, REFRIGERATOR_ME};
 
-use crate::files::write_text;
+use crate::files::{outputs, write_text};
 use crate::CliResult;
 
 /// Options of `suspension build-ssp`.
@@ -34,11 +34,20 @@ pub fn run(args: &Args) -> CliResult<()> {
     } else {
         REFRIGERATOR
     };
+    let files = match &args.write_files {
+        Some(dir) => layout
+            .files()?
+            .into_iter()
+            .map(|(path, text)| (dir.join(path), text))
+            .collect(),
+        None => Vec::new(),
+    };
+    let mut written: Vec<Option<&std::path::Path>> = vec![Some(args.output.as_path())];
+    written.extend(files.iter().map(|(path, _)| Some(path.as_path())));
+    let layer = outputs(&[&args.fmu_dir], &written)?;
     let size = layout.build(&args.fmu_dir, &args.output)?;
-    if let Some(dir) = &args.write_files {
-        for (path, text) in layout.files()? {
-            write_text(&dir.join(path), &text)?;
-        }
+    for (path, text) in &files {
+        write_text(&layer, path, text)?;
     }
     println!("wrote {} ({size} bytes)", args.output.display());
     Ok(())

@@ -52,6 +52,10 @@ pub struct Args {
 
 /// Runs `suspension cosim`.
 pub fn run(args: &Args) -> CliResult<()> {
+    let layer = crate::files::outputs(
+        &[&args.system],
+        &[args.output.as_deref(), args.plot.as_deref()],
+    )?;
     let package = SspPackage::open(&args.system)?;
     let system = &package.system;
     let record: Vec<String> = match &args.record {
@@ -86,10 +90,7 @@ pub fn run(args: &Args) -> CliResult<()> {
         record,
         tolerance: args.tolerance,
     };
-    if let Some(path) = &args.output {
-        crate::files::refuse_input_overwrite(path, &[&args.system])?;
-    }
-    let writer = crate::files::output_writer(args.output.as_deref())?;
+    let writer = crate::files::output_writer(&layer, args.output.as_deref())?;
     let mut observer = CsvObserver::new(writer, PLOT_POINTS);
     // A bar for runs of 20000 steps or more, made at the first step the
     // master reports (it knows the number of steps).
@@ -98,8 +99,7 @@ pub fn run(args: &Args) -> CliResult<()> {
         if total < 20_000 {
             return;
         }
-        let bar = progress
-            .get_or_insert_with(|| bar(total, "{bar:40} {percent:>3}% {elapsed} (eta {eta})"));
+        let bar = progress.get_or_insert_with(|| bar(total, crate::progress::STEPS_TEMPLATE));
         bar.set_position(done);
         if done == total {
             bar.finish_and_clear();

@@ -33,8 +33,12 @@ pub struct Args {
 
 /// Runs `suspension cosim-study`.
 pub fn run(args: &Args) -> CliResult<()> {
+    let layer = crate::files::outputs(
+        &[&args.system],
+        &[args.reference_csv.as_deref(), args.plot.as_deref()],
+    )?;
     if let Some(path) = &args.reference_csv {
-        return write_reference(path, args.step);
+        return write_reference(&layer, path, args.step);
     }
     let package = SspPackage::open(&args.system)?;
     let results = study(&package, &presets::paper())?;
@@ -86,7 +90,11 @@ pub fn run(args: &Args) -> CliResult<()> {
 }
 
 /// The reference at the points of step `h` through the study's stop time, as CSV.
-fn write_reference(path: &std::path::Path, h: f64) -> CliResult<()> {
+fn write_reference(
+    layer: &suspension_master::files::Outputs,
+    path: &std::path::Path,
+    h: f64,
+) -> CliResult<()> {
     let params = presets::paper();
     let windows = windows(&compressor_physics::model::DriveCycle::new(&params));
     // Computed at the study's finest step (its exact fine steps), sampled at h.
@@ -101,5 +109,5 @@ fn write_reference(path: &std::path::Path, h: f64) -> CliResult<()> {
     for (t, r) in time.iter().zip(&rows).step_by(every as usize) {
         text += &csv_row(*t, r);
     }
-    crate::files::write_text(path, &text)
+    crate::files::write_text(layer, path, &text)
 }

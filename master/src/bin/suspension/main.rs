@@ -146,7 +146,8 @@ fn main() -> ExitCode {
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(message) => {
-            eprintln!("error: {message}");
+            // One printable line, whatever text from a file the message holds.
+            eprintln!("error: {}", suspension_master::files::printable(&message.0));
             ExitCode::FAILURE
         }
     }

@@ -104,12 +104,27 @@ fn peak_in(peaks: &[Peak], lo: f64, hi: f64) -> f64 {
 
 const RMS: [&str; 4] = ["rms.x", "rms.y", "rms.z", "rms.objective"];
 
+/// The files `suspension paper` writes into its folder.
+const REPORT_FILES: [&str; 7] = [
+    "report.md",
+    "table2-spectra.svg",
+    "fig11-initial.svg",
+    "fig11-optimum.svg",
+    "system-cabinet.svg",
+    "system-cabinet-spectrum.svg",
+    "system-transients.svg",
+];
+
 /// Runs `suspension paper`.
 pub fn run(args: &Args) -> CliResult<()> {
     let optimum_design = table5::OPTIMUM.assignments();
     let optimum_design: Vec<&str> = optimum_design.iter().map(String::as_str).collect();
     let initial_design = table5::INITIAL.assignments();
     let initial_design: Vec<&str> = initial_design.iter().map(String::as_str).collect();
+    // Every file the report writes, checked before the first run.
+    let written: Vec<PathBuf> = REPORT_FILES.iter().map(|f| args.out.join(f)).collect();
+    let declared: Vec<Option<&Path>> = written.iter().map(|p| Some(p.as_path())).collect();
+    let layer = crate::files::outputs(&[&args.fmu, &args.system, &args.strong_system], &declared)?;
     ensure_fmu(&args.fmu)?;
     let fmu = Fmu::open(&args.fmu)?;
     let mut rows = Vec::new();
@@ -368,7 +383,7 @@ pub fn run(args: &Args) -> CliResult<()> {
     let _ = writeln!(md, "* **The Table 6 initial RMS** agree by construction: three unknowns (piston mass, unbalance, sensor offset) were fitted to those three numbers. That is a calibration, not a validation.\n");
     let _ = writeln!(md, "## Plots\n\n![Table 2 spectra](table2-spectra.svg)\n\n![Fig. 11 initial](fig11-initial.svg)\n\n![Fig. 11 optimum](fig11-optimum.svg)");
     md += &crate::paper_system::section(&args.system, &args.strong_system, &args.out)?;
-    write_text(&args.out.join("report.md"), &md)?;
+    write_text(&layer, &args.out.join("report.md"), &md)?;
     println!("\nwrote {}", args.out.join("report.md").display());
     Ok(())
 }

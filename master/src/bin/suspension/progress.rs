@@ -4,6 +4,9 @@ use indicatif::{ProgressBar, ProgressStyle};
 use suspension_master::importer::Session;
 use suspension_master::{MasterError, Recorder};
 
+/// The bar of a run of steps: how far, how long so far and the estimated time left.
+pub const STEPS_TEMPLATE: &str = "{bar:40} {percent:>3}% {elapsed} (eta {eta})";
+
 /// A bar of `len` items with `template`, or none for short work.
 pub fn bar(len: u64, template: &str) -> ProgressBar {
     let bar = ProgressBar::new(len);
@@ -35,7 +38,7 @@ impl<'r> Progress<'r> {
 impl Recorder for Progress<'_> {
     fn begin(&mut self, steps: u64) -> Result<(), MasterError> {
         if steps >= 200_000 {
-            self.bar = Some(bar(steps, "{bar:40} {percent:>3}% {elapsed} (eta {eta})"));
+            self.bar = Some(bar(steps, STEPS_TEMPLATE));
         }
         self.inner.begin(steps)
     }

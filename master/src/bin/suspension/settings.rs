@@ -1,6 +1,7 @@
 //! Parameter sets from the command line: a preset, then `--set NAME=VALUE`.
 
 use compressor_physics::model::{presets, ModelError, Param, Parameters};
+use suspension_master::files::read_text;
 
 /// Options shared by every command that takes a parameter set.
 #[derive(clap::Args, Debug, Clone)]
@@ -15,10 +16,17 @@ pub struct ParameterArgs {
 }
 
 impl ParameterArgs {
+    /// The preset file, when the preset is one (not a built-in name).
+    pub fn preset_file(&self) -> Option<&std::path::Path> {
+        let path = std::path::Path::new(&self.preset);
+        path.exists().then_some(path)
+    }
+
     /// The preset with the overrides applied. An override of a parameter that
     /// the chosen modes ignore is refused, so that no given value is lost.
     pub fn parameters(&self) -> Result<Parameters, String> {
-        let mut params = presets::load(&self.preset).map_err(|e| e.to_string())?;
+        let read = |path: &std::path::Path| read_text(path, presets::FILE_LIMIT);
+        let mut params = presets::load_with(&self.preset, &read).map_err(|e| e.to_string())?;
         let mut given = Vec::new();
         for item in &self.sets {
             let (name, value) = item

@@ -1,6 +1,6 @@
 //! `suspension simulate`: one run of an FMU, streamed as CSV and plotted.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use suspension_master::experiment::{CsvRecorder, Outputs};
 use suspension_master::importer::session::assignment;
@@ -77,6 +77,14 @@ impl RunArgs {
             .collect::<CliResult<_>>()?;
         Ok(e)
     }
+
+    /// The files of the `--input` series.
+    pub fn input_files(&self) -> Vec<&Path> {
+        self.inputs
+            .iter()
+            .filter_map(|item| item.split_once('=').map(|(_, file)| Path::new(file)))
+            .collect()
+    }
 }
 
 /// The outputs named in `selection` (comma separated), or all outputs.
@@ -119,11 +127,12 @@ pub fn run(args: &Args) -> CliResult<()> {
     let fmu = Fmu::open(&args.run.fmu)?;
     let outputs = outputs(&fmu, args.outputs.as_deref(), "--outputs")?;
     let experiment = args.run.experiment(&fmu)?;
-    if let Some(path) = &args.output {
-        crate::files::refuse_input_overwrite(path, &[&args.run.fmu])?;
-    }
+    let series_files = args.run.input_files();
+    let mut inputs: Vec<&Path> = vec![&args.run.fmu];
+    inputs.extend(series_files.iter().copied());
+    let layer = crate::files::outputs(&inputs, &[args.output.as_deref(), args.plot.as_deref()])?;
     let keep = args.plot.as_ref().map(|_| PLOT_POINTS);
-    let writer = crate::files::output_writer(args.output.as_deref())?;
+    let writer = crate::files::output_writer(&layer, args.output.as_deref())?;
     let mut recorder = CsvRecorder::new(outputs, writer, keep);
     let mut session = Session::new(&fmu, "simulate")?;
     let outcome = run_experiment(&mut session, &experiment, &mut Progress::new(&mut recorder));

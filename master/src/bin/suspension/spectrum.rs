@@ -139,6 +139,9 @@ pub fn run(args: &Args) -> CliResult<()> {
     if !(args.threshold >= 0.0 && args.threshold < 1.0) {
         return Err(format!("--threshold {}: must be in [0, 1)", args.threshold).into());
     }
+    let mut inputs = vec![args.run.fmu.as_path()];
+    inputs.extend(args.run.input_files());
+    let layer = crate::files::outputs(&inputs, &[args.output.as_deref(), args.plot.as_deref()])?;
     let fmu = Fmu::open(&args.run.fmu)?;
     let outputs = outputs(&fmu, Some(&args.signals), "--signals")?;
     let names = outputs.names.clone();
@@ -170,7 +173,7 @@ pub fn run(args: &Args) -> CliResult<()> {
         }
     }
     if let Some(path) = &args.output {
-        write_text(path, &spectra_csv(&names, &spectra))?;
+        write_text(&layer, path, &spectra_csv(&names, &spectra))?;
     }
     if let Some(path) = &args.plot {
         let nyquist = 0.5 / spec.step;

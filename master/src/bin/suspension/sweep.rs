@@ -10,7 +10,7 @@ use suspension_master::sweep::{
 };
 use suspension_master::{pool, Fmu};
 
-use crate::files::{refuse_input_overwrite, write_text};
+use crate::files::{output_writer, outputs, write_text};
 use crate::plot::{charts, heat_map, Chart, Curve, HeatMap};
 use crate::progress::bar;
 use crate::simulate::RunArgs;
@@ -130,6 +130,10 @@ pub fn run(args: &Args) -> CliResult<()> {
             return Err(format!("--from {from}: must be a finite time").into());
         }
     }
+    let mut inputs = vec![args.run.fmu.as_path()];
+    inputs.extend(args.designs.as_deref());
+    inputs.extend(args.run.input_files());
+    let layer = outputs(&inputs, &[args.output.as_deref(), args.plot.as_deref()])?;
     let fmu = Fmu::open(&args.run.fmu)?;
     let designs = design_set(args, &fmu)?;
     let experiment = args.run.experiment(&fmu)?;
@@ -138,11 +142,6 @@ pub fn run(args: &Args) -> CliResult<()> {
         None => Chunk::WHOLE,
     };
     let range = chunk.range(designs.len());
-    if let Some(path) = &args.output {
-        let mut inputs = vec![args.run.fmu.as_path()];
-        inputs.extend(args.designs.as_deref());
-        refuse_input_overwrite(path, &inputs)?;
-    }
     let from = args.from.unwrap_or(experiment.start);
     if from < experiment.start || from >= experiment.stop {
         return Err(format!(
@@ -165,18 +164,7 @@ pub fn run(args: &Args) -> CliResult<()> {
         from,
         threads: pool::threads(args.threads).map_err(|e| format!("--threads {e}"))?,
     };
-    let writer: Box<dyn Write> = match &args.output {
-        Some(path) => {
-            if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
-                std::fs::create_dir_all(dir)
-                    .map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
-            }
-            let file = std::fs::File::create(path)
-                .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
-            Box::new(std::io::BufWriter::new(file))
-        }
-        None => Box::new(std::io::BufWriter::new(std::io::stdout().lock())),
-    };
+    let writer: Box<dyn Write> = output_writer(&layer, args.output.as_deref())?;
     let io = |e: std::io::Error| format!("cannot write the results: {e}");
     let trailer = args.chunk.as_ref().map(|_| ChunkTrailer {
         sweep: sweep.fingerprint(),
@@ -184,8 +172,12 @@ pub fn run(args: &Args) -> CliResult<()> {
         designs: range.clone(),
     });
     let mut results = ResultsWriter::new(writer, &designs, trailer).map_err(io)?;
-    let progress =
-        (range.len() >= 4).then(|| bar(range.len() as u64, "{bar:40} {pos}/{len} designs"));
+    let progress = (range.len() >= 4).then(|| {
+        bar(
+            range.len() as u64,
+            "{bar:40} {pos}/{len} designs {elapsed} (eta {eta})",
+        )
+    });
     // Only a plot needs a metric per design in memory.
     let mut plotted: Vec<f64> = Vec::new();
     let mut write_failure = None;
@@ -288,13 +280,11 @@ pub struct MergeArgs {
 
 /// Runs `suspension merge`: the chunks of a sweep joined in design order.
 pub fn merge(args: &MergeArgs) -> CliResult<()> {
+    let inputs: Vec<&std::path::Path> = args.files.iter().map(PathBuf::as_path).collect();
+    let layer = outputs(&inputs, &[args.output.as_deref()])?;
     let out = merge_chunks(&args.files)?;
     match &args.output {
-        Some(path) => {
-            let inputs: Vec<&std::path::Path> = args.files.iter().map(PathBuf::as_path).collect();
-            refuse_input_overwrite(path, &inputs)?;
-            write_text(path, &out)
-        }
+        Some(path) => write_text(&layer, path, &out),
         None => {
             print!("{out}");
             Ok(())

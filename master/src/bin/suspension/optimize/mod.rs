@@ -298,7 +298,7 @@ pub fn optimise(args: &Args, show_progress: bool) -> CliResult<(Problem, Outcome
     let progress = show_progress.then(|| {
         bar(
             settings.generations as u64,
-            "generation {pos}/{len} {bar:30} {msg}",
+            "generation {pos}/{len} {bar:30} {elapsed} (eta {eta}) {msg}",
         )
     });
     let fmu = match &args.through_fmu {
@@ -403,6 +403,16 @@ fn show(v: &DesignVariable, x: f64) -> String {
 
 /// Runs `suspension optimize`.
 pub fn run(args: &Args) -> CliResult<()> {
+    let mut inputs: Vec<&std::path::Path> = args.parameters.preset_file().into_iter().collect();
+    inputs.extend(args.through_fmu.as_deref());
+    let layer = crate::files::outputs(
+        &inputs,
+        &[
+            args.history.as_deref(),
+            args.plot.as_deref(),
+            args.front.as_deref(),
+        ],
+    )?;
     let started = Instant::now();
     let (problem, outcome) = optimise(args, !args.json)?;
     let seconds = started.elapsed().as_secs_f64();
@@ -414,7 +424,7 @@ pub fn run(args: &Args) -> CliResult<()> {
                 g.number, g.best, g.mean, g.feasible, g.least_violation
             );
         }
-        write_text(path, &csv)?;
+        write_text(&layer, path, &csv)?;
     }
     if let Some(path) = &args.plot {
         let x: Vec<f64> = outcome.history.iter().map(|g| g.number as f64).collect();
@@ -463,7 +473,7 @@ pub fn run(args: &Args) -> CliResult<()> {
             );
         }
         match &args.front {
-            Some(path) => write_text(path, &csv)?,
+            Some(path) => write_text(&layer, path, &csv)?,
             None => print!("{csv}"),
         }
     }
