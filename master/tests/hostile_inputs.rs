@@ -337,3 +337,29 @@ fn no_output_is_an_input_in_disguise() {
         String::from_utf8_lossy(&out.stderr)
     );
 }
+
+#[test]
+fn a_failed_run_removes_only_the_file_it_made() {
+    use std::os::unix::fs::FileTypeExt;
+    let package = package();
+    // The run fails after its output is open (the recorded name is checked
+    // by the run): a cut-short file goes; the null device stays (it was
+    // once removed here).
+    let made = tmp("hostile-cut-short.csv");
+    for output in [p(&made), "/dev/null"] {
+        let line = fails(&[
+            "cosim",
+            p(&package),
+            "--stop",
+            "0.01",
+            "--record",
+            "compressor.nothing",
+            "-o",
+            output,
+        ]);
+        assert!(line.contains("nothing"), "{line}");
+    }
+    assert!(!made.exists());
+    let null = std::fs::metadata("/dev/null").unwrap();
+    assert!(null.file_type().is_char_device(), "/dev/null is gone");
+}

@@ -35,6 +35,9 @@ struct Input {
 pub struct Outputs {
     inputs: Vec<Input>,
     declared: Vec<(PathBuf, PathBuf)>,
+    /// The regular files [`Outputs::create`] made, the only ones
+    /// [`Outputs::discard`] removes.
+    created: std::sync::Mutex<Vec<Identity>>,
 }
 
 impl Outputs {
@@ -55,6 +58,7 @@ impl Outputs {
         Outputs {
             inputs,
             declared: Vec::new(),
+            created: std::sync::Mutex::new(Vec::new()),
         }
     }
 
@@ -121,9 +125,30 @@ impl Outputs {
             std::fs::create_dir_all(dir)
                 .map_err(|e| format!("cannot create {}: {e}", shown(dir)))?;
         }
-        File::create(output)
-            .map(BufWriter::new)
-            .map_err(|e| format!("cannot write {}: {e}", shown(output)))
+        let file =
+            File::create(output).map_err(|e| format!("cannot write {}: {e}", shown(output)))?;
+        if let Some(meta) = file.metadata().ok().filter(|m| m.is_file()) {
+            if let Ok(mut created) = self.created.lock() {
+                created.push((meta.dev(), meta.ino()));
+            }
+        }
+        Ok(BufWriter::new(file))
+    }
+
+    /// Removes `output` when it is a regular file that [`Outputs::create`]
+    /// made (a run cut short must not leave a file that looks like a
+    /// result); the null device, a link or anyone else's file stays.
+    pub fn discard(&self, output: &Path) {
+        let Ok(meta) = std::fs::symlink_metadata(output) else {
+            return;
+        };
+        let made = self
+            .created
+            .lock()
+            .is_ok_and(|c| c.contains(&(meta.dev(), meta.ino())));
+        if meta.is_file() && made {
+            let _ = std::fs::remove_file(output);
+        }
     }
 
     /// Writes `bytes` to `output` (and its folder) after [`Outputs::check`].
@@ -224,6 +249,14 @@ mod tests {
         let err = outputs.check(Path::new("/dev/zero")).unwrap_err();
         assert!(err.contains("a device, not a regular file"), "{err}");
         assert!(outputs.check(Path::new("/dev/null")).is_ok());
+        // Only what the layer created is discarded: never the null device.
+        drop(outputs.create(Path::new("/dev/null")).unwrap());
+        outputs.discard(Path::new("/dev/null"));
+        assert!(std::fs::metadata("/dev/null").is_ok_and(|m| !m.is_file()));
+        let made = dir.path().join("made.csv");
+        drop(outputs.create(&made).unwrap());
+        outputs.discard(&made);
+        assert!(!made.exists());
         let err = outputs.check(dir.path()).unwrap_err();
         assert!(err.contains("a folder"), "{err}");
     }

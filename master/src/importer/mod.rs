@@ -9,7 +9,9 @@ mod ffi;
 mod lenient;
 pub mod session;
 
+use std::os::unix::fs::MetadataExt;
 use std::path::{Path, PathBuf};
+use std::sync::{Arc, Mutex, Weak};
 
 use fmi::fmi2::import::Fmi2Import;
 use fmi::traits::FmiImport;
@@ -31,8 +33,9 @@ pub struct Fmu {
     /// The Co-Simulation model identifier (the library's name), or the
     /// Model Exchange one for an FMU without Co-Simulation.
     pub identifier: String,
-    /// The `fmi` crate's import (owns the extraction directory).
-    pub import: Fmi2Import,
+    /// The `fmi` crate's import (owns the extraction directory), shared by
+    /// every [`Fmu`] opened from the same file while one is open.
+    pub import: Arc<Fmi2Import>,
 }
 
 impl Fmu {
@@ -49,6 +52,7 @@ impl Fmu {
             reason,
         };
         let file = open_regular(path).map_err(fail)?;
+        let key = file.metadata().ok().map(|m| FileKey::of(&m));
         let mut archive = zip::ZipArchive::new(file)
             .map_err(|e| fail(format!("not an FMU: not a zip archive ({e})")))?;
         check_entries(&mut archive, limits, "modelDescription.xml").map_err(fail)?;
@@ -86,15 +90,24 @@ impl Fmu {
                 return Err(fail(format!("no binary for linux64 ({binary})")));
             }
         }
-        let dir = tempfile::Builder::new()
-            .prefix("suspension-fmu")
-            .tempdir()
-            .map_err(|e| fail(format!("cannot create a temporary directory: {e}")))?;
-        extract(&mut archive, dir.path(), limits)
-            .map_err(|e| fail(format!("cannot extract: {e}")))?;
         let patched = lenient::for_fmi_crate(&xml).map_err(fail)?;
-        let import = <Fmi2Import as FmiImport>::new(dir, &patched)
-            .map_err(|e| fail(format!("the fmi crate cannot read it: {e}")))?;
+        let import = match shared_extraction(key) {
+            Some(import) => import,
+            None => {
+                let dir = tempfile::Builder::new()
+                    .prefix("suspension-fmu")
+                    .tempdir()
+                    .map_err(|e| fail(format!("cannot create a temporary directory: {e}")))?;
+                extract(&mut archive, dir.path(), limits)
+                    .map_err(|e| fail(format!("cannot extract: {e}")))?;
+                let import = Arc::new(
+                    <Fmi2Import as FmiImport>::new(dir, &patched)
+                        .map_err(|e| fail(format!("the fmi crate cannot read it: {e}")))?,
+                );
+                share_extraction(key, &import);
+                import
+            }
+        };
         Ok(Fmu {
             path: path.to_path_buf(),
             info,
@@ -111,5 +124,50 @@ impl Fmu {
     /// The value reference of the variable named `name`.
     pub fn value_reference(&self, name: &str) -> Result<u32, MasterError> {
         self.variable(name).map(|v| v.value_reference)
+    }
+}
+
+/// What identifies an FMU file's content while it is open: device, inode,
+/// size and modification time.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+struct FileKey {
+    device: u64,
+    inode: u64,
+    size: u64,
+    modified: (i64, i64),
+}
+
+impl FileKey {
+    fn of(meta: &std::fs::Metadata) -> FileKey {
+        FileKey {
+            device: meta.dev(),
+            inode: meta.ino(),
+            size: meta.size(),
+            modified: (meta.mtime(), meta.mtime_nsec()),
+        }
+    }
+}
+
+/// The extractions of the FMUs open now, by file: opening an FMU again
+/// while it is open (a study, a sweep, a package that names one FMU twice)
+/// neither inflates it again nor loads a second copy of its library, as
+/// two sessions of one [`Fmu`] share it.
+static EXTRACTIONS: Mutex<Vec<(FileKey, Weak<Fmi2Import>)>> = Mutex::new(Vec::new());
+
+/// The extraction of the file `key` when an open [`Fmu`] holds it.
+fn shared_extraction(key: Option<FileKey>) -> Option<Arc<Fmi2Import>> {
+    let key = key?;
+    let mut opened = EXTRACTIONS.lock().ok()?;
+    opened.retain(|(_, import)| import.strong_count() > 0);
+    opened
+        .iter()
+        .find(|(k, _)| *k == key)
+        .and_then(|(_, import)| import.upgrade())
+}
+
+/// Offers `import`, extracted from the file `key`, to later opens.
+fn share_extraction(key: Option<FileKey>, import: &Arc<Fmi2Import>) {
+    if let (Some(key), Ok(mut opened)) = (key, EXTRACTIONS.lock()) {
+        opened.push((key, Arc::downgrade(import)));
     }
 }

@@ -111,7 +111,7 @@ pub fn run(args: &Args) -> CliResult<()> {
     if let Err(e) = outcome {
         if let Some(path) = &args.output {
             // A cut-short file would look like a result.
-            let _ = std::fs::remove_file(path);
+            layer.discard(path);
         }
         return Err(e.into());
     }
