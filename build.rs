@@ -39,6 +39,18 @@ fn main() {
         std::fs::write(out.join(format!("{identifier}.xml")), xml).expect("OUT_DIR is writable");
         std::fs::write(out.join(format!("{identifier}.guid")), guid).expect("OUT_DIR is writable");
     }
+    let written3 = [
+        description3::<CompressorSuspension>(Layout::linear::<CompressorSuspension, 12, 6, 3, 12>()),
+        description3::<CompressorShell>(Layout::linear::<CompressorShell, 12, 6, 6, 6>()),
+        description3::<CompressorInShell>(Layout::linear::<CompressorInShell, 24, 0, 9, 0>()),
+        description3::<CompressorDrive>(Layout::explicit(CompressorDrive::value_dependencies)),
+    ];
+    for (identifier, xml, token) in written3 {
+        std::fs::write(out.join(format!("{identifier}.fmi3.xml")), xml)
+            .expect("OUT_DIR is writable");
+        std::fs::write(out.join(format!("{identifier}.fmi3.token")), token)
+            .expect("OUT_DIR is writable");
+    }
 
     // Export only the FMI functions, and stay mapped after dlclose so that
     // thread-local destructors registered by the library never dangle.
@@ -67,6 +79,20 @@ fn description<B: Block>(layout: Layout<B::Value>) -> (&'static str, String, Str
         interface.identifier,
         text.replacen(GUID_PLACEHOLDER, &guid, 1),
         guid,
+    )
+}
+
+/// The identifier, FMI 3.0 description and instantiation token of block `B`.
+fn description3<B: Block>(layout: Layout<B::Value>) -> (&'static str, String, String) {
+    let interface = B::interface();
+    let structure = structure(&interface.variables, &layout);
+    let text =
+        write3(interface, &structure, GUID_PLACEHOLDER).expect("the description is writable");
+    let token = guid_of(&text);
+    (
+        interface.identifier,
+        text.replacen(GUID_PLACEHOLDER, &token, 1),
+        token,
     )
 }
 
@@ -149,20 +175,7 @@ fn write<V: Copy + PartialEq + 'static>(
                 .write_empty()?;
             write_units(w, &interface.units)?;
             write_types(w, interface.enumerations)?;
-            w.create_element("LogCategories").write_inner_content(|w| {
-                for (name, description) in LOG_CATEGORIES {
-                    w.create_element("Category")
-                        .with_attribute(("name", *name))
-                        .with_attribute(("description", *description))
-                        .write_empty()?;
-                }
-                Ok(())
-            })?;
-            w.create_element("DefaultExperiment")
-                .with_attribute(("startTime", "0"))
-                .with_attribute(("stopTime", number(capabilities.stop_time).as_str()))
-                .with_attribute(("stepSize", "0.001"))
-                .write_empty()?;
+            write_logging_and_experiment(w, capabilities.stop_time)?;
             w.create_element("ModelVariables")
                 .write_inner_content(|w| {
                     for (declared, index) in order.iter().enumerate() {
@@ -178,6 +191,26 @@ fn write<V: Copy + PartialEq + 'static>(
     Ok(text)
 }
 
+/// `<LogCategories>` and `<DefaultExperiment>`, the same in FMI 2.0 and 3.0.
+fn write_logging_and_experiment(w: &mut Writer<Vec<u8>>, stop_time: f64) -> io::Result<()> {
+    w.create_element("LogCategories").write_inner_content(|w| {
+        for (name, description) in LOG_CATEGORIES {
+            w.create_element("Category")
+                .with_attribute(("name", *name))
+                .with_attribute(("description", *description))
+                .write_empty()?;
+        }
+        Ok(())
+    })?;
+    w.create_element("DefaultExperiment")
+        .with_attribute(("startTime", "0"))
+        .with_attribute(("stopTime", number(stop_time).as_str()))
+        .with_attribute(("stepSize", "0.001"))
+        .write_empty()?;
+    Ok(())
+}
+
+/// `<UnitDefinitions>`, the same in FMI 2.0 and 3.0.
 fn write_units(w: &mut Writer<Vec<u8>>, units: &[UnitDefinition]) -> io::Result<()> {
     w.create_element("UnitDefinitions")
         .write_inner_content(|w| {
@@ -323,6 +356,185 @@ fn write_structure(w: &mut Writer<Vec<u8>>, structure: &Structure) -> io::Result
                 write_unknowns(w, "Derivatives", &structure.derivatives)?;
             }
             write_unknowns(w, "InitialUnknowns", &structure.initial_unknowns)
+        })?;
+    Ok(())
+}
+
+// ---------------------------------------------------------------------------
+// FMI 3.0: the same tables in 3.0's form. Variables are typed elements
+// (`Float64`, `Int32`, `Boolean`, `Enumeration`), `derivative` and
+// `<ModelStructure>` name value references, enumerations are
+// `EnumerationType`s, and the capabilities are 3.0's (no input
+// derivatives: inputs hold over a Co-Simulation step).
+
+/// The attributes both FMI 3.0 interface elements share.
+fn common_flags3(identifier: &str) -> [(&str, &str); 7] {
+    [
+        ("modelIdentifier", identifier),
+        ("needsExecutionTool", "false"),
+        ("canBeInstantiatedOnlyOncePerProcess", "false"),
+        ("canGetAndSetFMUState", "true"),
+        ("canSerializeFMUState", "true"),
+        ("providesDirectionalDerivatives", "true"),
+        ("providesAdjointDerivatives", "true"),
+    ]
+}
+
+fn write3<V: Copy + PartialEq + 'static>(
+    interface: &Interface<Role<V>>,
+    structure: &Structure,
+    token: &str,
+) -> io::Result<String> {
+    let capabilities = interface.capabilities;
+    let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
+    w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
+    let derivative_order = capabilities.max_output_derivative_order.to_string();
+    w.create_element("fmiModelDescription")
+        .with_attribute(("fmiVersion", "3.0"))
+        .with_attribute(("modelName", interface.identifier))
+        .with_attribute(("instantiationToken", token))
+        .with_attribute(("description", interface.description))
+        .with_attribute(("generationTool", "compressor-suspension build.rs"))
+        .with_attribute(("variableNamingConvention", "structured"))
+        .write_inner_content(|w| {
+            w.create_element("ModelExchange")
+                .with_attributes(common_flags3(interface.identifier))
+                .with_attribute(("needsCompletedIntegratorStep", "false"))
+                .write_empty()?;
+            w.create_element("CoSimulation")
+                .with_attributes(common_flags3(interface.identifier))
+                .with_attribute(("canHandleVariableCommunicationStepSize", "true"))
+                .with_attribute(("maxOutputDerivativeOrder", derivative_order.as_str()))
+                .with_attribute(("providesIntermediateUpdate", "false"))
+                .with_attribute(("canReturnEarlyAfterIntermediateUpdate", "false"))
+                .with_attribute(("hasEventMode", "false"))
+                .write_empty()?;
+            write_units(w, &interface.units)?;
+            write_types3(w, interface.enumerations)?;
+            write_logging_and_experiment(w, capabilities.stop_time)?;
+            w.create_element("ModelVariables")
+                .write_inner_content(|w| {
+                    for (index, v) in interface.variables.iter().enumerate() {
+                        write_variable3(w, index, v, structure.derivative_of(index))?;
+                    }
+                    Ok(())
+                })?;
+            write_structure3(w, structure)
+        })?;
+    let mut text = String::from_utf8(w.into_inner()).map_err(io::Error::other)?;
+    text.push('\n');
+    Ok(text)
+}
+
+fn write_types3(w: &mut Writer<Vec<u8>>, enumerations: &[&Enumeration]) -> io::Result<()> {
+    if enumerations.is_empty() {
+        return Ok(());
+    }
+    w.create_element("TypeDefinitions")
+        .write_inner_content(|w| {
+            for e in enumerations {
+                w.create_element("EnumerationType")
+                    .with_attribute(("name", e.type_name))
+                    .write_inner_content(|w| {
+                        for (i, (name, description)) in e.items.iter().enumerate() {
+                            w.create_element("Item")
+                                .with_attribute(("name", *name))
+                                .with_attribute((
+                                    "value",
+                                    (e.first + i as i32).to_string().as_str(),
+                                ))
+                                .with_attribute(("description", *description))
+                                .write_empty()?;
+                        }
+                        Ok(())
+                    })?;
+            }
+            Ok(())
+        })?;
+    Ok(())
+}
+
+fn write_variable3<S: 'static>(
+    w: &mut Writer<Vec<u8>>,
+    value_reference: usize,
+    v: &Variable<S>,
+    derivative_of: Option<usize>,
+) -> io::Result<()> {
+    let (tag, declared) = match v.value_type {
+        ValueType::Real => ("Float64", None),
+        ValueType::Integer => ("Int32", None),
+        ValueType::Boolean => ("Boolean", None),
+        ValueType::Enumeration(e) => ("Enumeration", Some(e.type_name)),
+    };
+    let reference = value_reference.to_string();
+    let mut element = w
+        .create_element(tag)
+        .with_attribute(("name", v.name))
+        .with_attribute(("valueReference", reference.as_str()))
+        .with_attribute(("description", v.description))
+        .with_attribute(("causality", v.causality.as_str()))
+        .with_attribute(("variability", v.variability.as_str()));
+    if let Some(initial) = v.initial() {
+        element = element.with_attribute(("initial", initial));
+    }
+    if let Some(declared) = declared {
+        element = element.with_attribute(("declaredType", declared));
+    }
+    if !v.unit.is_empty() && matches!(v.value_type, ValueType::Real) {
+        element = element.with_attribute(("unit", v.unit));
+    }
+    if let Some(display) = v.display_unit {
+        element = element.with_attribute(("displayUnit", display));
+    }
+    if let (Some((min, max)), ValueType::Real | ValueType::Integer) = (v.range, v.value_type) {
+        let (min, max) = match v.value_type {
+            ValueType::Integer => (format!("{}", min as i64), format!("{}", max as i64)),
+            _ => (number(min), number(max)),
+        };
+        element = element
+            .with_attribute(("min", min.as_str()))
+            .with_attribute(("max", max.as_str()));
+    }
+    if let Some(start) = v.start {
+        let text = match v.value_type {
+            ValueType::Boolean => (start != 0.0).to_string(),
+            ValueType::Real => number(start),
+            ValueType::Integer | ValueType::Enumeration(_) => format!("{}", start as i64),
+        };
+        element = element.with_attribute(("start", text.as_str()));
+    }
+    // The state this variable is the derivative of, by value reference.
+    let derivative = derivative_of.map(|state| state.to_string());
+    if let Some(state) = &derivative {
+        element = element.with_attribute(("derivative", state.as_str()));
+    }
+    element.write_empty()?;
+    Ok(())
+}
+
+/// `<tag>` elements of `list`, by value reference.
+fn write_unknowns3(w: &mut Writer<Vec<u8>>, tag: &str, list: &[Unknown]) -> io::Result<()> {
+    for unknown in list {
+        let dependencies = unknown
+            .dependencies
+            .iter()
+            .map(|i| i.to_string())
+            .collect::<Vec<_>>()
+            .join(" ");
+        w.create_element(tag)
+            .with_attribute(("valueReference", unknown.index.to_string().as_str()))
+            .with_attribute(("dependencies", dependencies.as_str()))
+            .write_empty()?;
+    }
+    Ok(())
+}
+
+fn write_structure3(w: &mut Writer<Vec<u8>>, structure: &Structure) -> io::Result<()> {
+    w.create_element("ModelStructure")
+        .write_inner_content(|w| {
+            write_unknowns3(w, "Output", &structure.outputs)?;
+            write_unknowns3(w, "ContinuousStateDerivative", &structure.derivatives)?;
+            write_unknowns3(w, "InitialUnknown", &structure.initial_unknowns)
         })?;
     Ok(())
 }

@@ -219,6 +219,51 @@ fn in_process<E: Engine>(kind: Kind) -> f64 {
 /// ns per step of the physics library's own calls, without the FMI layer:
 /// the compressor's state update alone, and with the exact RMS integral and
 /// the sensor acceleration (what the FMU's Co-Simulation cycle computes).
+/// ns per exact step of CompressorSuspension's plant through the physics
+/// library's integration core with the shell motion ramping over the step
+/// (plant inputs from the 12 raw inputs, the state, the RMS integrals in
+/// parts) and the sensor group read at its end: the arithmetic of the
+/// shell-input cycle without the FMI layer.
+fn library_shell_step(rows: &[([f64; 12], [f64; 12])]) -> f64 {
+    use compressor_physics::blocks::LinearBlock;
+    use compressor_physics::model::linear::{InputRamp, LinearCore, SpeedLaw, StepSquares};
+    use nalgebra::SVector;
+    let params = Parameters::default();
+    let plant = <CompressorSuspension as LinearBlock<12, 6, 3, 12>>::plant(&params).unwrap();
+    let mut core = LinearCore::new(plant.system.clone()).unwrap();
+    let omega = 2.0 * std::f64::consts::PI * params[compressor_physics::model::Param::CrankSpeed];
+    let solver = |w: f64| plant.periodic_coefficients(w);
+    let mut x = core.periodic_state(omega, 0.0, Some(&solver)).unwrap();
+    let mut angle = 0.0;
+    let mut sensor = [0.0; 6];
+    let start = Instant::now();
+    for n in 0..STEPS {
+        let (value, rate) = &rows[n % INPUT_ROWS];
+        let ramp = InputRamp {
+            value: plant.input(&SVector::from_column_slice(value)),
+            rate: plant.input(&SVector::from_column_slice(rate)),
+        };
+        let mut parts = StepSquares::none();
+        core.step_in_parts(
+            black_box(&mut x),
+            &mut angle,
+            H,
+            SpeedLaw::ramp(omega, 0.0),
+            Some(&ramp),
+            &mut parts,
+            Some(&solver),
+        )
+        .unwrap();
+        core.add_squares(&parts);
+        let (sin, cos) = core.sin_cos(angle);
+        let force = plant.force(sin, cos, omega, 0.0);
+        let end = ramp.value + ramp.rate * H;
+        sensor = plant.groups[0].at(&x, Some(&force), Some(&end));
+    }
+    black_box(sensor);
+    per_cycle(start)
+}
+
 fn library_step() -> [f64; 2] {
     let model = Compressor::new(&Parameters::default()).unwrap();
     let omega = model.omega;
@@ -373,6 +418,11 @@ fn main() {
         });
     println!(
         "library, compressor:     {update:7.1} ns per state update, {fmu_cycle:7.1} with the exact RMS integral and the sensor acceleration (best of 3)"
+    );
+    let rows = shell_rows();
+    let shell_step = best_of_3(|| library_shell_step(&rows));
+    println!(
+        "library, compressor with shell inputs: {shell_step:7.1} ns per exact step with the input ramp, its RMS parts and the sensor group: the arithmetic the shell-input cycle cannot do without (best of 3)"
     );
     match through_fmpy(&compressor) {
         Ok(ns) => println!(

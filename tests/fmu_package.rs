@@ -60,6 +60,7 @@ fn model_description_folder_holds_exactly_the_registry_models() {
     let mut found: Vec<String> = std::fs::read_dir(&dir)
         .unwrap()
         .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .filter(|name| name != "fmi3")
         .collect();
     found.sort();
     let mut expected: Vec<String> = REGISTRY
@@ -79,8 +80,20 @@ fn every_model_has_its_own_guid_and_identifier() {
         assert!(a
             .description
             .contains(&format!("modelIdentifier=\"{}\"", a.identifier)));
+        // The FMI 3.0 description: its own token, the fingerprint of its text.
+        let token = a.instantiation_token;
+        assert_eq!(
+            a.fmi3_description.matches(token).count(),
+            1,
+            "{}",
+            a.identifier
+        );
+        let text = a.fmi3_description.replacen(token, GUID_PLACEHOLDER, 1);
+        assert_eq!(guid_of(&text), token, "{}", a.identifier);
+        assert_ne!(token, a.guid);
         for b in &REGISTRY[k + 1..] {
             assert_ne!(a.guid, b.guid);
+            assert_ne!(token, b.instantiation_token);
             assert_ne!(a.identifier, b.identifier);
         }
     }

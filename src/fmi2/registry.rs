@@ -22,6 +22,17 @@ macro_rules! generated_description {
     };
 }
 
+/// The FMI 3.0 description `build.rs` generated for model `$identifier`
+/// and its instantiation token.
+macro_rules! generated_fmi3 {
+    ($identifier:literal) => {
+        (
+            include_str!(concat!(env!("OUT_DIR"), "/", $identifier, ".fmi3.xml")),
+            include_str!(concat!(env!("OUT_DIR"), "/", $identifier, ".fmi3.token")),
+        )
+    };
+}
+
 /// The GUID `build.rs` computed for model `$identifier`.
 macro_rules! generated_guid {
     ($identifier:literal) => {
@@ -47,6 +58,10 @@ pub struct Entry {
     pub guid: &'static str,
     /// The generated `modelDescription.xml`.
     pub description: &'static str,
+    /// The generated FMI 3.0 `modelDescription.xml` (the same variables).
+    pub fmi3_description: &'static str,
+    /// Its `instantiationToken`.
+    pub instantiation_token: &'static str,
     /// The variable table without the model's roles (for documentation).
     pub variables: fn() -> Vec<Variable<()>>,
     /// The units the variables use.
@@ -80,11 +95,17 @@ fn units<E: Engine>() -> Vec<UnitDefinition> {
 
 impl Entry {
     /// The entry of the model served by `E`, with its generated description.
-    const fn of<E: Engine>(guid: &'static str, description: &'static str) -> Entry {
+    const fn of<E: Engine>(
+        guid: &'static str,
+        description: &'static str,
+        (fmi3_description, instantiation_token): (&'static str, &'static str),
+    ) -> Entry {
         Entry {
             identifier: E::IDENTIFIER,
             guid,
             description,
+            fmi3_description,
+            instantiation_token,
             variables: variables::<E>,
             units: units::<E>,
             states: E::state_count,
@@ -103,19 +124,25 @@ impl Entry {
         (self.instantiate)(name, self.guid, kind, log, logging_on)
     }
 
-    /// Checks that the committed copy `<dir>/<identifier>.xml` is this
-    /// build's description; the error says how to regenerate it.
+    /// Checks that the committed copies `<dir>/<identifier>.xml` (FMI 2.0)
+    /// and `<dir>/fmi3/<identifier>.xml` (FMI 3.0) are this build's
+    /// descriptions; the error says how to regenerate them.
     pub fn check_committed_description(&self, dir: &std::path::Path) -> Result<(), String> {
         let path = dir.join(format!("{}.xml", self.identifier));
-        let committed = std::fs::read_to_string(&path).unwrap_or_default();
-        if committed == self.description {
+        let path3 = dir.join("fmi3").join(format!("{}.xml", self.identifier));
+        let same = |path: &std::path::Path, text: &str| {
+            std::fs::read_to_string(path).is_ok_and(|committed| committed == text)
+        };
+        if same(&path, self.description) && same(&path3, self.fmi3_description) {
             return Ok(());
         }
         Err(format!(
-            "{} is missing or stale: run `cargo run --release -- build-fmu --model {id} \
-             --output fmu/{id}.fmu --write-description {}`",
+            "{} or {} is missing or stale: run `cargo run --release -- build-fmu --model {id} \
+             --output fmu/{id}.fmu --write-description {} --write-fmi3-description {}`",
             path.display(),
+            path3.display(),
             path.display(),
+            path3.display(),
             id = self.identifier
         ))
     }
@@ -126,18 +153,22 @@ pub static REGISTRY: &[Entry] = &[
     Entry::of::<CompressorSuspensionEngine>(
         generated_guid!("CompressorSuspension"),
         generated_description!("CompressorSuspension"),
+        generated_fmi3!("CompressorSuspension"),
     ),
     Entry::of::<CompressorShellEngine>(
         generated_guid!("CompressorShell"),
         generated_description!("CompressorShell"),
+        generated_fmi3!("CompressorShell"),
     ),
     Entry::of::<CompressorInShellEngine>(
         generated_guid!("CompressorInShell"),
         generated_description!("CompressorInShell"),
+        generated_fmi3!("CompressorInShell"),
     ),
     Entry::of::<CompressorDriveEngine>(
         generated_guid!("CompressorDrive"),
         generated_description!("CompressorDrive"),
+        generated_fmi3!("CompressorDrive"),
     ),
 ];
 

@@ -26,6 +26,10 @@ pub struct Args {
     /// `modelDescription/<MODEL>.xml`).
     #[arg(long, value_name = "FILE.xml")]
     write_description: Option<PathBuf>,
+    /// Also write the model's FMI 3.0 description (the same variables) to
+    /// this file (the committed copy is `modelDescription/fmi3/<MODEL>.xml`).
+    #[arg(long, value_name = "FILE.xml")]
+    write_fmi3_description: Option<PathBuf>,
 }
 
 /// Runs `suspension build-fmu`.
@@ -41,11 +45,18 @@ pub fn run(args: &Args) -> CliResult<()> {
         .unwrap_or_else(|| PathBuf::from(format!("fmu/{}.fmu", model.identifier)));
     let layer = outputs(
         &[&library],
-        &[Some(output.as_path()), args.write_description.as_deref()],
+        &[
+            Some(output.as_path()),
+            args.write_description.as_deref(),
+            args.write_fmi3_description.as_deref(),
+        ],
     )?;
     let size = package::build_model_fmu(model.identifier, &library, &output)?;
     if let Some(path) = &args.write_description {
         write_text(&layer, path, model.description)?;
+    }
+    if let Some(path) = &args.write_fmi3_description {
+        write_text(&layer, path, model.fmi3_description)?;
     }
     println!("wrote {} ({size} bytes)", output.display());
     Ok(())
