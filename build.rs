@@ -51,6 +51,15 @@ fn main() {
         std::fs::write(out.join(format!("{identifier}.fmi3.token")), token)
             .expect("OUT_DIR is writable");
     }
+    for (identifier, xml) in [
+        terminals::<CompressorSuspension>(),
+        terminals::<CompressorShell>(),
+        terminals::<CompressorInShell>(),
+        terminals::<CompressorDrive>(),
+    ] {
+        std::fs::write(out.join(format!("{identifier}.terminals.xml")), xml)
+            .expect("OUT_DIR is writable");
+    }
 
     // Export only the FMI functions, and stay mapped after dlclose so that
     // thread-local destructors registered by the library never dangle.
@@ -238,6 +247,18 @@ fn write_units(w: &mut Writer<Vec<u8>>, units: &[UnitDefinition]) -> io::Result<
     Ok(())
 }
 
+/// An enumeration's `<Item>`s, the same in FMI 2.0 and 3.0.
+fn write_items(w: &mut Writer<Vec<u8>>, e: &Enumeration) -> io::Result<()> {
+    for (i, (name, description)) in e.items.iter().enumerate() {
+        w.create_element("Item")
+            .with_attribute(("name", *name))
+            .with_attribute(("value", (e.first + i as i32).to_string().as_str()))
+            .with_attribute(("description", *description))
+            .write_empty()?;
+    }
+    Ok(())
+}
+
 fn write_types(w: &mut Writer<Vec<u8>>, enumerations: &[&Enumeration]) -> io::Result<()> {
     // The schema wants at least one type in a <TypeDefinitions>.
     if enumerations.is_empty() {
@@ -249,19 +270,8 @@ fn write_types(w: &mut Writer<Vec<u8>>, enumerations: &[&Enumeration]) -> io::Re
                 w.create_element("SimpleType")
                     .with_attribute(("name", e.type_name))
                     .write_inner_content(|w| {
-                        w.create_element("Enumeration").write_inner_content(|w| {
-                            for (i, (name, description)) in e.items.iter().enumerate() {
-                                w.create_element("Item")
-                                    .with_attribute(("name", *name))
-                                    .with_attribute((
-                                        "value",
-                                        (e.first + i as i32).to_string().as_str(),
-                                    ))
-                                    .with_attribute(("description", *description))
-                                    .write_empty()?;
-                            }
-                            Ok(())
-                        })?;
+                        w.create_element("Enumeration")
+                            .write_inner_content(|w| write_items(w, e))?;
                         Ok(())
                     })?;
             }
@@ -435,19 +445,7 @@ fn write_types3(w: &mut Writer<Vec<u8>>, enumerations: &[&Enumeration]) -> io::R
             for e in enumerations {
                 w.create_element("EnumerationType")
                     .with_attribute(("name", e.type_name))
-                    .write_inner_content(|w| {
-                        for (i, (name, description)) in e.items.iter().enumerate() {
-                            w.create_element("Item")
-                                .with_attribute(("name", *name))
-                                .with_attribute((
-                                    "value",
-                                    (e.first + i as i32).to_string().as_str(),
-                                ))
-                                .with_attribute(("description", *description))
-                                .write_empty()?;
-                        }
-                        Ok(())
-                    })?;
+                    .write_inner_content(|w| write_items(w, e))?;
             }
             Ok(())
         })?;
@@ -537,4 +535,47 @@ fn write_structure3(w: &mut Writer<Vec<u8>>, structure: &Structure) -> io::Resul
             write_unknowns3(w, "InitialUnknown", &structure.initial_unknowns)
         })?;
     Ok(())
+}
+
+/// The identifier and `terminalsAndIcons.xml` of block `B`: each of its
+/// ports ([`Block::TERMINALS`]) as a terminal whose members match the other
+/// end's by name (`matchingRule="plug"`).
+fn terminals<B: Block>() -> (&'static str, String) {
+    let interface = B::interface();
+    let write = || -> io::Result<String> {
+        let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
+        w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
+        w.create_element("fmiTerminalsAndIcons")
+            .with_attribute(("fmiVersion", "3.0"))
+            .write_inner_content(|w| {
+                w.create_element("Terminals").write_inner_content(|w| {
+                    for terminal in B::TERMINALS {
+                        w.create_element("Terminal")
+                            .with_attribute(("name", terminal.name))
+                            .with_attribute(("matchingRule", "plug"))
+                            .with_attribute(("terminalKind", terminal.kind))
+                            .with_attribute(("description", terminal.description))
+                            .write_inner_content(|w| {
+                                for (v, member) in terminal.members(&interface.variables) {
+                                    w.create_element("TerminalMemberVariable")
+                                        .with_attribute(("variableName", v.name))
+                                        .with_attribute(("memberName", member))
+                                        .with_attribute(("variableKind", "signal"))
+                                        .write_empty()?;
+                                }
+                                Ok(())
+                            })?;
+                    }
+                    Ok(())
+                })?;
+                Ok(())
+            })?;
+        let mut text = String::from_utf8(w.into_inner()).map_err(io::Error::other)?;
+        text.push('\n');
+        Ok(text)
+    };
+    (
+        interface.identifier,
+        write().expect("the terminals are writable"),
+    )
 }

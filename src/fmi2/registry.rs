@@ -22,13 +22,14 @@ macro_rules! generated_description {
     };
 }
 
-/// The FMI 3.0 description `build.rs` generated for model `$identifier`
-/// and its instantiation token.
+/// The FMI 3.0 description `build.rs` generated for model `$identifier`,
+/// its instantiation token and its `terminalsAndIcons.xml`.
 macro_rules! generated_fmi3 {
     ($identifier:literal) => {
         (
             include_str!(concat!(env!("OUT_DIR"), "/", $identifier, ".fmi3.xml")),
             include_str!(concat!(env!("OUT_DIR"), "/", $identifier, ".fmi3.token")),
+            include_str!(concat!(env!("OUT_DIR"), "/", $identifier, ".terminals.xml")),
         )
     };
 }
@@ -62,6 +63,8 @@ pub struct Entry {
     pub fmi3_description: &'static str,
     /// Its `instantiationToken`.
     pub instantiation_token: &'static str,
+    /// The generated FMI 3.0 `terminalsAndIcons.xml`: the model's ports.
+    pub terminals: &'static str,
     /// The variable table without the model's roles (for documentation).
     pub variables: fn() -> Vec<Variable<()>>,
     /// The units the variables use.
@@ -98,7 +101,11 @@ impl Entry {
     const fn of<E: Engine>(
         guid: &'static str,
         description: &'static str,
-        (fmi3_description, instantiation_token): (&'static str, &'static str),
+        (fmi3_description, instantiation_token, terminals): (
+            &'static str,
+            &'static str,
+            &'static str,
+        ),
     ) -> Entry {
         Entry {
             identifier: E::IDENTIFIER,
@@ -106,6 +113,7 @@ impl Entry {
             description,
             fmi3_description,
             instantiation_token,
+            terminals,
             variables: variables::<E>,
             units: units::<E>,
             states: E::state_count,
@@ -124,23 +132,32 @@ impl Entry {
         (self.instantiate)(name, self.guid, kind, log, logging_on)
     }
 
-    /// Checks that the committed copies `<dir>/<identifier>.xml` (FMI 2.0)
-    /// and `<dir>/fmi3/<identifier>.xml` (FMI 3.0) are this build's
-    /// descriptions; the error says how to regenerate them.
+    /// Checks that the committed copies `<dir>/<identifier>.xml` (FMI 2.0),
+    /// `<dir>/fmi3/<identifier>.xml` (FMI 3.0) and
+    /// `<dir>/fmi3/<identifier>.terminals.xml` are this build's; the error
+    /// says how to regenerate them.
     pub fn check_committed_description(&self, dir: &std::path::Path) -> Result<(), String> {
         let path = dir.join(format!("{}.xml", self.identifier));
         let path3 = dir.join("fmi3").join(format!("{}.xml", self.identifier));
+        let ports = dir
+            .join("fmi3")
+            .join(format!("{}.terminals.xml", self.identifier));
         let same = |path: &std::path::Path, text: &str| {
             std::fs::read_to_string(path).is_ok_and(|committed| committed == text)
         };
-        if same(&path, self.description) && same(&path3, self.fmi3_description) {
+        if same(&path, self.description)
+            && same(&path3, self.fmi3_description)
+            && same(&ports, self.terminals)
+        {
             return Ok(());
         }
         Err(format!(
-            "{} or {} is missing or stale: run `cargo run --release -- build-fmu --model {id} \
-             --output fmu/{id}.fmu --write-description {} --write-fmi3-description {}`",
+            "{}, {} or {} is missing or stale: run `cargo run --release -- build-fmu --model {id} \
+             --output fmu/{id}.fmu --write-description {} --write-fmi3-description {}` \
+             (which writes the terminals beside it)",
             path.display(),
             path3.display(),
+            ports.display(),
             path.display(),
             path3.display(),
             id = self.identifier

@@ -65,3 +65,57 @@ def test_the_variables_are_the_fmi2_ones_in_fmi3_types(model, tmp_path):
     assert outputs3 == outputs2
     derivatives2 = [u.variable.name for u in two.derivatives]
     assert [u.variable.name for u in three.derivatives] == derivatives2
+
+
+TERMINALS_SCHEMA = os.path.join(os.path.dirname(fmpy.__file__), "schema", "fmi3", "fmi3TerminalsAndIcons.xsd")
+
+#: The connections the terminals make: (model, terminal) at both ends.
+CONNECTIONS = [
+    (("CompressorSuspension", "shellMount"), ("CompressorShell", "compressorMount")),
+    (("CompressorDrive", "shaft"), ("CompressorSuspension", "shaft")),
+    (("CompressorDrive", "shaft"), ("CompressorInShell", "shaft")),
+]
+
+
+def terminals(model):
+    """{terminal name: (kind, {member: variable name})} of `model`."""
+    document = etree.parse(os.path.join(ROOT, "modelDescription", "fmi3", f"{model}.terminals.xml"))
+    return {
+        t.get("name"): (t.get("terminalKind"), {m.get("memberName"): m.get("variableName") for m in t})
+        for t in document.getroot().iter("Terminal")
+    }
+
+
+def variables(model, tmp_path):
+    shutil.copy(fmi3_description(model), tmp_path / "modelDescription.xml")
+    return {v.name: v for v in read_model_description(str(tmp_path)).modelVariables}
+
+
+@pytest.mark.parametrize("model", MODELS)
+def test_the_terminals_are_valid_and_name_inputs_and_outputs(model, tmp_path):
+    schema = etree.XMLSchema(etree.parse(TERMINALS_SCHEMA))
+    path = os.path.join(ROOT, "modelDescription", "fmi3", f"{model}.terminals.xml")
+    assert schema.validate(etree.parse(path)), [str(e) for e in schema.error_log]
+    found = variables(model, tmp_path)
+    ports = terminals(model)
+    assert ports, f"{model} declares no terminal"
+    for name, (_, members) in ports.items():
+        assert members, name
+        for member, variable in members.items():
+            assert found[variable].causality in ("input", "output"), (name, variable)
+
+
+@pytest.mark.parametrize("a,b", CONNECTIONS, ids=lambda end: ".".join(end))
+def test_connected_terminals_match_member_by_member(a, b, tmp_path):
+    (ma, ta), (mb, tb) = a, b
+    kind_a, members_a = terminals(ma)[ta]
+    kind_b, members_b = terminals(mb)[tb]
+    assert kind_a == kind_b
+    assert sorted(members_a) == sorted(members_b)
+    (tmp_path / "a").mkdir()
+    (tmp_path / "b").mkdir()
+    va, vb = variables(ma, tmp_path / "a"), variables(mb, tmp_path / "b")
+    for member in members_a:
+        x, y = va[members_a[member]], vb[members_b[member]]
+        assert {x.causality, y.causality} == {"input", "output"}, member
+        assert x.unit == y.unit and x.type == y.type, member

@@ -3,6 +3,7 @@
 //! switching times (the ramp's end, switch-off, switch-on) as time events.
 //! Value references are frozen once published; later variables are appended.
 
+use crate::blocks::terminals;
 use std::sync::LazyLock;
 
 use crate::blocks::plant::StateSet;
@@ -60,6 +61,7 @@ static INTERFACE: LazyLock<Interface<Role<DriveValue>>> = LazyLock::new(|| {
 impl Block for CompressorDrive {
     type Value = DriveValue;
     const IDENTIFIER: &'static str = "CompressorDrive";
+    const TERMINALS: &'static [terminals::Terminal] = &[terminals::DRIVING_SHAFT];
 
     fn interface() -> &'static Interface<Role<DriveValue>> {
         &INTERFACE

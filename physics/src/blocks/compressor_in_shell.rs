@@ -8,6 +8,7 @@
 //! acceleration and the shell's acceleration at B. Value references are
 //! frozen once published; later variables are appended.
 
+use crate::blocks::terminals;
 use std::sync::LazyLock;
 
 use nalgebra::{SMatrix, SVector};
@@ -98,6 +99,8 @@ static INTERFACE: LazyLock<Interface<Role<BodyValue>>> = LazyLock::new(|| {
 impl Block for CompressorInShell {
     type Value = BodyValue;
     const IDENTIFIER: &'static str = "CompressorInShell";
+    const TERMINALS: &'static [terminals::Terminal] =
+        &[terminals::CABINET, terminals::DRIVEN_SHAFT];
 
     fn interface() -> &'static Interface<Role<BodyValue>> {
         &INTERFACE

@@ -8,6 +8,7 @@
 //! forcing of its own, so it starts at rest. Value references are frozen
 //! once published; later variables are appended.
 
+use crate::blocks::terminals;
 use std::sync::LazyLock;
 
 use nalgebra::{SMatrix, SVector};
@@ -81,6 +82,7 @@ fn no_periodic(_: &Shell, _: f64) -> Result<SMatrix<f64, 12, 4>, ModelError> {
 impl Block for CompressorShell {
     type Value = ShellValue;
     const IDENTIFIER: &'static str = "CompressorShell";
+    const TERMINALS: &'static [terminals::Terminal] = &[terminals::SHELL_MOUNT, terminals::CABINET];
 
     fn interface() -> &'static Interface<Role<ShellValue>> {
         &INTERFACE

@@ -10,6 +10,7 @@
 //! The table's order is frozen: value references 0 to 87 are the first
 //! release's, 88 to 99 the shell inputs, later variables are appended.
 
+use crate::blocks::terminals;
 use std::sync::LazyLock;
 
 use nalgebra::{SMatrix, SVector};
@@ -185,6 +186,8 @@ where
 impl Block for CompressorSuspension {
     type Value = BodyValue;
     const IDENTIFIER: &'static str = "CompressorSuspension";
+    const TERMINALS: &'static [terminals::Terminal] =
+        &[terminals::COMPRESSOR_MOUNT, terminals::DRIVEN_SHAFT];
 
     fn interface() -> &'static Interface<Role<BodyValue>> {
         &INTERFACE

@@ -19,6 +19,7 @@ pub mod plant;
 pub mod rows;
 pub mod structure;
 pub mod table;
+pub mod terminals;
 
 use std::fmt::Debug;
 
@@ -167,6 +168,10 @@ pub trait Block: Sized + 'static {
 
     /// The block's interface: its variable table, units and capabilities.
     fn interface() -> &'static Interface<Role<Self::Value>>;
+
+    /// Its ports, each a group of inputs and outputs that connect to one
+    /// other block ([`terminals`]).
+    const TERMINALS: &'static [terminals::Terminal];
 
     /// What the own value `value` depends on.
     fn value_dependencies(value: Self::Value) -> ValueDependencies;

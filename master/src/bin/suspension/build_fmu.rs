@@ -27,7 +27,8 @@ pub struct Args {
     #[arg(long, value_name = "FILE.xml")]
     write_description: Option<PathBuf>,
     /// Also write the model's FMI 3.0 description (the same variables) to
-    /// this file (the committed copy is `modelDescription/fmi3/<MODEL>.xml`).
+    /// this file, and its terminals to `<FILE>.terminals.xml` beside it (the
+    /// committed copies are in `modelDescription/fmi3/`).
     #[arg(long, value_name = "FILE.xml")]
     write_fmi3_description: Option<PathBuf>,
 }
@@ -43,20 +44,26 @@ pub fn run(args: &Args) -> CliResult<()> {
         .output
         .clone()
         .unwrap_or_else(|| PathBuf::from(format!("fmu/{}.fmu", model.identifier)));
+    let terminals = args
+        .write_fmi3_description
+        .as_ref()
+        .map(|path| path.with_extension("terminals.xml"));
     let layer = outputs(
         &[&library],
         &[
             Some(output.as_path()),
             args.write_description.as_deref(),
             args.write_fmi3_description.as_deref(),
+            terminals.as_deref(),
         ],
     )?;
     let size = package::build_model_fmu(model.identifier, &library, &output)?;
     if let Some(path) = &args.write_description {
         write_text(&layer, path, model.description)?;
     }
-    if let Some(path) = &args.write_fmi3_description {
+    if let (Some(path), Some(terminals)) = (&args.write_fmi3_description, &terminals) {
         write_text(&layer, path, model.fmi3_description)?;
+        write_text(&layer, terminals, model.terminals)?;
     }
     println!("wrote {} ({size} bytes)", output.display());
     Ok(())
