@@ -83,14 +83,15 @@ impl MasterError {
     }
 }
 
-/// Writes `bytes` to `path`, creating its directory.
+/// Writes `bytes` to `path`, creating its directory; only a regular file
+/// (or the null device) is written, a FIFO never waited on.
 pub fn write_file(path: &std::path::Path, bytes: &[u8]) -> Result<(), MasterError> {
+    use std::io::Write;
     let fail = |source| MasterError::Write {
         path: path.to_path_buf(),
         source,
     };
-    if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
-        std::fs::create_dir_all(dir).map_err(fail)?;
-    }
-    std::fs::write(path, bytes).map_err(fail)
+    crate::files::create_regular(path)
+        .and_then(|mut file| file.write_all(bytes))
+        .map_err(fail)
 }

@@ -20,5 +20,5 @@ pub mod xml;
 
 pub use archive::{check_entries, extract, ArchiveLimits};
 pub use input::{open_regular, read_bounded, read_text, DATA_LIMIT};
-pub use output::Outputs;
+pub use output::{create_regular, Outputs};
 pub use text::{printable, quoted};

@@ -121,12 +121,8 @@ impl Outputs {
     /// Creates `output` (and its folder) after [`Outputs::check`], buffered.
     pub fn create(&self, output: &Path) -> Result<BufWriter<File>, String> {
         self.check(output)?;
-        if let Some(dir) = output.parent().filter(|d| !d.as_os_str().is_empty()) {
-            std::fs::create_dir_all(dir)
-                .map_err(|e| format!("cannot create {}: {e}", shown(dir)))?;
-        }
         let file =
-            File::create(output).map_err(|e| format!("cannot write {}: {e}", shown(output)))?;
+            create_regular(output).map_err(|e| format!("cannot write {}: {e}", shown(output)))?;
         if let Some(meta) = file.metadata().ok().filter(|m| m.is_file()) {
             if let Ok(mut created) = self.created.lock() {
                 created.push((meta.dev(), meta.ino()));
@@ -159,6 +155,30 @@ impl Outputs {
             .and_then(|()| file.flush())
             .map_err(|e| format!("cannot write {}: {e}", shown(output)))
     }
+}
+
+/// Creates or truncates `path` (its folder created) for writing without
+/// blocking on it: a FIFO without a reader is refused rather than waited
+/// on, and what was opened must be a regular file or the null device.
+pub fn create_regular(path: &Path) -> std::io::Result<File> {
+    use std::os::unix::fs::OpenOptionsExt;
+    if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
+        std::fs::create_dir_all(dir)?;
+    }
+    let file = std::fs::OpenOptions::new()
+        .write(true)
+        .create(true)
+        .truncate(true)
+        .custom_flags(libc::O_NONBLOCK)
+        .open(path)?;
+    let meta = file.metadata()?;
+    if !(meta.is_file() || is_null_device(&meta)) {
+        return Err(std::io::Error::other(format!(
+            "it is {}, not a regular file",
+            kind_name(meta.file_type())
+        )));
+    }
+    Ok(file)
 }
 
 /// The device that discards what is written: the one special file an output may be.
@@ -226,6 +246,27 @@ mod tests {
             assert!(err.contains("is the same file as the input"), "{err}");
         }
         assert!(outputs.check(&dir.path().join("new/out.csv")).is_ok());
+    }
+
+    #[test]
+    fn a_fifo_or_a_device_is_never_written_nor_waited_on() {
+        let dir = tempfile::tempdir().unwrap();
+        let fifo = dir.path().join("out.fmu");
+        let made = std::process::Command::new("mkfifo")
+            .arg(&fifo)
+            .status()
+            .unwrap();
+        assert!(made.success());
+        // No reader: refused at once instead of blocking.
+        assert!(create_regular(&fifo).is_err());
+        let err = create_regular(Path::new("/dev/zero")).unwrap_err();
+        assert!(
+            err.to_string().contains("a device, not a regular file"),
+            "{err}"
+        );
+        assert!(create_regular(Path::new("/dev/null")).is_ok());
+        let file = dir.path().join("new/folder/out.csv");
+        assert!(create_regular(&file).is_ok() && file.is_file());
     }
 
     #[test]
