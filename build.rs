@@ -120,6 +120,19 @@ fn guid_of(text_with_placeholder: &str) -> String {
     )
 }
 
+/// An XML document: the declaration, then what `body` writes, indented
+/// by two spaces, with a final newline.
+fn document(
+    body: impl FnOnce(&mut Writer<Vec<u8>>) -> io::Result<&mut Writer<Vec<u8>>>,
+) -> io::Result<String> {
+    let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
+    w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
+    body(&mut w)?;
+    let mut text = String::from_utf8(w.into_inner()).map_err(io::Error::other)?;
+    text.push('\n');
+    Ok(text)
+}
+
 fn number(value: f64) -> String {
     format!("{value}")
 }
@@ -150,54 +163,51 @@ fn write<V: Copy + PartialEq + 'static>(
         position[*index] = declared;
     }
     let structure = &structure.renumbered(&position);
-    let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
-    w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
-    let derivative_order = capabilities.max_output_derivative_order.to_string();
-    w.create_element("fmiModelDescription")
-        .with_attribute(("fmiVersion", "2.0"))
-        .with_attribute(("modelName", interface.identifier))
-        .with_attribute(("guid", guid))
-        .with_attribute(("description", interface.description))
-        .with_attribute(("generationTool", "compressor-suspension build.rs"))
-        .with_attribute(("variableNamingConvention", "structured"))
-        .with_attribute(("numberOfEventIndicators", "0"))
-        .write_inner_content(|w| {
-            w.create_element("ModelExchange")
-                .with_attributes(common_flags(interface.identifier))
-                .with_attribute(("completedIntegratorStepNotNeeded", "true"))
-                .with_attribute(("providesDirectionalDerivative", "true"))
-                .write_empty()?;
-            w.create_element("CoSimulation")
-                .with_attributes(common_flags(interface.identifier))
-                .with_attribute(("canHandleVariableCommunicationStepSize", "true"))
-                .with_attribute((
-                    "canInterpolateInputs",
-                    if capabilities.can_interpolate_inputs {
-                        "true"
-                    } else {
-                        "false"
-                    },
-                ))
-                .with_attribute(("maxOutputDerivativeOrder", derivative_order.as_str()))
-                .with_attribute(("canRunAsynchronuously", "false"))
-                .with_attribute(("providesDirectionalDerivative", "true"))
-                .write_empty()?;
-            write_units(w, &interface.units)?;
-            write_types(w, interface.enumerations)?;
-            write_logging_and_experiment(w, capabilities.stop_time)?;
-            w.create_element("ModelVariables")
-                .write_inner_content(|w| {
-                    for (declared, index) in order.iter().enumerate() {
-                        let v = &interface.variables[*index];
-                        write_variable(w, *index, v, structure.derivative_of(declared))?;
-                    }
-                    Ok(())
-                })?;
-            write_structure(w, structure)
-        })?;
-    let mut text = String::from_utf8(w.into_inner()).map_err(io::Error::other)?;
-    text.push('\n');
-    Ok(text)
+    document(|w| {
+        let derivative_order = capabilities.max_output_derivative_order.to_string();
+        w.create_element("fmiModelDescription")
+            .with_attribute(("fmiVersion", "2.0"))
+            .with_attribute(("modelName", interface.identifier))
+            .with_attribute(("guid", guid))
+            .with_attribute(("description", interface.description))
+            .with_attribute(("generationTool", "compressor-suspension build.rs"))
+            .with_attribute(("variableNamingConvention", "structured"))
+            .with_attribute(("numberOfEventIndicators", "0"))
+            .write_inner_content(|w| {
+                w.create_element("ModelExchange")
+                    .with_attributes(common_flags(interface.identifier))
+                    .with_attribute(("completedIntegratorStepNotNeeded", "true"))
+                    .with_attribute(("providesDirectionalDerivative", "true"))
+                    .write_empty()?;
+                w.create_element("CoSimulation")
+                    .with_attributes(common_flags(interface.identifier))
+                    .with_attribute(("canHandleVariableCommunicationStepSize", "true"))
+                    .with_attribute((
+                        "canInterpolateInputs",
+                        if capabilities.can_interpolate_inputs {
+                            "true"
+                        } else {
+                            "false"
+                        },
+                    ))
+                    .with_attribute(("maxOutputDerivativeOrder", derivative_order.as_str()))
+                    .with_attribute(("canRunAsynchronuously", "false"))
+                    .with_attribute(("providesDirectionalDerivative", "true"))
+                    .write_empty()?;
+                write_units(w, &interface.units)?;
+                write_types(w, interface.enumerations)?;
+                write_logging_and_experiment(w, capabilities.stop_time)?;
+                w.create_element("ModelVariables")
+                    .write_inner_content(|w| {
+                        for (declared, index) in order.iter().enumerate() {
+                            let v = &interface.variables[*index];
+                            write_variable(w, *index, v, structure.derivative_of(declared))?;
+                        }
+                        Ok(())
+                    })?;
+                write_structure(w, structure)
+            })
+    })
 }
 
 /// `<LogCategories>` and `<DefaultExperiment>`, the same in FMI 2.0 and 3.0.
@@ -396,44 +406,41 @@ fn write3<V: Copy + PartialEq + 'static>(
     token: &str,
 ) -> io::Result<String> {
     let capabilities = interface.capabilities;
-    let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
-    w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
-    let derivative_order = capabilities.max_output_derivative_order.to_string();
-    w.create_element("fmiModelDescription")
-        .with_attribute(("fmiVersion", "3.0"))
-        .with_attribute(("modelName", interface.identifier))
-        .with_attribute(("instantiationToken", token))
-        .with_attribute(("description", interface.description))
-        .with_attribute(("generationTool", "compressor-suspension build.rs"))
-        .with_attribute(("variableNamingConvention", "structured"))
-        .write_inner_content(|w| {
-            w.create_element("ModelExchange")
-                .with_attributes(common_flags3(interface.identifier))
-                .with_attribute(("needsCompletedIntegratorStep", "false"))
-                .write_empty()?;
-            w.create_element("CoSimulation")
-                .with_attributes(common_flags3(interface.identifier))
-                .with_attribute(("canHandleVariableCommunicationStepSize", "true"))
-                .with_attribute(("maxOutputDerivativeOrder", derivative_order.as_str()))
-                .with_attribute(("providesIntermediateUpdate", "false"))
-                .with_attribute(("canReturnEarlyAfterIntermediateUpdate", "false"))
-                .with_attribute(("hasEventMode", "false"))
-                .write_empty()?;
-            write_units(w, &interface.units)?;
-            write_types3(w, interface.enumerations)?;
-            write_logging_and_experiment(w, capabilities.stop_time)?;
-            w.create_element("ModelVariables")
-                .write_inner_content(|w| {
-                    for (index, v) in interface.variables.iter().enumerate() {
-                        write_variable3(w, index, v, structure.derivative_of(index))?;
-                    }
-                    Ok(())
-                })?;
-            write_structure3(w, structure)
-        })?;
-    let mut text = String::from_utf8(w.into_inner()).map_err(io::Error::other)?;
-    text.push('\n');
-    Ok(text)
+    document(|w| {
+        let derivative_order = capabilities.max_output_derivative_order.to_string();
+        w.create_element("fmiModelDescription")
+            .with_attribute(("fmiVersion", "3.0"))
+            .with_attribute(("modelName", interface.identifier))
+            .with_attribute(("instantiationToken", token))
+            .with_attribute(("description", interface.description))
+            .with_attribute(("generationTool", "compressor-suspension build.rs"))
+            .with_attribute(("variableNamingConvention", "structured"))
+            .write_inner_content(|w| {
+                w.create_element("ModelExchange")
+                    .with_attributes(common_flags3(interface.identifier))
+                    .with_attribute(("needsCompletedIntegratorStep", "false"))
+                    .write_empty()?;
+                w.create_element("CoSimulation")
+                    .with_attributes(common_flags3(interface.identifier))
+                    .with_attribute(("canHandleVariableCommunicationStepSize", "true"))
+                    .with_attribute(("maxOutputDerivativeOrder", derivative_order.as_str()))
+                    .with_attribute(("providesIntermediateUpdate", "false"))
+                    .with_attribute(("canReturnEarlyAfterIntermediateUpdate", "false"))
+                    .with_attribute(("hasEventMode", "false"))
+                    .write_empty()?;
+                write_units(w, &interface.units)?;
+                write_types3(w, interface.enumerations)?;
+                write_logging_and_experiment(w, capabilities.stop_time)?;
+                w.create_element("ModelVariables")
+                    .write_inner_content(|w| {
+                        for (index, v) in interface.variables.iter().enumerate() {
+                            write_variable3(w, index, v, structure.derivative_of(index))?;
+                        }
+                        Ok(())
+                    })?;
+                write_structure3(w, structure)
+            })
+    })
 }
 
 fn write_types3(w: &mut Writer<Vec<u8>>, enumerations: &[&Enumeration]) -> io::Result<()> {
@@ -543,36 +550,33 @@ fn write_structure3(w: &mut Writer<Vec<u8>>, structure: &Structure) -> io::Resul
 fn terminals<B: Block>() -> (&'static str, String) {
     let interface = B::interface();
     let write = || -> io::Result<String> {
-        let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
-        w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
-        w.create_element("fmiTerminalsAndIcons")
-            .with_attribute(("fmiVersion", "3.0"))
-            .write_inner_content(|w| {
-                w.create_element("Terminals").write_inner_content(|w| {
-                    for terminal in B::TERMINALS {
-                        w.create_element("Terminal")
-                            .with_attribute(("name", terminal.name))
-                            .with_attribute(("matchingRule", "plug"))
-                            .with_attribute(("terminalKind", terminal.kind))
-                            .with_attribute(("description", terminal.description))
-                            .write_inner_content(|w| {
-                                for (v, member) in terminal.members(&interface.variables) {
-                                    w.create_element("TerminalMemberVariable")
-                                        .with_attribute(("variableName", v.name))
-                                        .with_attribute(("memberName", member))
-                                        .with_attribute(("variableKind", "signal"))
-                                        .write_empty()?;
-                                }
-                                Ok(())
-                            })?;
-                    }
+        document(|w| {
+            w.create_element("fmiTerminalsAndIcons")
+                .with_attribute(("fmiVersion", "3.0"))
+                .write_inner_content(|w| {
+                    w.create_element("Terminals").write_inner_content(|w| {
+                        for terminal in B::TERMINALS {
+                            w.create_element("Terminal")
+                                .with_attribute(("name", terminal.name))
+                                .with_attribute(("matchingRule", "plug"))
+                                .with_attribute(("terminalKind", terminal.kind))
+                                .with_attribute(("description", terminal.description))
+                                .write_inner_content(|w| {
+                                    for (v, member) in terminal.members(&interface.variables) {
+                                        w.create_element("TerminalMemberVariable")
+                                            .with_attribute(("variableName", v.name))
+                                            .with_attribute(("memberName", member))
+                                            .with_attribute(("variableKind", "signal"))
+                                            .write_empty()?;
+                                    }
+                                    Ok(())
+                                })?;
+                        }
+                        Ok(())
+                    })?;
                     Ok(())
-                })?;
-                Ok(())
-            })?;
-        let mut text = String::from_utf8(w.into_inner()).map_err(io::Error::other)?;
-        text.push('\n');
-        Ok(text)
+                })
+        })
     };
     (
         interface.identifier,
