@@ -14,7 +14,10 @@
 //! standard error. An accepted system runs at most [`MAX_STEPS`] steps
 //! (a long experiment is a long run, not a hang).
 //!
-//! `FUZZ_CASES` and `FUZZ_SEED` change the number of cases and the seed.
+//! The cases run in two processes (shards, one per core), each with a
+//! temporary folder of its own; case n draws from stream n of the seed, so
+//! it reproduces alone. `FUZZ_CASES` and `FUZZ_SEED` change the number of
+//! cases and the seed.
 
 mod cli;
 #[path = "../../tests/common/mod.rs"]
@@ -38,6 +41,8 @@ const MAX_STEPS: f64 = 200.0;
 const CASE_LIMIT: Duration = Duration::from_secs(20);
 /// Most bytes in the temporary folder during a case.
 const TEMP_LIMIT: u64 = 100 << 20;
+/// Processes the cases are shared among.
+const SHARDS: u64 = 2;
 /// Every this many cases also run as a command.
 const COMMAND_EVERY: usize = 50;
 
@@ -56,20 +61,35 @@ struct Base {
 }
 
 impl Base {
-    fn new() -> Base {
-        let folder = common::edited_system(&REFRIGERATOR, "fuzz-base", str::to_string);
-        let files = REFRIGERATOR.files().unwrap();
+    /// Writes the base of shard `shard`: the package as a folder and as an
+    /// archive (each shard its own copy, since a shard's cases link its
+    /// FMUs). Done by the parent test before the shards start, so that no
+    /// two processes write one file.
+    fn prepare(shard: u64) {
+        common::edited_system(&REFRIGERATOR, &Base::folder_name(shard), str::to_string);
+        common::system_package(&REFRIGERATOR, &format!("{}.ssp", Base::folder_name(shard)));
+    }
+
+    fn folder_name(shard: u64) -> String {
+        format!("fuzz-base-{shard}")
+    }
+
+    /// The base [`Base::prepare`] wrote for shard `shard`.
+    fn load(shard: u64) -> Base {
+        let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR"));
+        let folder = dir.join(Base::folder_name(shard));
         let fmus = REFRIGERATOR
             .components
             .iter()
             .map(|c| folder.join(format!("resources/{}.fmu", c.model)))
             .collect();
-        let archive =
-            std::fs::read(common::system_package(&REFRIGERATOR, "fuzz-base.ssp")).unwrap();
+        let archive = dir.join(format!("{}.ssp", Base::folder_name(shard)));
         Base {
-            files,
+            files: REFRIGERATOR.files().unwrap(),
             fmus,
-            archive,
+            archive: std::fs::read(&archive).unwrap_or_else(|e| {
+                panic!("{}: {e}: the parent test writes it", archive.display())
+            }),
         }
     }
 }
@@ -437,7 +457,8 @@ fn fuzz_child() {
     };
     let cases = env_number("FUZZ_CASES", 10_000) as usize;
     let seed = env_number("FUZZ_SEED", 20_261_220);
-    let base = Base::new();
+    let (shard, shards) = (env_number("FUZZ_SHARD", 0), env_number("FUZZ_SHARDS", 1));
+    let base = Base::load(shard);
     // The cases link these FMUs: held open, each case's open of them shares
     // their extraction (as any second open of an open FMU does).
     let _held: Vec<suspension_master::Fmu> = base
@@ -445,7 +466,7 @@ fn fuzz_child() {
         .iter()
         .map(|p| suspension_master::Fmu::open(p).unwrap())
         .collect();
-    let work = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("fuzz-cases");
+    let work = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(format!("fuzz-cases-{shard}"));
     std::fs::create_dir_all(&work).unwrap();
 
     // A watchdog for hangs and a sampler of the temporary folder.
@@ -478,11 +499,13 @@ fn fuzz_child() {
         })
     };
 
-    let mut rng = ChaCha8Rng::seed_from_u64(seed);
     let mut failures = Vec::new();
     let mut accepted = 0;
     let mut kinds: std::collections::BTreeMap<String, (usize, usize)> = Default::default();
-    for n in 0..cases {
+    for n in (0..cases).filter(|n| *n as u64 % shards == shard) {
+        // Each case its own stream of the seed: it reproduces alone.
+        let mut rng = ChaCha8Rng::seed_from_u64(seed);
+        rng.set_stream(n as u64);
         let (what, case) = mutate(&mut rng, &base);
         let dir = work.join(format!("case-{}", n % 2));
         let path = write_case(&case, &base, &dir);
@@ -532,8 +555,10 @@ fn fuzz_child() {
         assert!(base_fmu.exists(), "{} was removed", base_fmu.display());
     }
     let peak = peak.load(Ordering::Relaxed);
+    let run: usize = kinds.values().map(|(count, _)| count).sum();
     eprintln!(
-        "fuzz: {cases} cases (seed {seed}), {accepted} accepted, peak temporary folder {} KiB",
+        "fuzz: {run} of {cases} cases (seed {seed}, shard {shard} of {shards}), {accepted} accepted, \
+         peak temporary folder {} KiB",
         peak >> 10
     );
     for (what, (count, ok)) in &kinds {
@@ -550,31 +575,56 @@ fn fuzz_child() {
 
 #[test]
 fn mutated_packages_run_or_are_refused_with_one_line() {
-    let temp = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("fuzz-tmp");
-    let _ = std::fs::remove_dir_all(&temp);
-    std::fs::create_dir_all(&temp).unwrap();
-    let out = Command::new(std::env::current_exe().unwrap())
-        .args([
-            "--exact",
-            "fuzz_child",
-            "--nocapture",
-            "--test-threads",
-            "1",
-        ])
-        .env("FUZZ_TMPDIR", &temp)
-        .env("TMPDIR", &temp)
-        .output()
-        .unwrap();
-    let stderr = String::from_utf8_lossy(&out.stderr);
-    let stdout = String::from_utf8_lossy(&out.stdout);
-    eprintln!("{stderr}");
-    assert!(out.status.success(), "{stdout}\n{stderr}");
-    assert!(
-        stderr.contains("fuzz: "),
-        "the harness ran: {stdout}\n{stderr}"
-    );
-    // Nothing is left behind in the temporary folder.
-    assert_eq!(bytes_under(&temp), 0);
+    // The cases in shards, one process each (both cores), each with a
+    // temporary folder of its own to measure.
+    for shard in 0..SHARDS {
+        Base::prepare(shard);
+    }
+    let children: Vec<(PathBuf, std::process::Child)> = (0..SHARDS)
+        .map(|shard| {
+            let temp = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(format!("fuzz-tmp-{shard}"));
+            let _ = std::fs::remove_dir_all(&temp);
+            std::fs::create_dir_all(&temp).unwrap();
+            let child = Command::new(std::env::current_exe().unwrap())
+                .args([
+                    "--exact",
+                    "fuzz_child",
+                    "--nocapture",
+                    "--test-threads",
+                    "1",
+                ])
+                .env("FUZZ_TMPDIR", &temp)
+                .env("TMPDIR", &temp)
+                .env("FUZZ_SHARD", shard.to_string())
+                .env("FUZZ_SHARDS", SHARDS.to_string())
+                .stdout(std::process::Stdio::piped())
+                .stderr(std::process::Stdio::piped())
+                .spawn()
+                .unwrap();
+            (temp, child)
+        })
+        .collect();
+    let mut ran = 0;
+    for (temp, child) in children {
+        let out = child.wait_with_output().unwrap();
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        let stdout = String::from_utf8_lossy(&out.stdout);
+        eprintln!("{stderr}");
+        assert!(out.status.success(), "{stdout}\n{stderr}");
+        let summary = stderr
+            .lines()
+            .find_map(|l| l.strip_prefix("fuzz: "))
+            .unwrap_or_else(|| panic!("the harness ran: {stdout}\n{stderr}"));
+        ran += summary
+            .split_whitespace()
+            .next()
+            .and_then(|n| n.parse::<usize>().ok())
+            .unwrap_or(0);
+        // Nothing is left behind in the temporary folder.
+        assert_eq!(bytes_under(&temp), 0);
+    }
+    let cases = env_number("FUZZ_CASES", 10_000) as usize;
+    assert_eq!(ran, cases, "every case ran in one shard");
 }
 
 #[test]
