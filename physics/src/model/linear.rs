@@ -736,19 +736,7 @@ where
         let z2 = z * z;
         let z3 = z2 * z;
         let z4 = z2 * z2;
-        // The input's particular solution alpha + beta s and its output a + b s.
-        let polynomial = match (input, &self.particular) {
-            (Some(ramp), Some(part)) => {
-                let alpha = mat_vec(&part[0], &ramp.value) + mat_vec(&part[1], &ramp.rate);
-                let beta = mat_vec(&part[2], &ramp.rate);
-                let a = mat_vec(&self.sys.output_state, &alpha)
-                    + mat_vec(&self.sys.output_input, &ramp.value);
-                let b = mat_vec(&self.sys.output_state, &beta)
-                    + mat_vec(&self.sys.output_input, &ramp.rate);
-                Some((alpha, a, b))
-            }
-            _ => None,
-        };
+        let polynomial = self.particular_solution(input);
         let d = match &polynomial {
             Some((alpha, _, _)) => transient - alpha,
             None => *transient,
@@ -793,6 +781,24 @@ where
             *total = value.max(0.0);
         }
         Ok(())
+    }
+
+    /// The input's particular solution `alpha + beta s` over a step and its
+    /// square-integrated outputs `a + b s`: `(alpha, a, b)`, when there is an
+    /// input (both closed forms of the square integral start from it).
+    #[inline(always)]
+    fn particular_solution(
+        &self,
+        input: Option<&InputRamp<U>>,
+    ) -> Option<(SVector<f64, N>, SVector<f64, Y>, SVector<f64, Y>)> {
+        let (ramp, part, outputs) = match (input, &self.particular, &self.particular_outputs) {
+            (Some(ramp), Some(part), Some(outputs)) => (ramp, part, outputs),
+            _ => return None,
+        };
+        let alpha = mat_vec(&part[0], &ramp.value) + mat_vec(&part[1], &ramp.rate);
+        let a = mat_vec(&outputs[0], &ramp.value) + mat_vec(&outputs[1], &ramp.rate);
+        let b = mat_vec(&outputs[2], &ramp.rate);
+        Some((alpha, a, b))
     }
 
     /// Index of the closed-form terms for propagator `p` at the current speed.

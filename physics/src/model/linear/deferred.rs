@@ -142,19 +142,7 @@ where
         let z2 = z * z;
         let z3 = z2 * z;
         let z4 = z2 * z2;
-        // The input's particular solution alpha + beta s and its output a + b s.
-        // The input's particular solution alpha + beta s and its output a + b s.
-        let polynomial = match (input, &self.particular, &self.particular_outputs) {
-            (Some(ramp), Some(part), Some(outputs)) => {
-                let alpha =
-                    super::mat_vec(&part[0], &ramp.value) + super::mat_vec(&part[1], &ramp.rate);
-                let a = super::mat_vec(&outputs[0], &ramp.value)
-                    + super::mat_vec(&outputs[1], &ramp.rate);
-                let b = super::mat_vec(&outputs[2], &ramp.rate);
-                Some((alpha, a, b))
-            }
-            _ => None,
-        };
+        let polynomial = self.particular_solution(input);
         let d = match &polynomial {
             Some((alpha, _, _)) => transient - alpha,
             None => *transient,
