@@ -1,7 +1,8 @@
 //! Build script: turns each block's variable table and structure
 //! (`compressor_physics::blocks`, a build-dependency) into `<Model>.xml` and
-//! `<Model>.guid` in OUT_DIR, and restricts the cdylib's exports to the
-//! `fmi2*` functions.
+//! `<Model>.guid` in OUT_DIR (and the FMI 3.0 description, token and
+//! terminals beside them), and restricts the cdylib's exports to the
+//! `fmi2*` and `fmi3*` functions.
 //!
 //! The description declares both interfaces, Model Exchange and
 //! Co-Simulation, over the same variables. Its GUID is the first 128 bits of
@@ -66,7 +67,7 @@ fn main() {
     let script = out.join("exports.map");
     std::fs::write(
         &script,
-        "{\n  global: fmi2*;\n  local: callback_log; *;\n};\n",
+        "{\n  global: fmi2*; fmi3*;\n  local: callback_log; *;\n};\n",
     )
     .expect("OUT_DIR is writable");
     if std::env::var("CARGO_CFG_TARGET_OS").as_deref() == Ok("linux") {
@@ -385,7 +386,11 @@ fn write_structure(w: &mut Writer<Vec<u8>>, structure: &Structure) -> io::Result
 // (`Float64`, `Int32`, `Boolean`, `Enumeration`), `derivative` and
 // `<ModelStructure>` name value references, enumerations are
 // `EnumerationType`s, and the capabilities are 3.0's (no input
-// derivatives: inputs hold over a Co-Simulation step).
+// derivatives: inputs hold over a Co-Simulation step). Units reach the
+// variables through declared `Float64Type`s, one per unit and display unit,
+// as in Reference-FMUs: the `fmi` crate's FMI 3.0 reader (fmi-schema 0.8,
+// and so fmi-sim) refuses a `unit` attribute on a variable, which the
+// standard allows, and every importer resolves a declared type's unit.
 
 /// The attributes both FMI 3.0 interface elements share.
 fn common_flags3(identifier: &str) -> [(&str, &str); 7] {
@@ -429,7 +434,7 @@ fn write3<V: Copy + PartialEq + 'static>(
                     .with_attribute(("hasEventMode", "false"))
                     .write_empty()?;
                 write_units(w, &interface.units)?;
-                write_types3(w, interface.enumerations)?;
+                write_types3(w, &interface.variables, interface.enumerations)?;
                 write_logging_and_experiment(w, capabilities.stop_time)?;
                 w.create_element("ModelVariables")
                     .write_inner_content(|w| {
@@ -443,12 +448,50 @@ fn write3<V: Copy + PartialEq + 'static>(
     })
 }
 
-fn write_types3(w: &mut Writer<Vec<u8>>, enumerations: &[&Enumeration]) -> io::Result<()> {
-    if enumerations.is_empty() {
+/// The name of the declared type of a real variable in `unit`, shown in
+/// `display` when given.
+fn float_type_name(unit: &str, display: Option<&str>) -> String {
+    match display {
+        Some(display) => format!("{unit} ({display})"),
+        None => unit.to_string(),
+    }
+}
+
+/// Each distinct (unit, display unit) of the real variables with a unit,
+/// in order of first use.
+fn float_types<S>(variables: &[Variable<S>]) -> Vec<(&'static str, Option<&'static str>)> {
+    let mut types = Vec::new();
+    for v in variables {
+        let unit = (v.unit, v.display_unit);
+        if v.value_type == ValueType::Real && !v.unit.is_empty() && !types.contains(&unit) {
+            types.push(unit);
+        }
+    }
+    types
+}
+
+fn write_types3<S>(
+    w: &mut Writer<Vec<u8>>,
+    variables: &[Variable<S>],
+    enumerations: &[&Enumeration],
+) -> io::Result<()> {
+    let floats = float_types(variables);
+    if enumerations.is_empty() && floats.is_empty() {
         return Ok(());
     }
     w.create_element("TypeDefinitions")
         .write_inner_content(|w| {
+            for (unit, display) in &floats {
+                let name = float_type_name(unit, *display);
+                let mut element = w
+                    .create_element("Float64Type")
+                    .with_attribute(("name", name.as_str()))
+                    .with_attribute(("unit", *unit));
+                if let Some(display) = display {
+                    element = element.with_attribute(("displayUnit", *display));
+                }
+                element.write_empty()?;
+            }
             for e in enumerations {
                 w.create_element("EnumerationType")
                     .with_attribute(("name", e.type_name))
@@ -466,10 +509,13 @@ fn write_variable3<S: 'static>(
     derivative_of: Option<usize>,
 ) -> io::Result<()> {
     let (tag, declared) = match v.value_type {
+        ValueType::Real if !v.unit.is_empty() => {
+            ("Float64", Some(float_type_name(v.unit, v.display_unit)))
+        }
         ValueType::Real => ("Float64", None),
         ValueType::Integer => ("Int32", None),
         ValueType::Boolean => ("Boolean", None),
-        ValueType::Enumeration(e) => ("Enumeration", Some(e.type_name)),
+        ValueType::Enumeration(e) => ("Enumeration", Some(e.type_name.to_string())),
     };
     let reference = value_reference.to_string();
     let mut element = w
@@ -482,14 +528,8 @@ fn write_variable3<S: 'static>(
     if let Some(initial) = v.initial() {
         element = element.with_attribute(("initial", initial));
     }
-    if let Some(declared) = declared {
-        element = element.with_attribute(("declaredType", declared));
-    }
-    if !v.unit.is_empty() && matches!(v.value_type, ValueType::Real) {
-        element = element.with_attribute(("unit", v.unit));
-    }
-    if let Some(display) = v.display_unit {
-        element = element.with_attribute(("displayUnit", display));
+    if let Some(declared) = &declared {
+        element = element.with_attribute(("declaredType", declared.as_str()));
     }
     if let (Some((min, max)), ValueType::Real | ValueType::Integer) = (v.range, v.value_type) {
         let (min, max) = match v.value_type {

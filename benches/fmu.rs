@@ -17,6 +17,12 @@
 //!   getReal of its two states, its ME setContinuousStates + getDerivatives),
 //!   when `VANDERPOL_FMU` names that FMU (built from modelica/Reference-FMUs;
 //!   docs/fmu.md says how the published figures were measured);
+//! * the same Co-Simulation and Model Exchange cycles of CompressorSuspension
+//!   through the `fmi` crate's FMI 3.0 import (`fmi3DoStep` +
+//!   `fmi3GetFloat64`, `fmi3SetContinuousStates` +
+//!   `fmi3GetContinuousStateDerivatives`), with their ratio to the 2.0
+//!   figures (target: within 10 %), and the Reference FMUs' VanDerPol in FMI
+//!   3.0 when `VANDERPOL3_FMU` names it;
 //! * in-process, without the C ABI (the generic layer and the engine), and
 //!   the physics library's own step, so the figures split into importer,
 //!   layer and physics;
@@ -31,13 +37,20 @@ use compressor_physics::blocks::compressor_suspension::CompressorSuspension;
 use compressor_physics::blocks::{Block, Role};
 use compressor_physics::model::{Compressor, Integrator, Parameters, State};
 use compressor_suspension::export::by_identifier;
-use compressor_suspension::fmi2::engine::Engine;
-use compressor_suspension::fmi2::instance::{CallKind, Fmu as _, Instance, LogSink};
-use compressor_suspension::fmi2::machine::Kind;
-use compressor_suspension::fmi2::registry::{CompressorInShellEngine, CompressorSuspensionEngine};
+use compressor_suspension::generic::engine::Engine;
+use compressor_suspension::generic::instance::{CallKind, Fmu as _, Instance, LogSink};
+use compressor_suspension::generic::machine::Kind;
+use compressor_suspension::generic::registry::{
+    CompressorInShellEngine, CompressorSuspensionEngine,
+};
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common, ModelExchange};
+use fmi::fmi3::import::Fmi3Import;
+use fmi::fmi3::{
+    CoSimulation as _, Common as Common3, Fmi3Model, GetSet as _, ModelExchange as ModelExchange3,
+};
 use fmi::traits::FmiImport;
+use suspension_master::package::Version;
 
 const STEPS: usize = 1_000_000;
 const H: f64 = 1e-3;
@@ -45,11 +58,12 @@ const H: f64 = 1e-3;
 const INPUT_ROWS: usize = 1000;
 const SENSOR: [&str; 3] = ["sensor.ax", "sensor.ay", "sensor.az"];
 
-fn build_fmu(identifier: &str) -> PathBuf {
-    let path = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(format!("bench-{identifier}.fmu"));
+fn build_fmu(identifier: &str, version: Version) -> PathBuf {
+    let file = format!("bench-{identifier}-{}.fmu", version.prefix());
+    let path = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(file);
     let library =
         suspension_master::package::default_library().expect("cargo built the FMU library");
-    suspension_master::package::build_model_fmu(identifier, &library, &path)
+    suspension_master::package::build_model_fmu((identifier, version), &library, &path)
         .expect("the FMU packages");
     path
 }
@@ -128,6 +142,55 @@ fn cs_through_fmi_crate(import: &Fmi2Import, outputs: &[u32]) -> f64 {
     per_cycle(start)
 }
 
+/// ns per fmi3DoStep + fmi3GetFloat64(`outputs`) through the `fmi` crate.
+fn cs3_through_fmi_crate(import: &Fmi3Import, outputs: &[u32]) -> f64 {
+    let mut inst = import
+        .instantiate_cs("bench", false, false, false, false, &[])
+        .unwrap();
+    Common3::enter_initialization_mode(&mut inst, None, 0.0, None).unwrap();
+    Common3::exit_initialization_mode(&mut inst).unwrap();
+    let mut values = vec![0.0; outputs.len()];
+    let (mut event, mut terminate, mut early, mut last) = (false, false, false, 0.0);
+    let start = Instant::now();
+    for n in 0..STEPS {
+        inst.do_step(
+            n as f64 * H,
+            H,
+            true,
+            &mut event,
+            &mut terminate,
+            &mut early,
+            &mut last,
+        )
+        .unwrap();
+        inst.get_float64(outputs, &mut values).unwrap();
+    }
+    black_box(values);
+    per_cycle(start)
+}
+
+/// ns per fmi3SetContinuousStates + fmi3GetContinuousStateDerivatives
+/// through the `fmi` crate, the states moving as in [`me_through_fmi_crate`].
+fn me3_through_fmi_crate(import: &Fmi3Import, nx: usize) -> f64 {
+    let mut inst = import.instantiate_me("bench", false, false).unwrap();
+    Common3::enter_initialization_mode(&mut inst, None, 0.0, None).unwrap();
+    Common3::exit_initialization_mode(&mut inst).unwrap();
+    let mut flags = fmi::EventFlags::default();
+    Common3::update_discrete_states(&mut inst, &mut flags).unwrap();
+    ModelExchange3::enter_continuous_time_mode(&mut inst).unwrap();
+    let mut x = vec![0.0; nx];
+    ModelExchange3::get_continuous_states(&mut inst, &mut x).unwrap();
+    let mut dx = vec![0.0; nx];
+    let start = Instant::now();
+    for n in 0..STEPS {
+        x[0] += 1e-12 * (n % 7) as f64;
+        ModelExchange3::set_continuous_states(&mut inst, &x).unwrap();
+        inst.get_continuous_state_derivatives(&mut dx).unwrap();
+    }
+    black_box(dx);
+    per_cycle(start)
+}
+
 /// ns per setContinuousStates + getDerivatives through the `fmi` crate,
 /// the states moving a little every call (a solver's stage).
 fn me_through_fmi_crate(import: &Fmi2Import) -> f64 {
@@ -182,7 +245,7 @@ fn in_process<E: Engine>(kind: Kind) -> f64 {
     let guid = by_identifier(E::IDENTIFIER).unwrap().guid;
     let sensor = references::<E>(&SENSOR);
     let log: LogSink = Box::new(|_, _, _| {});
-    let mut inst = Instance::<E>::new("bench", guid, kind, log, false);
+    let mut inst = Instance::<E>::new("bench", guid, (kind, Version::Fmi2), log, false);
     inst.setup_experiment(None, 0.0, None).unwrap();
     inst.enter_initialization_mode().unwrap();
     inst.exit_initialization_mode().unwrap();
@@ -350,19 +413,49 @@ fn vanderpol() -> Result<(Fmi2Import, Vec<u32>), String> {
     Ok((import, states))
 }
 
+/// The Reference FMUs' VanDerPol in FMI 3.0, when `VANDERPOL3_FMU` names it.
+fn vanderpol3() -> Result<(Fmi3Import, Vec<u32>), String> {
+    let path = std::env::var_os("VANDERPOL3_FMU")
+        .ok_or("set VANDERPOL3_FMU to the Reference FMUs' VanDerPol.fmu (FMI 3.0)")?;
+    let import: Fmi3Import = fmi::import::from_path(Path::new(&path))
+        .map_err(|e| format!("{}: {e}", Path::new(&path).display()))?;
+    let states: Vec<u32> = ["x0", "x1"]
+        .iter()
+        .map(|name| {
+            import
+                .model_description()
+                .model_variables
+                .iter_abstract()
+                .find(|v| v.name() == *name)
+                .map(|v| v.value_reference())
+                .ok_or_else(|| format!("VanDerPol has no variable {name}"))
+        })
+        .collect::<Result<_, _>>()?;
+    Ok((import, states))
+}
+
 fn main() {
-    let compressor = build_fmu("CompressorSuspension");
+    let compressor = build_fmu("CompressorSuspension", Version::Fmi2);
     let import: Fmi2Import = fmi::import::from_path(&compressor).expect("the FMU opens");
-    let coupled = build_fmu("CompressorInShell");
+    let compressor3 = build_fmu("CompressorSuspension", Version::Fmi3);
+    let import3: Fmi3Import = fmi::import::from_path(&compressor3).expect("the FMI 3.0 FMU opens");
+    let reference3 = vanderpol3();
+    let coupled = build_fmu("CompressorInShell", Version::Fmi2);
     let coupled_import: Fmi2Import = fmi::import::from_path(&coupled).expect("the FMU opens");
     let importer = suspension_master::Fmu::open(&compressor).expect("the FMU opens");
     let reference = vanderpol();
     let rows = shell_rows();
     let sensor = references::<CompressorSuspensionEngine>(&SENSOR);
     let coupled_sensor = references::<CompressorInShellEngine>(&SENSOR);
-    let mut best = [f64::INFINITY; 6];
+    let nx = import.model_description().num_states();
+    let mut best = [f64::INFINITY; 9];
     for _ in 0..3 {
         best[0] = best[0].min(cs_through_fmi_crate(&import, &sensor));
+        best[6] = best[6].min(cs3_through_fmi_crate(&import3, &sensor));
+        best[7] = best[7].min(me3_through_fmi_crate(&import3, nx));
+        if let Ok((vdp, states)) = &reference3 {
+            best[8] = best[8].min(cs3_through_fmi_crate(vdp, states));
+        }
         best[1] = best[1].min(shell_inputs_through_importer(&importer, &rows));
         best[2] = best[2].min(cs_through_fmi_crate(&coupled_import, &coupled_sensor));
         best[3] = best[3].min(me_through_fmi_crate(&import));
@@ -400,6 +493,23 @@ fn main() {
             );
         }
         Err(why) => println!("Reference VanDerPol: not measured: {why}"),
+    }
+    println!(
+        "CS, fmi crate, CompressorSuspension, FMI 3.0:     {:7.1} ns per fmi3DoStep + fmi3GetFloat64(3) ({runs}; {:.3} of the 2.0 figure, target <= 1.10)",
+        best[6],
+        best[6] / best[0]
+    );
+    println!(
+        "ME, fmi crate, CompressorSuspension, FMI 3.0:     {:7.1} ns per fmi3SetContinuousStates(16) + fmi3GetContinuousStateDerivatives(16) ({runs}; {:.3} of the 2.0 figure)",
+        best[7],
+        best[7] / best[3]
+    );
+    match &reference3 {
+        Ok(_) => println!(
+            "CS, fmi crate, Reference VanDerPol, FMI 3.0:      {:7.1} ns per fmi3DoStep + fmi3GetFloat64(2) ({runs})",
+            best[8]
+        ),
+        Err(why) => println!("Reference VanDerPol (FMI 3.0): not measured: {why}"),
     }
     let layer = [
         best_of_3(|| in_process::<CompressorSuspensionEngine>(Kind::CoSimulation)),

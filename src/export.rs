@@ -7,7 +7,8 @@ pub use compressor_physics::blocks::rows::UNITS;
 pub use compressor_physics::blocks::table::base_unit_attributes;
 pub use compressor_physics::blocks::{Causality, UnitDefinition, ValueType, Variability, Variable};
 
-pub use crate::fmi2::registry::{by_identifier, identifiers, Entry, REGISTRY as MODELS};
+pub use crate::generic::machine::Version;
+pub use crate::generic::registry::{by_identifier, identifiers, Entry, REGISTRY as MODELS};
 
 /// File name of the FMU library cargo builds.
 pub const LIBRARY_FILE: &str = "libcompressor_suspension.so";

@@ -9,10 +9,11 @@
 
 mod common;
 
+use common::settle;
+
 use compressor_suspension::export::{Causality, ValueType};
 use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS, InstanceME, ModelExchange};
 use fmi::traits::FmiImport;
-use fmi::EventFlags;
 
 /// Integration step [s], the comparison stride [s] and the run's length.
 const H: f64 = 2e-5;
@@ -28,19 +29,6 @@ fn outputs(model: &common::Model) -> Vec<(u32, &'static str, &'static str)> {
         .filter(|(_, v)| v.causality == Causality::Output && v.value_type == ValueType::Real)
         .map(|(k, v)| (k as u32, v.name, v.unit))
         .collect()
-}
-
-/// Iterates event mode until the FMU needs no more; the next time event.
-fn settle(inst: &mut InstanceME) -> Option<f64> {
-    let mut flags = EventFlags::default();
-    loop {
-        flags.reset();
-        inst.new_discrete_states(&mut flags).unwrap();
-        assert!(!flags.terminate_simulation);
-        if !flags.discrete_states_need_update {
-            return flags.next_event_time;
-        }
-    }
 }
 
 /// The state derivatives at time `t` and state `x`.

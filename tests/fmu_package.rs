@@ -30,7 +30,11 @@ fn guid_of(text: &str) -> String {
 }
 
 fn entries(model: &common::Model) -> Vec<(String, Vec<u8>)> {
-    let bytes = std::fs::read(model.path()).unwrap();
+    entries_of(model.path())
+}
+
+fn entries_of(path: &std::path::Path) -> Vec<(String, Vec<u8>)> {
+    let bytes = std::fs::read(path).unwrap();
     let mut archive = zip::ZipArchive::new(std::io::Cursor::new(bytes)).unwrap();
     (0..archive.len())
         .map(|i| {
@@ -141,7 +145,29 @@ fn archive_holds_description_binary_and_documentation() {
 }
 
 #[test]
-fn library_exports_only_fmi2_functions_and_needs_only_system_libraries() {
+fn the_fmi3_archive_holds_its_description_binary_terminals_and_documentation() {
+    for model in common::models() {
+        let three = entries_of(model.path3());
+        let names: Vec<&str> = three.iter().map(|(n, _)| n.as_str()).collect();
+        let binary = format!("binaries/x86_64-linux/{}.so", model.id());
+        assert_eq!(
+            names,
+            [
+                "modelDescription.xml",
+                &binary,
+                "terminalsAndIcons/terminalsAndIcons.xml",
+                "documentation/index.html"
+            ]
+        );
+        assert_eq!(three[0].1, model.entry.fmi3_description.as_bytes());
+        assert_eq!(three[2].1, model.entry.terminals.as_bytes());
+        // One library serves both versions: the same bytes as the 2.0 archive's.
+        assert_eq!(three[1].1, entries(model)[1].1, "{}", model.id());
+    }
+}
+
+#[test]
+fn library_exports_only_fmi_functions_and_needs_only_system_libraries() {
     // Every archive carries the same library under its model's name.
     let entries = entries(&common::models()[0]);
     for model in common::models() {
@@ -165,8 +191,14 @@ fn library_exports_only_fmi2_functions_and_needs_only_system_libraries() {
         .filter_map(|l| l.split_whitespace().nth(2).map(str::to_string))
         .collect();
     assert!(!symbols.is_empty());
-    let foreign: Vec<&String> = symbols.iter().filter(|s| !s.starts_with("fmi2")).collect();
-    assert!(foreign.is_empty(), "exported beyond fmi2*: {foreign:?}");
+    let foreign: Vec<&String> = symbols
+        .iter()
+        .filter(|s| !s.starts_with("fmi2") && !s.starts_with("fmi3"))
+        .collect();
+    assert!(
+        foreign.is_empty(),
+        "exported beyond fmi2* and fmi3*: {foreign:?}"
+    );
     // FMI 2.0: 25 common functions and 9 co-simulation functions.
     let mut expected = vec![
         "fmi2GetTypesPlatform",
@@ -215,6 +247,86 @@ fn library_exports_only_fmi2_functions_and_needs_only_system_libraries() {
         "fmi2GetContinuousStates",
         "fmi2GetNominalsOfContinuousStates",
     ];
+    // FMI 3.0: every function of fmi3FunctionTypes.h (3.0.2), those of
+    // Scheduled Execution, clocks and configuration included (they refuse).
+    expected.extend([
+        "fmi3ActivateModelPartition",
+        "fmi3CompletedIntegratorStep",
+        "fmi3DeserializeFMUState",
+        "fmi3DoStep",
+        "fmi3EnterConfigurationMode",
+        "fmi3EnterContinuousTimeMode",
+        "fmi3EnterEventMode",
+        "fmi3EnterInitializationMode",
+        "fmi3EnterStepMode",
+        "fmi3EvaluateDiscreteStates",
+        "fmi3ExitConfigurationMode",
+        "fmi3ExitInitializationMode",
+        "fmi3FreeFMUState",
+        "fmi3FreeInstance",
+        "fmi3GetAdjointDerivative",
+        "fmi3GetBinary",
+        "fmi3GetBoolean",
+        "fmi3GetClock",
+        "fmi3GetContinuousStateDerivatives",
+        "fmi3GetContinuousStates",
+        "fmi3GetDirectionalDerivative",
+        "fmi3GetEventIndicators",
+        "fmi3GetFMUState",
+        "fmi3GetFloat32",
+        "fmi3GetFloat64",
+        "fmi3GetInt16",
+        "fmi3GetInt32",
+        "fmi3GetInt64",
+        "fmi3GetInt8",
+        "fmi3GetIntervalDecimal",
+        "fmi3GetIntervalFraction",
+        "fmi3GetNominalsOfContinuousStates",
+        "fmi3GetNumberOfContinuousStates",
+        "fmi3GetNumberOfEventIndicators",
+        "fmi3GetNumberOfVariableDependencies",
+        "fmi3GetOutputDerivatives",
+        "fmi3GetShiftDecimal",
+        "fmi3GetShiftFraction",
+        "fmi3GetString",
+        "fmi3GetUInt16",
+        "fmi3GetUInt32",
+        "fmi3GetUInt64",
+        "fmi3GetUInt8",
+        "fmi3GetVariableDependencies",
+        "fmi3GetVersion",
+        "fmi3InstantiateCoSimulation",
+        "fmi3InstantiateModelExchange",
+        "fmi3InstantiateScheduledExecution",
+        "fmi3Reset",
+        "fmi3SerializeFMUState",
+        "fmi3SerializedFMUStateSize",
+        "fmi3SetBinary",
+        "fmi3SetBoolean",
+        "fmi3SetClock",
+        "fmi3SetContinuousStates",
+        "fmi3SetDebugLogging",
+        "fmi3SetFMUState",
+        "fmi3SetFloat32",
+        "fmi3SetFloat64",
+        "fmi3SetInt16",
+        "fmi3SetInt32",
+        "fmi3SetInt64",
+        "fmi3SetInt8",
+        "fmi3SetIntervalDecimal",
+        "fmi3SetIntervalFraction",
+        "fmi3SetShiftDecimal",
+        "fmi3SetShiftFraction",
+        "fmi3SetString",
+        "fmi3SetTime",
+        "fmi3SetUInt16",
+        "fmi3SetUInt32",
+        "fmi3SetUInt64",
+        "fmi3SetUInt8",
+        "fmi3Terminate",
+        "fmi3UpdateDiscreteStates",
+    ]);
+    assert_eq!(expected.len(), 44 + 75);
     expected.sort_unstable();
     let mut found: Vec<&str> = symbols.iter().map(String::as_str).collect();
     found.sort_unstable();
@@ -253,7 +365,12 @@ fn packaging_is_deterministic() {
     for model in common::models() {
         let out = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
             .join(format!("again-{}.fmu", model.id()));
-        suspension_master::package::build_model_fmu(model.id(), &library, &out).unwrap();
+        suspension_master::package::build_model_fmu(
+            (model.id(), suspension_master::package::Version::Fmi2),
+            &library,
+            &out,
+        )
+        .unwrap();
         assert_eq!(
             std::fs::read(&out).unwrap(),
             std::fs::read(model.path()).unwrap(),

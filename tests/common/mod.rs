@@ -1,7 +1,7 @@
 //! Shared helpers for the tests that load the built FMUs like an importer.
 //!
 //! [`models`] is one [`Model`] per entry of the library's registry
-//! (`fmi2::models::REGISTRY`), each packaged once per test binary: the
+//! (`generic::registry::REGISTRY`), each packaged once per test binary, in FMI
 //! generic tests loop over it, so a model added to the registry is covered
 //! without a line here. The free functions ([`fmu`], [`vr`], [`started`],
 //! [`get`]) are CompressorSuspension's, for its model-specific tests.
@@ -21,6 +21,8 @@ use compressor_suspension::export::{Causality, ValueType, Variable};
 use compressor_suspension::export::{Entry, MODELS as REGISTRY};
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{Common, InstanceCS};
+use fmi::fmi3::import::Fmi3Import;
+use suspension_master::package::{build_model_fmu, Version};
 
 /// One model of the registry with its packaged FMU.
 pub struct Model {
@@ -29,6 +31,7 @@ pub struct Model {
     /// Its variable table; a value reference is an index.
     pub variables: Vec<Variable<()>>,
     path: PathBuf,
+    path3: PathBuf,
 }
 
 /// Every model the library serves, in registry order, each packaged once.
@@ -37,21 +40,40 @@ pub fn models() -> &'static [Model] {
     MODELS.get_or_init(|| {
         let library =
             suspension_master::package::default_library().expect("cargo built the FMU library");
+        let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR"));
         REGISTRY
             .iter()
             .map(|entry| {
-                let path = PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
-                    .join(format!("{}.fmu", entry.identifier));
-                suspension_master::package::build_model_fmu(entry.identifier, &library, &path)
-                    .expect("the FMU packages");
+                let path = dir.join(format!("{}.fmu", entry.identifier));
+                let path3 = dir.join(format!("{}.fmi3.fmu", entry.identifier));
+                for (version, path) in [(Version::Fmi2, &path), (Version::Fmi3, &path3)] {
+                    build_model_fmu((entry.identifier, version), &library, path)
+                        .expect("the FMU packages");
+                }
                 Model {
                     entry,
                     variables: (entry.variables)(),
                     path,
+                    path3,
                 }
             })
             .collect()
     })
+}
+
+/// Iterates a Model Exchange instance's Event Mode until it needs no more;
+/// the next time event.
+pub fn settle(inst: &mut fmi::fmi2::instance::InstanceME) -> Option<f64> {
+    use fmi::fmi2::instance::ModelExchange as _;
+    let mut flags = fmi::EventFlags::default();
+    loop {
+        flags.reset();
+        inst.new_discrete_states(&mut flags).unwrap();
+        assert!(!flags.terminate_simulation);
+        if !flags.discrete_states_need_update {
+            return flags.next_event_time;
+        }
+    }
 }
 
 /// The model named `identifier` (panics when the registry has none).
@@ -96,6 +118,17 @@ impl Model {
     pub fn import(&self) -> Fmi2Import {
         capture_logs();
         fmi::import::from_path(&self.path).expect("the FMU opens")
+    }
+
+    /// The packaged FMI 3.0 FMU.
+    pub fn path3(&self) -> &Path {
+        &self.path3
+    }
+
+    /// The FMI 3.0 FMU opened by the `fmi` crate.
+    pub fn import3(&self) -> Fmi3Import {
+        capture_logs();
+        fmi::import::from_path(&self.path3).expect("the FMI 3.0 FMU opens")
     }
 
     /// The variable named `name`.
@@ -158,20 +191,26 @@ impl Model {
     /// of 37 Hz with a phase per input (a function of `t` only, so two runs
     /// stepping alike see the same inputs).
     pub fn drive(&self, inst: &mut InstanceCS, t: f64) {
-        let names = self.driven_inputs();
-        if names.is_empty() {
+        let (vrs, values) = self.test_signal(t);
+        if vrs.is_empty() {
             return;
         }
-        let values: Vec<f64> = names
+        inst.set_real(&vrs, &values)
+            .expect("the test signal is accepted");
+    }
+
+    /// The value references of the driven inputs and their test signal at
+    /// time `t` (what [`Model::drive`] sets).
+    pub fn test_signal(&self, t: f64) -> (Vec<u32>, Vec<f64>) {
+        let names = self.driven_inputs();
+        let values = names
             .iter()
             .enumerate()
             .map(|(k, n)| {
                 test_amplitude(self.variable(n).unit) * (TAU * 37.0 * t + 0.7 * k as f64).sin()
             })
             .collect();
-        let vrs: Vec<u32> = names.iter().map(|n| self.vr(n)).collect();
-        inst.set_real(&vrs, &values)
-            .expect("the test signal is accepted");
+        (names.iter().map(|n| self.vr(n)).collect(), values)
     }
 
     /// Sets every driven input to a constant (its test amplitude, with a

@@ -45,6 +45,14 @@ def test_fmpy_reads_it_without_a_problem(model, tmp_path):
     assert md.modelExchange.modelIdentifier == model
 
 
+def effective(variable, attribute):
+    """The variable's `attribute` (unit, displayUnit), or its declared type's."""
+    own = getattr(variable, attribute, None)
+    if own is None and variable.declaredType is not None:
+        return getattr(variable.declaredType, attribute, None)
+    return own
+
+
 @pytest.mark.parametrize("model", MODELS)
 def test_the_variables_are_the_fmi2_ones_in_fmi3_types(model, tmp_path):
     two = read_model_description(os.path.join(ROOT, "modelDescription", f"{model}.xml"))
@@ -57,7 +65,9 @@ def test_the_variables_are_the_fmi2_ones_in_fmi3_types(model, tmp_path):
         v3 = by_name[v2.name]
         assert (v3.valueReference, v3.causality, v3.variability) == (v2.valueReference, v2.causality, v2.variability), v2.name
         assert v3.type == TYPES[v2.type], v2.name
-        assert v3.unit == v2.unit and v3.start == v2.start, v2.name
+        # 3.0 carries the unit through the variable's declared type.
+        assert effective(v3, "unit") == effective(v2, "unit") and v3.start == v2.start, v2.name
+        assert effective(v3, "displayUnit") == effective(v2, "displayUnit"), v2.name
         # 2.0 names the state by index, 3.0 by value reference.
         assert (v3.derivative and v3.derivative.name) == (v2.derivative and v2.derivative.name), v2.name
     outputs2 = {u.variable.name: sorted(d.name for d in u.dependencies) for u in two.outputs}

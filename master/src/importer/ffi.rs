@@ -266,6 +266,69 @@ pub fn missing_cs_functions(path: &std::path::Path) -> Result<Vec<&'static str>,
         .collect())
 }
 
+/// The FMI 3.0 functions of Model Exchange and Co-Simulation (the common
+/// ones included) that the shared library at `path` does not export; Err
+/// when it cannot be loaded on this platform at all.
+pub fn missing_fmi3_functions(path: &std::path::Path) -> Result<Vec<&'static str>, String> {
+    // SAFETY: loading runs the library's initialisers; the caller has checked
+    // that it is an ELF shared object for this platform.
+    let b = unsafe { fmi_sys::fmi3::Fmi3Binding::new(path) }.map_err(|e| e.to_string())?;
+    macro_rules! exported {
+        ($($function:ident),* $(,)?) => {
+            [$((stringify!($function), b.$function.is_ok())),*]
+        };
+    }
+    let functions = exported!(
+        fmi3GetVersion,
+        fmi3SetDebugLogging,
+        fmi3InstantiateModelExchange,
+        fmi3InstantiateCoSimulation,
+        fmi3FreeInstance,
+        fmi3EnterInitializationMode,
+        fmi3ExitInitializationMode,
+        fmi3EnterEventMode,
+        fmi3Terminate,
+        fmi3Reset,
+        fmi3GetFloat64,
+        fmi3SetFloat64,
+        fmi3GetInt32,
+        fmi3SetInt32,
+        fmi3GetInt64,
+        fmi3SetInt64,
+        fmi3GetBoolean,
+        fmi3SetBoolean,
+        fmi3GetString,
+        fmi3SetString,
+        fmi3GetFMUState,
+        fmi3SetFMUState,
+        fmi3FreeFMUState,
+        fmi3SerializedFMUStateSize,
+        fmi3SerializeFMUState,
+        fmi3DeserializeFMUState,
+        fmi3GetDirectionalDerivative,
+        fmi3GetAdjointDerivative,
+        fmi3UpdateDiscreteStates,
+        fmi3EnterContinuousTimeMode,
+        fmi3CompletedIntegratorStep,
+        fmi3SetTime,
+        fmi3SetContinuousStates,
+        fmi3GetContinuousStateDerivatives,
+        fmi3GetEventIndicators,
+        fmi3GetContinuousStates,
+        fmi3GetNominalsOfContinuousStates,
+        fmi3GetNumberOfEventIndicators,
+        fmi3GetNumberOfContinuousStates,
+        fmi3EnterStepMode,
+        fmi3GetOutputDerivatives,
+        fmi3DoStep,
+    );
+    Ok(functions
+        .iter()
+        .filter(|(_, ok)| !ok)
+        .map(|(name, _)| *name)
+        .collect())
+}
+
 /// One live instance; freed on drop.
 pub struct Instance {
     binding: raw::Fmi2Binding,

@@ -17,7 +17,7 @@ use fmi::fmi2::import::Fmi2Import;
 use fmi::traits::FmiImport;
 
 pub use description::{Causality, ModelInfo, ValueKind, Variability, VariableInfo};
-pub use ffi::{missing_cs_functions, EventInfo, Interface, LogMessage};
+pub use ffi::{missing_cs_functions, missing_fmi3_functions, EventInfo, Interface, LogMessage};
 pub use session::{Assignment, Session, Value};
 
 pub use crate::files::ArchiveLimits;

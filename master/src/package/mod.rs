@@ -10,6 +10,7 @@ pub mod ssp;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
+pub use compressor_suspension::export::Version;
 use compressor_suspension::export::{self as models, Entry};
 use zip::write::SimpleFileOptions;
 use zip::{CompressionMethod, DateTime, ZipWriter};
@@ -55,13 +56,46 @@ pub fn archive(binary: &[u8]) -> Result<Vec<u8>, MasterError> {
     archive_model(model(DEFAULT_MODEL)?, binary)
 }
 
-/// The FMU archive of `model` around the library `binary`.
+/// The FMI 2.0 FMU archive of `model` around the library `binary`.
 pub fn archive_model(model: &Entry, binary: &[u8]) -> Result<Vec<u8>, MasterError> {
-    let html = docs::index_html(model)?;
-    archive_parts(model.identifier, model.description, binary, Some(&html))
+    archive_version(model, binary, Version::Fmi2)
 }
 
-/// An FMU archive of the given parts: `description` as
+/// The FMU archive of `model` for `version` around the library `binary`.
+/// FMI 3.0's holds the 3.0 description, the binary under its platform
+/// tuple (`binaries/x86_64-linux/`) and the terminals
+/// (`terminalsAndIcons/terminalsAndIcons.xml`).
+pub fn archive_version(
+    model: &Entry,
+    binary: &[u8],
+    version: Version,
+) -> Result<Vec<u8>, MasterError> {
+    let html = docs::index_html(model)?;
+    match version {
+        Version::Fmi2 => archive_parts(model.identifier, model.description, binary, Some(&html)),
+        Version::Fmi3 => {
+            let binary_name = format!("binaries/{PLATFORM_TUPLE}/{}.so", model.identifier);
+            zip_entries(&[
+                ("modelDescription.xml", model.fmi3_description.as_bytes()),
+                (&binary_name, binary),
+                (
+                    "terminalsAndIcons/terminalsAndIcons.xml",
+                    model.terminals.as_bytes(),
+                ),
+                ("documentation/index.html", html.as_bytes()),
+            ])
+        }
+    }
+}
+
+/// FMI 3.0's name of this platform's binaries folder.
+pub const PLATFORM_TUPLE: &str = if cfg!(target_arch = "aarch64") {
+    "aarch64-linux"
+} else {
+    "x86_64-linux"
+};
+
+/// An FMI 2.0 archive of the given parts: `description` as
 /// `modelDescription.xml`, `binary` as `binaries/linux64/<identifier>.so`
 /// and, when given, `documentation/index.html`.
 pub fn archive_parts(
@@ -70,14 +104,6 @@ pub fn archive_parts(
     binary: &[u8],
     html: Option<&str>,
 ) -> Result<Vec<u8>, MasterError> {
-    let fail = |name: &str, e: &dyn std::fmt::Display| {
-        MasterError::Experiment(format!("cannot add {name} to the FMU: {e}"))
-    };
-    let mut zip = ZipWriter::new(std::io::Cursor::new(Vec::new()));
-    let options = SimpleFileOptions::default()
-        .compression_method(CompressionMethod::Deflated)
-        .last_modified_time(DateTime::default())
-        .unix_permissions(0o644);
     let binary_name = format!("binaries/linux64/{identifier}.so");
     let mut entries: Vec<(&str, &[u8])> = vec![
         ("modelDescription.xml", description.as_bytes()),
@@ -86,7 +112,20 @@ pub fn archive_parts(
     if let Some(html) = html {
         entries.push(("documentation/index.html", html.as_bytes()));
     }
-    for (name, bytes) in entries {
+    zip_entries(&entries)
+}
+
+/// A deterministic zip of `entries` (name, bytes), in their order.
+fn zip_entries(entries: &[(&str, &[u8])]) -> Result<Vec<u8>, MasterError> {
+    let fail = |name: &str, e: &dyn std::fmt::Display| {
+        MasterError::Experiment(format!("cannot add {name} to the FMU: {e}"))
+    };
+    let mut zip = ZipWriter::new(std::io::Cursor::new(Vec::new()));
+    let options = SimpleFileOptions::default()
+        .compression_method(CompressionMethod::Deflated)
+        .last_modified_time(DateTime::default())
+        .unix_permissions(0o644);
+    for &(name, bytes) in entries {
         zip.start_file(name, options).map_err(|e| fail(name, &e))?;
         zip.write_all(bytes).map_err(|e| fail(name, &e))?;
     }
@@ -105,10 +144,10 @@ const ELF_MACHINE: u16 = if cfg!(target_arch = "x86_64") {
     0
 };
 
-/// Checks that `binary` (read from `library`) is an FMI 2.0 Co-Simulation
-/// shared library for this platform: a 64-bit little-endian ELF shared
-/// object of this machine that exports every fmi2 function.
-pub fn check_library(library: &Path, binary: &[u8]) -> Result<(), MasterError> {
+/// Checks that `binary` (read from `library`) is an FMU library of
+/// `version` for this platform: a 64-bit little-endian ELF shared object
+/// of this machine that exports every function of that version.
+pub fn check_library(library: &Path, binary: &[u8], version: Version) -> Result<(), MasterError> {
     let refuse = |reason: String| MasterError::input(library, reason);
     if binary.len() < 64 || &binary[..4] != b"\x7fELF" {
         return Err(refuse(
@@ -130,12 +169,16 @@ pub fn check_library(library: &Path, binary: &[u8]) -> Result<(), MasterError> {
             "built for ELF machine {machine}, not this platform's {ELF_MACHINE}"
         )));
     }
-    let missing = crate::importer::missing_cs_functions(library)
-        .map_err(|e| refuse(format!("cannot be loaded: {e}")))?;
+    let missing = match version {
+        Version::Fmi2 => crate::importer::missing_cs_functions(library),
+        Version::Fmi3 => crate::importer::missing_fmi3_functions(library),
+    }
+    .map_err(|e| refuse(format!("cannot be loaded: {e}")))?;
     if !missing.is_empty() {
         return Err(refuse(format!(
-            "does not export {} of the FMI 2.0 functions, among them {}",
+            "does not export {} of the FMI {} functions, among them {}",
             missing.len(),
+            version.pick("2.0", "3.0"),
             missing[0]
         )));
     }
@@ -145,13 +188,13 @@ pub fn check_library(library: &Path, binary: &[u8]) -> Result<(), MasterError> {
 /// Reads and checks the library at `library` and writes the
 /// CompressorSuspension FMU to `output`; returns its size.
 pub fn build_fmu(library: &Path, output: &Path) -> Result<usize, MasterError> {
-    build_model_fmu(DEFAULT_MODEL, library, output)
+    build_model_fmu((DEFAULT_MODEL, Version::Fmi2), library, output)
 }
 
 /// Reads and checks the library at `library` and writes the FMU of the
-/// model `identifier` to `output`; returns its size.
+/// model `identifier` for `version` to `output`; returns its size.
 pub fn build_model_fmu(
-    identifier: &str,
+    (identifier, version): (&str, Version),
     library: &Path,
     output: &Path,
 ) -> Result<usize, MasterError> {
@@ -162,8 +205,8 @@ pub fn build_model_fmu(
             format!("{e} (build the FMU library with `cargo build --release`)"),
         )
     })?;
-    check_library(library, &binary)?;
-    let bytes = archive_model(model, &binary)?;
+    check_library(library, &binary, version)?;
+    let bytes = archive_version(model, &binary, version)?;
     crate::error::write_file(output, &bytes)?;
     Ok(bytes.len())
 }

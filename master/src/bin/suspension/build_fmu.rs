@@ -1,5 +1,6 @@
 //! `suspension build-fmu`: zips the FMU library with a model's description
-//! and documentation into `fmu/<Model>.fmu`.
+//! and documentation into `fmu/<Model>.fmu` (FMI 2.0) or
+//! `fmu/fmi3/<Model>.fmu` (FMI 3.0, with the model's terminals).
 
 use std::path::PathBuf;
 
@@ -16,7 +17,12 @@ pub struct Args {
     /// or CompressorInShell (the coupled system); the library serves all three.
     #[arg(long, default_value = package::DEFAULT_MODEL)]
     model: String,
-    /// Where to write the FMU [default: fmu/<MODEL>.fmu].
+    /// The FMI version of the archive: 2 (FMI 2.0) or 3 (FMI 3.0); the
+    /// library serves both.
+    #[arg(long, value_name = "2|3", default_value_t = 2,
+          value_parser = clap::value_parser!(u8).range(2..=3))]
+    fmi_version: u8,
+    /// Where to write the FMU [default: fmu/<MODEL>.fmu, fmu/fmi3/<MODEL>.fmu for FMI 3.0].
     #[arg(long, short)]
     output: Option<PathBuf>,
     /// The FMU's shared library; by default the one cargo built next to this program.
@@ -40,10 +46,15 @@ pub fn run(args: &Args) -> CliResult<()> {
         None => package::default_library()?,
     };
     let model = package::model(&args.model)?;
-    let output = args
-        .output
-        .clone()
-        .unwrap_or_else(|| PathBuf::from(format!("fmu/{}.fmu", model.identifier)));
+    let version = if args.fmi_version == 3 {
+        package::Version::Fmi3
+    } else {
+        package::Version::Fmi2
+    };
+    let output = args.output.clone().unwrap_or_else(|| {
+        let folder = version.pick("fmu", "fmu/fmi3");
+        PathBuf::from(format!("{folder}/{}.fmu", model.identifier))
+    });
     let terminals = args
         .write_fmi3_description
         .as_ref()
@@ -57,7 +68,7 @@ pub fn run(args: &Args) -> CliResult<()> {
             terminals.as_deref(),
         ],
     )?;
-    let size = package::build_model_fmu(model.identifier, &library, &output)?;
+    let size = package::build_model_fmu((model.identifier, version), &library, &output)?;
     if let Some(path) = &args.write_description {
         write_text(&layer, path, model.description)?;
     }

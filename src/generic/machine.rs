@@ -1,8 +1,34 @@
-//! The FMI 2.0 state machines of Model Exchange and Co-Simulation as data:
-//! one mask of allowed phases per call, checked in one place. An instance
-//! lives in the phases of its interface only, so one mask per call serves
-//! both: the calls of the other interface are refused before their mask is
-//! looked at ([`Call::interface`]).
+//! The state machines of Model Exchange and Co-Simulation, FMI 2.0 and 3.0,
+//! as data: one mask of allowed phases per call and version, checked in one
+//! place. An instance lives in the phases of its interface only, so one mask
+//! per call serves both interfaces: the calls of the other interface are
+//! refused before their mask is looked at ([`Call::interface`]).
+
+/// Which FMI version's C functions an instance serves.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+pub enum Version {
+    /// FMI 2.0 (`fmi2*`).
+    Fmi2,
+    /// FMI 3.0 (`fmi3*`).
+    Fmi3,
+}
+
+impl Version {
+    /// The name of a function in this version: `fmi2` of the 2.0 name, or
+    /// `fmi3` of the 3.0 one (the two can differ beyond the prefix).
+    #[inline(always)]
+    pub fn pick(self, fmi2: &'static str, fmi3: &'static str) -> &'static str {
+        match self {
+            Version::Fmi2 => fmi2,
+            Version::Fmi3 => fmi3,
+        }
+    }
+
+    /// The prefix of the version's C functions.
+    pub fn prefix(self) -> &'static str {
+        self.pick("fmi2", "fmi3")
+    }
+}
 
 /// Which FMI 2.0 interface an instance serves.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
@@ -34,13 +60,14 @@ pub enum Phase {
     EventMode,
     /// Model Exchange: between events, while the importer integrates.
     ContinuousTimeMode,
-    /// Co-Simulation: ready for `fmi2DoStep`.
+    /// Co-Simulation: ready for `fmi2DoStep` (FMI 3.0's Step Mode).
     StepComplete,
-    /// Co-Simulation: a step failed part-way; values can be read.
+    /// Co-Simulation, FMI 2.0: a step failed part-way; values can be read.
     StepFailed,
     /// After `fmi2Terminate`.
     Terminated,
-    /// A failure left the instance unusable until reset or restored.
+    /// FMI 2.0: a failure left the instance unusable until reset or
+    /// restored (FMI 3.0 goes to Terminated instead).
     Error,
     /// A panic or corruption: only `fmi2FreeInstance` is allowed.
     Fatal,
@@ -51,9 +78,10 @@ impl Phase {
         1 << self as u16
     }
 
-    /// The phase's name in messages.
-    pub fn name(self) -> &'static str {
+    /// The phase's name in messages, as the standard of `version` calls it.
+    pub fn name(self, version: Version) -> &'static str {
         match self {
+            Phase::StepComplete if version == Version::Fmi3 => "StepMode",
             Phase::Instantiated => "Instantiated",
             Phase::InitializationMode => "InitializationMode",
             Phase::EventMode => "EventMode",
@@ -109,7 +137,7 @@ pub enum Call {
     SaveState,
     /// `fmi2SetFMUstate`.
     RestoreState,
-    /// `fmi2GetDirectionalDerivative`.
+    /// `fmi2GetDirectionalDerivative`, `fmi3GetAdjointDerivative`.
     GetDirectionalDerivative,
     /// `fmi2SetRealInputDerivatives` (Co-Simulation).
     SetInputDerivatives,
@@ -141,6 +169,11 @@ pub enum Call {
     GetDerivatives,
     /// `fmi2GetNominalsOfContinuousStates` (Model Exchange).
     GetNominals,
+    /// `fmi3GetNumberOfContinuousStates`, `fmi3GetNumberOfEventIndicators`
+    /// (Model Exchange, FMI 3.0).
+    GetNumbers,
+    /// `fmi3EnterStepMode` (Co-Simulation with event mode, FMI 3.0).
+    EnterStepMode,
 }
 
 const I: u16 = Phase::Instantiated.bit();
@@ -153,9 +186,55 @@ const T: u16 = Phase::Terminated.bit();
 const E: u16 = Phase::Error.bit();
 
 impl Call {
-    /// Phases in which the call is legal (FMI 2.0.5, the tables of sections
-    /// 3.2.3 and 4.2.4).
-    pub fn allowed(self) -> u16 {
+    /// Phases in which the call is legal in `version`.
+    #[inline]
+    pub fn allowed(self, version: Version) -> u16 {
+        match version {
+            Version::Fmi2 => self.allowed2(),
+            Version::Fmi3 => self.allowed3(),
+        }
+    }
+
+    /// FMI 3.0.2, section 2.3 and the Model Exchange and Co-Simulation
+    /// states of sections 3.2 and 4.2. The FMU-state-settable super state
+    /// is every phase but Fatal; Error does not exist (a call that returns
+    /// `fmi3Error` moves the instance to Terminated); the experiment is set
+    /// up by `fmi3EnterInitializationMode`; values can be read from
+    /// Instantiated on; Co-Simulation has no input derivatives and no status
+    /// queries, and without event mode (these FMUs have none) never enters
+    /// Event Mode. Where a state's list is silent on a query that another
+    /// part of the standard implies (the nominals after
+    /// `fmi3UpdateDiscreteStates`, 2.3.5) or that Reference-FMUs allows in
+    /// every state (the two counts, values in Instantiated), it is allowed.
+    fn allowed3(self) -> u16 {
+        match self {
+            Call::SetDebugLogging
+            | Call::Reset
+            | Call::SaveState
+            | Call::RestoreState
+            | Call::GetNumbers => I | N | V | M | C | T,
+            Call::SetupExperiment | Call::EnterInitializationMode => I,
+            Call::ExitInitializationMode => N,
+            Call::Terminate => V | M | C,
+            Call::GetValues => I | N | V | M | C | T,
+            Call::GetDirectionalDerivative => N | V | M | C | T,
+            Call::SetReal => I | N | V | M | C,
+            Call::SetDiscrete => I | N | V | C,
+            Call::SetInputDerivatives | Call::CancelStep | Call::GetStatus => 0,
+            Call::GetOutputDerivatives => C | T,
+            Call::DoStep => C,
+            Call::EnterEventMode => M,
+            Call::NewDiscreteStates | Call::EnterContinuousTimeMode | Call::EnterStepMode => V,
+            Call::CompletedIntegratorStep | Call::SetContinuousStates | Call::SetTime => M,
+            Call::GetEventIndicators
+            | Call::GetContinuousStates
+            | Call::GetDerivatives
+            | Call::GetNominals => N | V | M | T,
+        }
+    }
+
+    /// FMI 2.0.5, the tables of sections 3.2.3 and 4.2.4.
+    fn allowed2(self) -> u16 {
         match self {
             Call::SetDebugLogging | Call::Reset | Call::SaveState | Call::RestoreState => {
                 I | N | V | M | C | F | T | E
@@ -178,6 +257,7 @@ impl Call {
                 N | V | M | T | E
             }
             Call::GetNominals => I | N | V | M | T | E,
+            Call::GetNumbers | Call::EnterStepMode => 0,
         }
     }
 
@@ -188,7 +268,8 @@ impl Call {
             | Call::GetOutputDerivatives
             | Call::DoStep
             | Call::CancelStep
-            | Call::GetStatus => Some(Kind::CoSimulation),
+            | Call::GetStatus
+            | Call::EnterStepMode => Some(Kind::CoSimulation),
             Call::EnterEventMode
             | Call::NewDiscreteStates
             | Call::EnterContinuousTimeMode
@@ -198,14 +279,16 @@ impl Call {
             | Call::GetEventIndicators
             | Call::GetContinuousStates
             | Call::GetDerivatives
-            | Call::GetNominals => Some(Kind::ModelExchange),
+            | Call::GetNominals
+            | Call::GetNumbers => Some(Kind::ModelExchange),
             _ => None,
         }
     }
 
-    /// Whether the call is legal in `phase`.
-    pub fn is_allowed_in(self, phase: Phase) -> bool {
-        self.allowed() & phase.bit() != 0
+    /// Whether the call is legal in `phase` of an instance of `version`.
+    #[inline]
+    pub fn is_allowed_in(self, version: Version, phase: Phase) -> bool {
+        self.allowed(version) & phase.bit() != 0
     }
 }
 
@@ -222,12 +305,12 @@ mod tests {
             Call::DoStep,
             Call::GetDerivatives,
         ] {
-            assert!(!call.is_allowed_in(Phase::Fatal));
+            assert!(!call.is_allowed_in(Version::Fmi2, Phase::Fatal));
         }
-        assert!(Call::DoStep.is_allowed_in(Phase::StepComplete));
-        assert!(!Call::DoStep.is_allowed_in(Phase::InitializationMode));
-        assert!(!Call::SetupExperiment.is_allowed_in(Phase::InitializationMode));
-        assert!(Call::Reset.is_allowed_in(Phase::Error));
+        assert!(Call::DoStep.is_allowed_in(Version::Fmi2, Phase::StepComplete));
+        assert!(!Call::DoStep.is_allowed_in(Version::Fmi2, Phase::InitializationMode));
+        assert!(!Call::SetupExperiment.is_allowed_in(Version::Fmi2, Phase::InitializationMode));
+        assert!(Call::Reset.is_allowed_in(Version::Fmi2, Phase::Error));
     }
 
     #[test]
@@ -250,7 +333,7 @@ mod tests {
         ] {
             let kind = call.interface().unwrap();
             for phase in all {
-                if call.is_allowed_in(phase) {
+                if call.is_allowed_in(Version::Fmi2, phase) {
                     assert!(phase.belongs_to(kind), "{call:?} in {phase:?}");
                 }
             }

@@ -11,9 +11,12 @@ use compressor_physics::blocks::{Block, Causality, Role, ValueType, Variable};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
+use crate::ffi::random_calls::Draw;
+
 use super::*;
-use crate::fmi2::engine::Engine;
-use crate::fmi2::machine::Phase;
+use crate::generic::engine::Engine;
+use crate::generic::machine::{Call, Phase, Version};
+use crate::generic::snapshot::MAX_STATE_BYTES;
 
 static MESSAGES: Mutex<Vec<(String, String)>> = Mutex::new(Vec::new());
 
@@ -338,10 +341,10 @@ fn every_function_and_phase_cell_follows_the_standard() {
             }
             for (_, phase) in PHASES.iter().filter(|(_, p)| p.belongs_to(kind)) {
                 assert_eq!(
-                    call.is_allowed_in(*phase),
+                    call.is_allowed_in(Version::Fmi2, *phase),
                     standard_allows(function, kind, *phase),
                     "{function} in {} ({kind:?})",
-                    phase.name()
+                    phase.name(Version::Fmi2)
                 );
                 checked += 1;
             }
@@ -363,7 +366,7 @@ fn call_with_valid_arguments(c: fmi2Component, function: &str) -> fmi2Status {
     let mut state: fmi2FMUstate = ptr::null_mut();
     let order = 1;
     let category = c"logCalls".as_ptr();
-    let nx = crate::fmi2::registry::CompressorSuspensionEngine::state_count();
+    let nx = crate::generic::registry::CompressorSuspensionEngine::state_count();
     let mut states = vec![0.0; nx];
     let mut info = fmi2EventInfo {
         newDiscreteStatesNeeded: 0,
@@ -503,7 +506,7 @@ fn every_function_is_refused_exactly_where_the_standard_forbids_it() {
         .collect();
         for (function, _, _) in STANDARD {
             for phase in &reachable {
-                let name = format!("cell-{kind:?}-{function}-{}", phase.name());
+                let name = format!("cell-{kind:?}-{function}-{}", phase.name(Version::Fmi2));
                 let c = in_phase(&name, kind, *phase);
                 let status = call_with_valid_arguments(c, function);
                 let messages = messages_of(&name);
@@ -512,7 +515,7 @@ fn every_function_is_refused_exactly_where_the_standard_forbids_it() {
                     assert!(
                         !refused("illegal call sequence"),
                         "{function} refused in {}",
-                        phase.name()
+                        phase.name(Version::Fmi2)
                     );
                     assert!(
                         !refused("instantiated for"),
@@ -523,7 +526,7 @@ fn every_function_is_refused_exactly_where_the_standard_forbids_it() {
                         status,
                         fmi2Status_fmi2Error,
                         "{function} in {} ({kind:?})",
-                        phase.name()
+                        phase.name(Version::Fmi2)
                     );
                     // Functions the FMU does not provide, and those of the
                     // other interface, say so instead.
@@ -532,7 +535,7 @@ fn every_function_is_refused_exactly_where_the_standard_forbids_it() {
                             || refused("not supported")
                             || refused("instantiated for"),
                         "{function} in {} ({kind:?}): {messages:?}",
-                        phase.name()
+                        phase.name(Version::Fmi2)
                     );
                 }
                 // SAFETY: c is live and freed once.
@@ -581,7 +584,7 @@ fn random_calls(kind: Kind, seed: u64) {
     let c = instantiate(&format!("random-{kind:?}"), kind);
     let table = table();
     let watched = observed();
-    let nx = crate::fmi2::registry::CompressorSuspensionEngine::state_count();
+    let nx = crate::generic::registry::CompressorSuspensionEngine::state_count();
     let mut phase = Phase::Instantiated;
     let mut saved: Option<(fmi2FMUstate, Phase)> = None;
     let functions: Vec<&str> = STANDARD
@@ -613,36 +616,14 @@ fn random_calls(kind: Kind, seed: u64) {
         } else {
             functions[rng.random_range(0..functions.len())]
         };
-        let vr = rng.random_range(0..table.len() as u32 + 3);
-        let value = match rng.random_range(0..8) {
-            0 => f64::NAN,
-            1 => f64::INFINITY,
-            2 => -1e300,
-            3 => table
-                .get(vr as usize)
-                .and_then(|v| v.range)
-                .map_or(1.0, |r| r.0),
-            4 => table
-                .get(vr as usize)
-                .and_then(|v| v.range)
-                .map_or(1.0, |r| r.1),
-            5 => table.get(vr as usize).and_then(|v| v.start).unwrap_or(0.0),
-            _ => rng.random_range(0.0..60.0),
-        };
-        let h = [1e-3, 2.5e-4, 1e-16, 0.0, -1e-3, f64::NAN, 0.37][rng.random_range(0..7)];
-        let t = if rng.random_bool(0.9) {
-            time
-        } else {
-            time + rng.random_range(-1.0..1.0)
-        };
-        // States near the physics (small displacements), sometimes not finite.
-        let states: Vec<f64> = (0..nx)
-            .map(|_| match rng.random_range(0..20) {
-                0 => f64::NAN,
-                1 => 1e300,
-                _ => rng.random_range(-1e-4..1e-4),
-            })
-            .collect();
+        let draw = Draw::new(&mut rng, table, time, nx);
+        let Draw {
+            vr,
+            value,
+            h,
+            t,
+            ref states,
+        } = draw;
         let mut real = 0.0;
         let mut int = 0;
         let mut buffer = vec![0.0; nx];
@@ -711,9 +692,9 @@ fn random_calls(kind: Kind, seed: u64) {
             "call {calls}: {function} returned {status}"
         );
         let bad_value = match function {
-            "fmi2SetReal" => !value.is_finite(),
-            "fmi2SetContinuousStates" => states.iter().any(|x| !x.is_finite() || x.abs() > 1e100),
-            "fmi2DoStep" => h.is_nan() || h <= 0.0 || (t - time).abs() > 1e-9 * time.abs().max(1.0),
+            "fmi2SetReal" => draw.bad_value(),
+            "fmi2SetContinuousStates" => draw.bad_states(),
+            "fmi2DoStep" => draw.bad_step(time),
             _ => false,
         };
         if bad_value {
@@ -727,7 +708,7 @@ fn random_calls(kind: Kind, seed: u64) {
                 status,
                 fmi2Status_fmi2Error,
                 "call {calls}: {function} in {}",
-                phase.name()
+                phase.name(Version::Fmi2)
             );
         }
         if status != fmi2Status_fmi2OK {

@@ -12,24 +12,34 @@ use compressor_physics::blocks::{Causality, Role, ValueType, Variability, Variab
 
 use compressor_physics::blocks::rows::INPUT_LIMIT;
 
-use crate::fmi2::clock::Clock;
-use crate::fmi2::engine::values::validate;
-use crate::fmi2::engine::{name_of, Engine, EventInfo};
-use crate::fmi2::machine::{Call, Kind, Phase};
-use crate::fmi2::snapshot;
-pub use crate::fmi2::status::{error, CallResult, Category, LogSink, Refusal, Status, CATEGORIES};
+use crate::generic::clock::Clock;
+use crate::generic::engine::values::validate;
+use crate::generic::engine::{name_of, Engine, EventInfo};
+use crate::generic::machine::{Call, Kind, Phase, Version};
+use crate::generic::snapshot;
+pub use crate::generic::status::{
+    error, CallResult, Category, LogSink, Refusal, Status, CATEGORIES,
+};
 
-/// The C type family of an `fmi2Get*` / `fmi2Set*` call.
+/// The C type family of an `fmi2Get*` / `fmi2Set*` or `fmi3Get*` /
+/// `fmi3Set*` call.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum CallKind {
-    /// `fmi2GetReal` / `fmi2SetReal`.
+    /// `fmi2GetReal` / `fmi2SetReal`, `fmi3GetFloat64` / `fmi3SetFloat64`.
     Real,
     /// `fmi2GetInteger` / `fmi2SetInteger` (integers and enumerations).
     Integer,
-    /// `fmi2GetBoolean` / `fmi2SetBoolean`.
+    /// `fmi3GetInt32` / `fmi3SetInt32` (integers).
+    Int32,
+    /// `fmi3GetInt64` / `fmi3SetInt64` (enumerations).
+    Int64,
+    /// `fmi2GetBoolean` / `fmi2SetBoolean`, `fmi3GetBoolean` / `fmi3SetBoolean`.
     Boolean,
     /// `fmi2GetString` / `fmi2SetString` (no variable of these FMUs).
     String,
+    /// An FMI 3.0 type no variable of these FMUs has (`Float32`, `Int8`,
+    /// `UInt64`, `Binary`, ...), by name.
+    Absent(&'static str),
 }
 
 impl CallKind {
@@ -38,8 +48,11 @@ impl CallKind {
         match self {
             CallKind::Real => "Real",
             CallKind::Integer => "Integer",
+            CallKind::Int32 => "Int32",
+            CallKind::Int64 => "Int64",
             CallKind::Boolean => "Boolean",
             CallKind::String => "String",
+            CallKind::Absent(name) => name,
         }
     }
 
@@ -52,6 +65,8 @@ impl CallKind {
                     ValueType::Integer | ValueType::Enumeration(_),
                     CallKind::Integer
                 )
+                | (ValueType::Integer, CallKind::Int32)
+                | (ValueType::Enumeration(_), CallKind::Int64)
                 | (ValueType::Boolean, CallKind::Boolean)
         )
     }
@@ -60,8 +75,18 @@ impl CallKind {
     fn set_call(self) -> Call {
         match self {
             CallKind::Real => Call::SetReal,
-            CallKind::Integer | CallKind::Boolean | CallKind::String => Call::SetDiscrete,
+            _ => Call::SetDiscrete,
         }
+    }
+}
+
+/// The name of `value_type` in the standard of `version` (FMI 3.0 calls
+/// Real Float64 and Integer Int32).
+fn type_name(value_type: ValueType, version: Version) -> &'static str {
+    match (value_type, version) {
+        (ValueType::Real, Version::Fmi3) => "Float64",
+        (ValueType::Integer, Version::Fmi3) => "Int32",
+        _ => value_type.name(),
     }
 }
 
@@ -88,6 +113,10 @@ pub struct Instance<E: Engine> {
     engine: E,
 }
 
+/// Why an FMI 3.0 Co-Simulation instance refuses the calls of Event Mode.
+pub const NO_EVENT_MODE: &str = "this FMU has no event mode in Co-Simulation (hasEventMode = \
+     false): it steps through the drive's switch times itself";
+
 /// Most values one `fmi2Set*` call validates before applying them without
 /// allocating; longer calls are checked in an allocated list.
 const SET_INLINE: usize = 16;
@@ -111,9 +140,16 @@ impl<E: Engine> Instance<E> {
         fill(&mut self.engine, &self.clock, out).map_err(Self::engine_error(function))
     }
 
-    /// A freshly instantiated instance of the model `guid` for `kind`;
+    /// A freshly instantiated instance of the model `guid` (its GUID, or its
+    /// instantiation token in FMI 3.0) for `kind` and `version`;
     /// `logging_on` enables the debug categories.
-    pub fn new(name: &str, guid: &'static str, kind: Kind, log: LogSink, logging_on: bool) -> Self {
+    pub fn new(
+        name: &str,
+        guid: &'static str,
+        (kind, version): (Kind, Version),
+        log: LogSink,
+        logging_on: bool,
+    ) -> Self {
         let logging = [true, true, logging_on, logging_on];
         Instance {
             name: name.to_string(),
@@ -122,7 +158,7 @@ impl<E: Engine> Instance<E> {
             log,
             logging,
             initial_logging: logging,
-            clock: Clock::fresh(kind),
+            clock: Clock::fresh(kind, version),
             engine: E::fresh(),
         }
     }
@@ -174,7 +210,7 @@ impl<E: Engine> Instance<E> {
             Some(v) => error(format!(
                 "{function}: value reference {vr} ({}) is of type {}, not {}",
                 v.name,
-                v.value_type.name(),
+                type_name(v.value_type, self.clock.version),
                 kind.name()
             )),
             None => self.unknown_reference(vr, function),
@@ -207,10 +243,12 @@ impl<E: Engine> Instance<E> {
         if ok {
             return Ok(());
         }
+        let exit = self
+            .version()
+            .pick("fmi2ExitInitializationMode", "fmi3ExitInitializationMode");
+        let fixed = format!("is a fixed parameter and cannot be set after {exit}");
         let what = match (v.causality, v.variability) {
-            (Causality::Parameter, Variability::Fixed) => {
-                "is a fixed parameter and cannot be set after fmi2ExitInitializationMode"
-            }
+            (Causality::Parameter, Variability::Fixed) => fixed.as_str(),
             (Causality::Parameter, _) => {
                 "is a tunable parameter: it can be set between steps or in Event Mode, \
                  not in Continuous-Time Mode"
@@ -363,7 +401,42 @@ impl<E: Engine> Instance<E> {
                 return Err(interface_refusal(function, kind, self.clock.kind));
             }
         }
-        self.check_phase(call, function)
+        if call.is_allowed_in(self.clock.version, self.clock.phase) {
+            Ok(())
+        } else {
+            Err(phase_refusal(
+                self.clock.phase,
+                self.clock.version,
+                function,
+            ))
+        }
+    }
+
+    /// Refuses `function`, a call of Event Mode, for a Co-Simulation
+    /// instance of FMI 3.0: these FMUs have no event mode.
+    fn check_event_mode(&self, function: &str) -> CallResult {
+        if self.clock.version == Version::Fmi3 && self.clock.kind == Kind::CoSimulation {
+            return Err(self.unsupported(function, NO_EVENT_MODE));
+        }
+        Ok(())
+    }
+
+    /// A call whose one effect, once checked, is the move to `phase`;
+    /// `names` are its 2.0 and 3.0 function names.
+    fn transition(
+        &mut self,
+        call: Call,
+        (fmi2, fmi3): (&'static str, &'static str),
+        phase: Phase,
+    ) -> CallResult {
+        self.check_call(call, self.version().pick(fmi2, fmi3))?;
+        self.clock.phase = phase;
+        Ok(())
+    }
+
+    /// The roles of the real variables `vrs` for `function` (derivatives).
+    fn real_roles(&self, vrs: &[u32], function: &str) -> CallResult<Vec<Role<E::Value>>> {
+        vrs.iter().map(|vr| self.real_role(*vr, function)).collect()
     }
 
     /// A real variable's role for `function` (directional derivatives).
@@ -404,6 +477,17 @@ pub trait Fmu {
     /// Checks that `call` (named `function`) belongs to the instance's
     /// interface and is legal now.
     fn check_phase(&self, call: Call, function: &str) -> CallResult;
+    /// The FMI version whose functions the instance serves.
+    fn version(&self) -> Version;
+    /// The FMU's time now (after a step: where it ended).
+    fn current_time(&self) -> f64;
+    /// What a refused call with `status` does to the phase: in FMI 3.0, an
+    /// `fmi3Error` leaves the instance Terminated (section 2.3.1); in 2.0
+    /// the instance stays where it was.
+    fn refused(&mut self, status: Status);
+    /// `fmi3GetNumberOfContinuousStates` and
+    /// `fmi3GetNumberOfEventIndicators`: the two counts.
+    fn numbers(&self, function: &str) -> CallResult<(usize, usize)>;
     /// The number of variables: no value array of one call is longer.
     fn variable_count(&self) -> usize;
     /// The number of continuous states (Model Exchange).
@@ -453,6 +537,16 @@ pub trait Fmu {
     ) -> CallResult;
     /// `fmi2GetDirectionalDerivative`.
     fn directional_derivative(
+        &mut self,
+        unknowns: &[u32],
+        knowns: &[u32],
+        seed: &[f64],
+        out: &mut [f64],
+    ) -> CallResult;
+    /// `fmi3GetAdjointDerivative`: `out[j]` = sum over i of `seed[i]` times
+    /// d unknown i / d known j, exact (from the same derivatives as
+    /// [`Fmu::directional_derivative`]).
+    fn adjoint_derivative(
         &mut self,
         unknowns: &[u32],
         knowns: &[u32],
@@ -527,11 +621,30 @@ impl<E: Engine> Fmu for Instance<E> {
 
     #[inline]
     fn check_phase(&self, call: Call, function: &str) -> CallResult {
-        if call.is_allowed_in(self.clock.phase) {
-            Ok(())
-        } else {
-            Err(phase_refusal(self.clock.phase, function))
+        self.check_call(call, function)
+    }
+
+    fn current_time(&self) -> f64 {
+        self.clock.time
+    }
+
+    #[inline]
+    fn version(&self) -> Version {
+        self.clock.version
+    }
+
+    fn refused(&mut self, status: Status) {
+        if self.clock.version == Version::Fmi3
+            && status == Status::Error
+            && self.clock.phase != Phase::Fatal
+        {
+            self.clock.phase = Phase::Terminated;
         }
+    }
+
+    fn numbers(&self, function: &str) -> CallResult<(usize, usize)> {
+        self.check_call(Call::GetNumbers, function)?;
+        Ok((E::state_count(), 0))
     }
 
     fn variable_count(&self) -> usize {
@@ -543,7 +656,11 @@ impl<E: Engine> Fmu for Instance<E> {
     }
 
     fn set_debug_logging(&mut self, on: bool, categories: &[String]) -> CallResult {
-        self.check_call(Call::SetDebugLogging, "fmi2SetDebugLogging")?;
+        self.check_call(
+            Call::SetDebugLogging,
+            self.version()
+                .pick("fmi2SetDebugLogging", "fmi3SetDebugLogging"),
+        )?;
         let mut indices = Vec::with_capacity(categories.len());
         for name in categories {
             let index = LOG_CATEGORIES
@@ -552,7 +669,9 @@ impl<E: Engine> Fmu for Instance<E> {
                 .ok_or_else(|| {
                     let known: Vec<&str> = LOG_CATEGORIES.iter().map(|(n, _)| *n).collect();
                     error(format!(
-                        "fmi2SetDebugLogging: unknown log category '{name}'; the categories are {}",
+                        "{}: unknown log category '{name}'; the categories are {}",
+                        self.version()
+                            .pick("fmi2SetDebugLogging", "fmi3SetDebugLogging"),
                         known.join(", ")
                     ))
                 })?;
@@ -576,23 +695,26 @@ impl<E: Engine> Fmu for Instance<E> {
         start: f64,
         stop: Option<f64>,
     ) -> CallResult {
-        self.check_call(Call::SetupExperiment, "fmi2SetupExperiment")?;
+        let function = self
+            .version()
+            .pick("fmi2SetupExperiment", "fmi3EnterInitializationMode");
+        self.check_call(Call::SetupExperiment, function)?;
         if !start.is_finite() {
             return Err(error(format!(
-                "fmi2SetupExperiment: startTime = {start} must be finite"
+                "{function}: startTime = {start} must be finite"
             )));
         }
         if let Some(stop) = stop {
             if !(stop.is_finite() && stop >= start) {
                 return Err(error(format!(
-                    "fmi2SetupExperiment: stopTime = {stop} must be finite and not before startTime = {start}"
+                    "{function}: stopTime = {stop} must be finite and not before startTime = {start}"
                 )));
             }
         }
         if let Some(tol) = tolerance {
             if !(tol.is_finite() && tol > 0.0) {
                 return Err(error(format!(
-                    "fmi2SetupExperiment: tolerance = {tol} must be positive and finite"
+                    "{function}: tolerance = {tol} must be positive and finite"
                 )));
             }
         }
@@ -602,13 +724,17 @@ impl<E: Engine> Fmu for Instance<E> {
     }
 
     fn enter_initialization_mode(&mut self) -> CallResult {
-        self.check_call(Call::EnterInitializationMode, "fmi2EnterInitializationMode")?;
-        self.clock.phase = Phase::InitializationMode;
-        Ok(())
+        self.transition(
+            Call::EnterInitializationMode,
+            ("fmi2EnterInitializationMode", "fmi3EnterInitializationMode"),
+            Phase::InitializationMode,
+        )
     }
 
     fn exit_initialization_mode(&mut self) -> CallResult {
-        let function = "fmi2ExitInitializationMode";
+        let function = self
+            .version()
+            .pick("fmi2ExitInitializationMode", "fmi3ExitInitializationMode");
         self.check_call(Call::ExitInitializationMode, function)?;
         let start = self.clock.start_time;
         self.clock.restart(start);
@@ -621,14 +747,16 @@ impl<E: Engine> Fmu for Instance<E> {
     }
 
     fn terminate(&mut self) -> CallResult {
-        self.check_call(Call::Terminate, "fmi2Terminate")?;
-        self.clock.phase = Phase::Terminated;
-        Ok(())
+        self.transition(
+            Call::Terminate,
+            ("fmi2Terminate", "fmi3Terminate"),
+            Phase::Terminated,
+        )
     }
 
     fn reset(&mut self) -> CallResult {
-        self.check_call(Call::Reset, "fmi2Reset")?;
-        self.clock = Clock::fresh(self.clock.kind);
+        self.check_call(Call::Reset, self.version().pick("fmi2Reset", "fmi3Reset"))?;
+        self.clock = Clock::fresh(self.clock.kind, self.clock.version);
         self.engine = E::fresh();
         self.logging = self.initial_logging;
         Ok(())
@@ -720,7 +848,9 @@ impl<E: Engine> Fmu for Instance<E> {
         orders: &[i32],
         values: &mut [f64],
     ) -> CallResult {
-        let function = "fmi2GetRealOutputDerivatives";
+        let function = self
+            .version()
+            .pick("fmi2GetRealOutputDerivatives", "fmi3GetOutputDerivatives");
         let max = E::max_output_derivative_order();
         if max == 0 {
             return Err(self.unsupported(function, "maxOutputDerivativeOrder is 0"));
@@ -763,12 +893,12 @@ impl<E: Engine> Fmu for Instance<E> {
         seed: &[f64],
         out: &mut [f64],
     ) -> CallResult {
-        let function = "fmi2GetDirectionalDerivative";
+        let function = self.version().pick(
+            "fmi2GetDirectionalDerivative",
+            "fmi3GetDirectionalDerivative",
+        );
         self.check_call(Call::GetDirectionalDerivative, function)?;
-        let unknown_roles = unknowns
-            .iter()
-            .map(|vr| self.real_role(*vr, function))
-            .collect::<CallResult<Vec<_>>>()?;
+        let unknown_roles = self.real_roles(unknowns, function)?;
         let known_roles = knowns
             .iter()
             .zip(seed)
@@ -785,8 +915,41 @@ impl<E: Engine> Fmu for Instance<E> {
             .map_err(Self::engine_error(function))
     }
 
+    fn adjoint_derivative(
+        &mut self,
+        unknowns: &[u32],
+        knowns: &[u32],
+        seed: &[f64],
+        out: &mut [f64],
+    ) -> CallResult {
+        let function = "fmi3GetAdjointDerivative";
+        self.check_call(Call::GetDirectionalDerivative, function)?;
+        if let Some(s) = seed.iter().find(|s| !s.is_finite()) {
+            return Err(error(format!("{function}: seed {s} must be finite")));
+        }
+        let unknown_roles = self.real_roles(unknowns, function)?;
+        let known_roles = self.real_roles(knowns, function)?;
+        // One column of the Jacobian per known: exact, as the directional
+        // derivative is, and the product with the seed is a dot product.
+        let kind = self.clock.kind;
+        let mut column = vec![0.0; unknowns.len()];
+        for (known, slot) in known_roles.iter().zip(out.iter_mut()) {
+            self.engine
+                .directional_derivative(
+                    &self.clock,
+                    kind,
+                    &unknown_roles,
+                    &[(*known, 1.0)],
+                    &mut column,
+                )
+                .map_err(Self::engine_error(function))?;
+            *slot = column.iter().zip(seed).map(|(d, s)| d * s).sum();
+        }
+        Ok(())
+    }
+
     fn do_step(&mut self, t: f64, h: f64) -> CallResult {
-        let function = "fmi2DoStep";
+        let function = self.version().pick("fmi2DoStep", "fmi3DoStep");
         self.check_call(Call::DoStep, function)?;
         self.clock.check_step(function, t, h).map_err(error)?;
         self.engine
@@ -807,7 +970,7 @@ impl<E: Engine> Fmu for Instance<E> {
     }
 
     fn set_time(&mut self, t: f64) -> CallResult {
-        let function = "fmi2SetTime";
+        let function = self.version().pick("fmi2SetTime", "fmi3SetTime");
         self.check_call(Call::SetTime, function)?;
         if t != self.clock.time {
             self.clock.set_time(function, t).map_err(error)?;
@@ -817,7 +980,9 @@ impl<E: Engine> Fmu for Instance<E> {
     }
 
     fn set_continuous_states(&mut self, x: &[f64]) -> CallResult {
-        let function = "fmi2SetContinuousStates";
+        let function = self
+            .version()
+            .pick("fmi2SetContinuousStates", "fmi3SetContinuousStates");
         self.check_call(Call::SetContinuousStates, function)?;
         Self::check_state_count(function, "nx", x.len())?;
         self.engine
@@ -828,7 +993,8 @@ impl<E: Engine> Fmu for Instance<E> {
     fn get_continuous_states(&mut self, x: &mut [f64]) -> CallResult {
         self.state_vector(
             Call::GetContinuousStates,
-            "fmi2GetContinuousStates",
+            self.version()
+                .pick("fmi2GetContinuousStates", "fmi3GetContinuousStates"),
             x,
             E::states,
         )
@@ -838,7 +1004,8 @@ impl<E: Engine> Fmu for Instance<E> {
     fn get_derivatives(&mut self, dx: &mut [f64]) -> CallResult {
         self.state_vector(
             Call::GetDerivatives,
-            "fmi2GetDerivatives",
+            self.version()
+                .pick("fmi2GetDerivatives", "fmi3GetContinuousStateDerivatives"),
             dx,
             E::derivatives,
         )
@@ -847,14 +1014,19 @@ impl<E: Engine> Fmu for Instance<E> {
     fn get_nominals(&mut self, x: &mut [f64]) -> CallResult {
         self.state_vector(
             Call::GetNominals,
-            "fmi2GetNominalsOfContinuousStates",
+            self.version().pick(
+                "fmi2GetNominalsOfContinuousStates",
+                "fmi3GetNominalsOfContinuousStates",
+            ),
             x,
             E::nominals,
         )
     }
 
     fn get_event_indicators(&mut self, ni: usize) -> CallResult {
-        let function = "fmi2GetEventIndicators";
+        let function = self
+            .version()
+            .pick("fmi2GetEventIndicators", "fmi3GetEventIndicators");
         self.check_call(Call::GetEventIndicators, function)?;
         if ni != 0 {
             return Err(error(format!(
@@ -866,13 +1038,21 @@ impl<E: Engine> Fmu for Instance<E> {
     }
 
     fn enter_event_mode(&mut self) -> CallResult {
-        self.check_call(Call::EnterEventMode, "fmi2EnterEventMode")?;
-        self.clock.phase = Phase::EventMode;
-        Ok(())
+        self.check_event_mode("fmi3EnterEventMode")?;
+        self.transition(
+            Call::EnterEventMode,
+            ("fmi2EnterEventMode", "fmi3EnterEventMode"),
+            Phase::EventMode,
+        )
     }
 
     fn new_discrete_states(&mut self) -> CallResult<EventInfo> {
-        self.check_call(Call::NewDiscreteStates, "fmi2NewDiscreteStates")?;
+        self.check_event_mode("fmi3UpdateDiscreteStates")?;
+        self.check_call(
+            Call::NewDiscreteStates,
+            self.version()
+                .pick("fmi2NewDiscreteStates", "fmi3UpdateDiscreteStates"),
+        )?;
         let info = self.engine.new_discrete_states(&self.clock);
         if self.logging[Category::Events as usize] {
             let next = info
@@ -882,7 +1062,9 @@ impl<E: Engine> Fmu for Instance<E> {
                 Status::Ok,
                 Category::Events,
                 &format!(
-                    "fmi2NewDiscreteStates at {} s: next time event {next}",
+                    "{} at {} s: next time event {next}",
+                    self.version()
+                        .pick("fmi2NewDiscreteStates", "fmi3UpdateDiscreteStates"),
                     self.clock.time
                 ),
             );
@@ -891,13 +1073,19 @@ impl<E: Engine> Fmu for Instance<E> {
     }
 
     fn enter_continuous_time_mode(&mut self) -> CallResult {
-        self.check_call(Call::EnterContinuousTimeMode, "fmi2EnterContinuousTimeMode")?;
-        self.clock.phase = Phase::ContinuousTimeMode;
-        Ok(())
+        self.transition(
+            Call::EnterContinuousTimeMode,
+            ("fmi2EnterContinuousTimeMode", "fmi3EnterContinuousTimeMode"),
+            Phase::ContinuousTimeMode,
+        )
     }
 
     fn completed_integrator_step(&mut self) -> CallResult<StepCompletion> {
-        self.check_call(Call::CompletedIntegratorStep, "fmi2CompletedIntegratorStep")?;
+        self.check_call(
+            Call::CompletedIntegratorStep,
+            self.version()
+                .pick("fmi2CompletedIntegratorStep", "fmi3CompletedIntegratorStep"),
+        )?;
         Ok(StepCompletion {
             enter_event_mode: false,
             terminate: false,
@@ -905,13 +1093,14 @@ impl<E: Engine> Fmu for Instance<E> {
     }
 
     fn save(&mut self) -> CallResult<Vec<u8>> {
-        self.check_call(Call::SaveState, "fmi2GetFMUstate")?;
+        let function = self.version().pick("fmi2GetFMUstate", "fmi3GetFMUState");
+        self.check_call(Call::SaveState, function)?;
         snapshot::encode::<E>(self.guid, &self.clock, &self.engine.save())
-            .map_err(|e| error(format!("fmi2GetFMUstate: {e}")))
+            .map_err(|e| error(format!("{function}: {e}")))
     }
 
     fn restore(&mut self, bytes: &[u8]) -> CallResult {
-        let function = "fmi2SetFMUstate";
+        let function = self.version().pick("fmi2SetFMUstate", "fmi3SetFMUState");
         self.check_call(Call::RestoreState, function)?;
         let (clock, engine) = validated_state::<E>(self.guid, self.clock.kind, bytes)
             .map_err(|e| error(format!("{function}: {e}")))?;
@@ -921,10 +1110,13 @@ impl<E: Engine> Fmu for Instance<E> {
     }
 
     fn check_state_bytes(&self, bytes: &[u8]) -> CallResult {
-        self.check_call(Call::SaveState, "fmi2DeSerializeFMUstate")?;
+        let function = self
+            .version()
+            .pick("fmi2DeSerializeFMUstate", "fmi3DeserializeFMUState");
+        self.check_call(Call::SaveState, function)?;
         validated_state::<E>(self.guid, self.clock.kind, bytes)
             .map(|_| ())
-            .map_err(|e| error(format!("fmi2DeSerializeFMUstate: {e}")))
+            .map_err(|e| error(format!("{function}: {e}")))
     }
 
     fn unsupported(&self, function: &str, why: &str) -> Refusal {
@@ -942,18 +1134,19 @@ impl<E: Engine> Fmu for Instance<E> {
 /// legal path formats nothing).
 #[cold]
 #[inline(never)]
-fn phase_refusal(phase: Phase, function: &str) -> Refusal {
+fn phase_refusal(phase: Phase, version: Version, function: &str) -> Refusal {
     if phase == Phase::Fatal {
         Refusal {
             status: Status::Fatal,
             message: format!(
-                "{function}: the instance is in state Fatal; only fmi2FreeInstance is allowed"
+                "{function}: the instance is in state Fatal; only {}FreeInstance is allowed",
+                version.prefix()
             ),
         }
     } else {
         error(format!(
             "{function}: illegal call sequence: not allowed in state {}",
-            phase.name()
+            phase.name(version)
         ))
     }
 }

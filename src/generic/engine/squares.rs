@@ -3,7 +3,7 @@
 //! `max(rms.startTime, startTime)` on; and the time-average RMS they give.
 
 use super::{bounded, STATE_LIMIT};
-use crate::fmi2::clock::{Clock, BEFORE_INITIALISATION};
+use crate::generic::clock::{Clock, BEFORE_INITIALISATION};
 
 /// Integrals of squared outputs since the RMS start, each a compensated sum.
 #[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]

@@ -23,11 +23,11 @@ use compressor_physics::model::{ModelError, StartMode};
 use nalgebra::{Const, DimMin, SMatrix, SVector};
 use num_complex::Complex64;
 
-use crate::fmi2::clock::{Clock, BEFORE_INITIALISATION};
-use crate::fmi2::engine::squares::{rms_begin, rms_duration, uncounted, RunningSquares};
-use crate::fmi2::engine::values::{check_parameter_changes, Values};
-use crate::fmi2::engine::{bounded, name_of, Engine, EventInfo, STATE_LIMIT};
-use crate::fmi2::machine::Kind;
+use crate::generic::clock::{Clock, BEFORE_INITIALISATION};
+use crate::generic::engine::squares::{rms_begin, rms_duration, uncounted, RunningSquares};
+use crate::generic::engine::values::{check_parameter_changes, Values};
+use crate::generic::engine::{bounded, name_of, Engine, EventInfo, STATE_LIMIT};
+use crate::generic::machine::Kind;
 
 /// The plant for the current parameters and its integrator.
 struct Built<M, const N: usize, const U: usize, const Y: usize, const R: usize> {

@@ -10,16 +10,16 @@
 
 use sha2::{Digest, Sha256};
 
-use crate::fmi2::clock::Clock;
-use crate::fmi2::engine::Engine;
+use crate::generic::clock::Clock;
+use crate::generic::engine::Engine;
 
 const MAGIC: [u8; 8] = *b"CSFMUST2";
 /// Incremented whenever [`Clock`], a model's saved values or the layout
 /// change. 3: the clock and the model's values are framed separately; 4: the
 /// compressor keeps its shell inputs, every model its RMS integrals as lists;
 /// 5: the clock holds the interface (Model Exchange or Co-Simulation), the
-/// engines their values, motion and modes.
-pub const FORMAT_VERSION: u32 = 5;
+/// engines their values, motion and modes; 6: the clock holds the FMI version.
+pub const FORMAT_VERSION: u32 = 6;
 /// Length of the trailing checksum.
 const CHECKSUM_BYTES: usize = 32;
 /// No state of these FMUs is longer (the compressor's takes about 600 bytes);

@@ -1,5 +1,6 @@
 //! The models this FMU library serves, one engine over one block each, and
-//! the registry `fmi2Instantiate` picks from by GUID. Adding a model: its
+//! the registry `fmi2Instantiate` picks from by GUID and the `fmi3Instantiate*`
+//! functions by instantiation token. Adding a model: its
 //! block in `compressor_physics::blocks`, one line in `build.rs` and one in
 //! [`REGISTRY`].
 
@@ -9,11 +10,11 @@ use compressor_physics::blocks::compressor_shell::CompressorShell;
 use compressor_physics::blocks::compressor_suspension::CompressorSuspension;
 use compressor_physics::blocks::{UnitDefinition, Variable};
 
-use crate::fmi2::engine::explicit::ExplicitEngine;
-use crate::fmi2::engine::linear::LinearEngine;
-use crate::fmi2::engine::Engine;
-use crate::fmi2::instance::{Fmu, Instance, LogSink};
-use crate::fmi2::machine::Kind;
+use crate::generic::engine::explicit::ExplicitEngine;
+use crate::generic::engine::linear::LinearEngine;
+use crate::generic::engine::Engine;
+use crate::generic::instance::{Fmu, Instance, LogSink};
+use crate::generic::machine::{Kind, Version};
 
 /// The description `build.rs` generated for model `$identifier`.
 macro_rules! generated_description {
@@ -71,17 +72,21 @@ pub struct Entry {
     pub units: fn() -> Vec<UnitDefinition>,
     /// The number of continuous states (Model Exchange).
     pub states: fn() -> usize,
-    instantiate: fn(&str, &'static str, Kind, LogSink, bool) -> Box<dyn Fmu>,
+    instantiate: Constructor,
 }
+
+/// What makes an instance: name, identity (GUID or token), interface and
+/// version, logger, debug logging on.
+type Constructor = fn(&str, &'static str, (Kind, Version), LogSink, bool) -> Box<dyn Fmu>;
 
 fn instantiate<E: Engine>(
     name: &str,
     guid: &'static str,
-    kind: Kind,
+    interface: (Kind, Version),
     log: LogSink,
     logging_on: bool,
 ) -> Box<dyn Fmu> {
-    Box::new(Instance::<E>::new(name, guid, kind, log, logging_on))
+    Box::new(Instance::<E>::new(name, guid, interface, log, logging_on))
 }
 
 fn variables<E: Engine>() -> Vec<Variable<()>> {
@@ -121,15 +126,19 @@ impl Entry {
         }
     }
 
-    /// A freshly instantiated instance for `kind`: name, logger, debug logging on.
+    /// A freshly instantiated instance for `kind` and `version`: name,
+    /// logger, debug logging on. Its FMU states carry the version's
+    /// identity (the GUID or the instantiation token), so a state of one
+    /// version never restores into the other.
     pub fn instantiate(
         &self,
         name: &str,
-        kind: Kind,
+        (kind, version): (Kind, Version),
         log: LogSink,
         logging_on: bool,
     ) -> Box<dyn Fmu> {
-        (self.instantiate)(name, self.guid, kind, log, logging_on)
+        let identity = version.pick(self.guid, self.instantiation_token);
+        (self.instantiate)(name, identity, (kind, version), log, logging_on)
     }
 
     /// Checks that the committed copies `<dir>/<identifier>.xml` (FMI 2.0),
@@ -194,6 +203,11 @@ pub fn by_guid(guid: &str) -> Option<&'static Entry> {
     REGISTRY.iter().find(|e| e.guid == guid)
 }
 
+/// The model whose FMI 3.0 instantiation token is `token`.
+pub fn by_token(token: &str) -> Option<&'static Entry> {
+    REGISTRY.iter().find(|e| e.instantiation_token == token)
+}
+
 /// The model whose identifier is `identifier`, or an error listing them.
 pub fn by_identifier(identifier: &str) -> Result<&'static Entry, String> {
     REGISTRY
@@ -212,11 +226,15 @@ pub fn identifiers() -> Vec<&'static str> {
     REGISTRY.iter().map(|e| e.identifier).collect()
 }
 
-/// The GUIDs this library serves, with their models, for messages.
-pub fn served_guids() -> String {
+/// The GUIDs (FMI 2.0) or instantiation tokens (FMI 3.0) this library
+/// serves, with their models, for messages.
+pub fn served(version: Version) -> String {
     REGISTRY
         .iter()
-        .map(|e| format!("{} ({})", e.guid, e.identifier))
+        .map(|e| {
+            let identity = version.pick(e.guid, e.instantiation_token);
+            format!("{identity} ({})", e.identifier)
+        })
         .collect::<Vec<_>>()
         .join(", ")
 }

@@ -1,29 +1,27 @@
-//! The exported FMI 2.0 C functions, Model Exchange and Co-Simulation: thin
-//! shims that check pointers, catch panics and hand over to the instance's
-//! [`Fmu`] methods (one dynamic call per FMI call; the model was chosen by
-//! its GUID and the interface by `fmuType` in `fmi2Instantiate`). Each
-//! export's signature is checked at compile time against the `fmi-sys`
-//! function type of the same name.
-//!
-//! This is the only module with `unsafe` code.
+//! The exported FMI 2.0 C functions, Model Exchange and Co-Simulation (the
+//! model is chosen by its GUID and the interface by `fmuType` in
+//! `fmi2Instantiate`). Each export's signature is checked at compile time
+//! against the `fmi-sys` function type of the same name.
 
 #![allow(unsafe_code)]
 #![allow(non_snake_case)]
 
-use std::ffi::{c_char, CStr, CString};
-use std::panic::{self, AssertUnwindSafe};
+use std::ffi::c_char;
+use std::panic;
 use std::ptr;
-use std::sync::Once;
 
 use fmi_sys::fmi2::*;
 
 use compressor_physics::blocks::table::LOG_CATEGORIES;
 
-use crate::fmi2::instance::{CallKind, CallResult, Category, Fmu, LogSink, Refusal, Status};
-use crate::fmi2::machine::{Call, Kind};
-use crate::fmi2::registry as models;
-use crate::fmi2::snapshot::MAX_STATE_BYTES;
-use crate::fmi2::uri;
+use super::{
+    c_text, category_names, check_count, deserialize_state, free_component, free_state, get_state,
+    input, new_component, null, output, quiet_panics, read_converted, serialize_state, set_state,
+    state_size, text, uri,
+};
+use crate::generic::instance::{CallKind, CallResult, Category, Fmu, LogSink, Status};
+use crate::generic::machine::{Kind, Version};
+use crate::generic::registry as models;
 
 fn status_code(status: Status) -> fmi2Status {
     match status {
@@ -35,160 +33,14 @@ fn status_code(status: Status) -> fmi2Status {
     }
 }
 
-/// A C string for the logger; interior NULs become spaces.
-fn c_text(text: &str) -> CString {
-    CString::new(text.replace('\0', " ")).unwrap_or_default()
-}
-
-/// Silences the default panic message on stderr. The hook belongs to this
-/// library's own copy of std (a cdylib links its own), not to the host's.
-fn quiet_panics() {
-    static ONCE: Once = Once::new();
-    ONCE.call_once(|| panic::set_hook(Box::new(|_| {})));
-}
-
-fn panic_text(payload: &(dyn std::any::Any + Send)) -> String {
-    payload
-        .downcast_ref::<&str>()
-        .map(|s| s.to_string())
-        .or_else(|| payload.downcast_ref::<String>().cloned())
-        .unwrap_or_else(|| "unknown panic".to_string())
-}
-
-/// Tag at the start of every component, cleared when it is freed.
-const COMPONENT_TAG: u64 = 0x4353_5553_5045_4e44;
-
-/// What an `fmi2Component` points to: a tag that catches freed or foreign
-/// pointers, then the instance of the model its GUID chose.
-#[repr(C)]
-struct Component {
-    tag: u64,
-    instance: Box<dyn Fmu>,
-}
-
-/// Whether `p` points to a `u64` equal to `tag` (read without making a reference).
-///
-/// # Safety
-/// `p` is NULL or points to at least 8 readable bytes.
-unsafe fn tagged(p: *const std::ffi::c_void, tag: u64) -> bool {
-    // SAFETY: per the contract, a non-null p has 8 readable bytes; read_unaligned
-    // creates no reference and needs no alignment.
-    !p.is_null() && unsafe { ptr::read_unaligned(p.cast::<u64>()) } == tag
-}
-
-/// # Safety
-/// `c` is null or a pointer returned by `fmi2Instantiate`. Callbacks must not
-/// re-enter the FMU with the same component while a call is running.
-unsafe fn instance<'a>(c: fmi2Component) -> Option<&'a mut (dyn Fmu + 'static)> {
-    // SAFETY: checked to carry our tag first; then it is a live Component.
-    unsafe { tagged(c, COMPONENT_TAG).then(|| &mut *(*c.cast::<Component>()).instance) }
-}
-
-/// Runs `body` on the instance behind `c`, turning refusals and panics into
-/// statuses and log messages.
+/// Runs `body` on the instance behind `c` (see [`super::call`]).
+#[inline]
 fn call(
     c: fmi2Component,
     function: &str,
     body: impl FnOnce(&mut (dyn Fmu + 'static)) -> CallResult,
 ) -> fmi2Status {
-    // SAFETY: the importer passes the component fmi2Instantiate returned.
-    let Some(inst) = (unsafe { instance(c) }) else {
-        return fmi2Status_fmi2Error;
-    };
-    if inst.logs_calls() {
-        inst.log(Status::Ok, Category::Calls, function);
-    }
-    match panic::catch_unwind(AssertUnwindSafe(|| body(&mut *inst))) {
-        Ok(Ok(())) => fmi2Status_fmi2OK,
-        Ok(Err(Refusal { status, message })) => {
-            let category = if status >= Status::Error {
-                Category::Error
-            } else {
-                Category::Warning
-            };
-            inst.log(status, category, &message);
-            status_code(status)
-        }
-        Err(payload) => {
-            inst.set_fatal();
-            let message = format!("{function}: internal error: {}", panic_text(&*payload));
-            let _ = panic::catch_unwind(AssertUnwindSafe(|| {
-                inst.log(Status::Fatal, Category::Error, &message)
-            }));
-            fmi2Status_fmi2Fatal
-        }
-    }
-}
-
-/// Refuses a caller's count above `limit` before any array is touched or
-/// anything is allocated for it.
-fn check_count(function: &str, name: &str, n: usize, limit: usize, what: &str) -> CallResult {
-    if n > limit {
-        return Err(Refusal {
-            status: Status::Error,
-            message: format!("{function}: {name} = {n} exceeds the {limit} {what} of this FMU"),
-        });
-    }
-    Ok(())
-}
-
-/// Refuses array lengths no real array can have.
-fn check_length<T>(n: usize) -> Result<(), Refusal> {
-    if n > (isize::MAX as usize) / std::mem::size_of::<T>().max(1) || n > 1 << 32 {
-        return Err(Refusal {
-            status: Status::Error,
-            message: format!("an array length of {n} values is impossible"),
-        });
-    }
-    Ok(())
-}
-
-/// # Safety
-/// `data` is null only when `n` is 0, else points to `n` readable values.
-unsafe fn input<'a, T>(data: *const T, n: usize) -> Result<&'a [T], Refusal> {
-    if n == 0 {
-        return Ok(&[]);
-    }
-    check_length::<T>(n)?;
-    if data.is_null() {
-        return Err(Refusal {
-            status: Status::Error,
-            message: format!("a NULL array was passed for {n} values"),
-        });
-    }
-    // SAFETY: non-null and, per the FMI contract, n elements long.
-    Ok(unsafe { std::slice::from_raw_parts(data, n) })
-}
-
-/// # Safety
-/// `data` is null only when `n` is 0, else points to `n` writable values.
-unsafe fn output<'a, T>(data: *mut T, n: usize) -> Result<&'a mut [T], Refusal> {
-    if n == 0 {
-        return Ok(&mut []);
-    }
-    check_length::<T>(n)?;
-    if data.is_null() {
-        return Err(Refusal {
-            status: Status::Error,
-            message: format!("a NULL array was passed for {n} values"),
-        });
-    }
-    // SAFETY: non-null and, per the FMI contract, n writable elements.
-    Ok(unsafe { std::slice::from_raw_parts_mut(data, n) })
-}
-
-/// # Safety
-/// `text` is null or a NUL-terminated string.
-unsafe fn text(text: fmi2String) -> Option<String> {
-    if text.is_null() {
-        return None;
-    }
-    // SAFETY: non-null, NUL-terminated per the FMI contract.
-    Some(
-        unsafe { CStr::from_ptr(text) }
-            .to_string_lossy()
-            .into_owned(),
-    )
+    status_code(super::call(c, function, body))
 }
 
 // ---------------------------------------------------------------- common
@@ -253,7 +105,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
                 log_early(&format!(
                     "fmi2Instantiate: GUID {} does not match this FMU's: this library serves {}; the modelDescription.xml belongs to another build",
                     guid.as_deref().unwrap_or_default(),
-                    models::served_guids()
+                    models::served(Version::Fmi2)
                 ));
                 return None;
             }
@@ -289,7 +141,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
                 )
             };
         });
-        let instance = model.instantiate(&name, kind, sink, loggingOn != 0);
+        let instance = model.instantiate(&name, (kind, Version::Fmi2), sink, loggingOn != 0);
         if instance.logs_calls() {
             let location =
                 resources
@@ -304,11 +156,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
                 &format!("fmi2Instantiate: resources at {location}"),
             );
         }
-        let component = Component {
-            tag: COMPONENT_TAG,
-            instance,
-        };
-        Some(Box::into_raw(Box::new(component)).cast::<std::ffi::c_void>())
+        Some(new_component(instance))
     });
     created.ok().flatten().unwrap_or(ptr::null_mut())
 }
@@ -320,14 +168,8 @@ const _: fmi2InstantiateTYPE = Some(fmi2Instantiate);
 /// `c` is NULL or an instance from `fmi2Instantiate`, not used afterwards.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
-    // SAFETY: the importer passes NULL or a component; a freed one has lost its tag.
-    if !unsafe { tagged(c, COMPONENT_TAG) } {
-        return;
-    }
-    // SAFETY: c came from Box::into_raw in fmi2Instantiate and carries its tag.
-    let mut boxed = unsafe { Box::from_raw(c.cast::<Component>()) };
-    boxed.tag = 0;
-    let _ = panic::catch_unwind(AssertUnwindSafe(move || drop(boxed)));
+    // SAFETY: the importer passes NULL or a component it no longer uses.
+    unsafe { free_component(c) }
 }
 const _: fmi2FreeInstanceTYPE = Some(fmi2FreeInstance);
 
@@ -350,11 +192,7 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
             "log categories",
         )?;
         // SAFETY: the importer passes nCategories valid C strings.
-        let names: Vec<String> = unsafe { input(categories, nCategories) }?
-            .iter()
-            // SAFETY: each entry is NULL or a NUL-terminated string.
-            .map(|p| unsafe { text(*p) }.unwrap_or_default())
-            .collect();
+        let names = unsafe { category_names(categories, nCategories) }?;
         inst.set_debug_logging(loggingOn != 0, &names)
     })
 }
@@ -419,9 +257,6 @@ const _: fmi2ResetTYPE = Some(fmi2Reset);
 
 // ---------------------------------------------------------------- values
 
-/// Values read per `Fmu::get` call by the `fmi2Get*` shims.
-const GET_CHUNK: usize = 64;
-
 /// Reads values as f64 and converts them with `convert`.
 fn get_values<T>(
     c: fmi2Component,
@@ -436,20 +271,7 @@ fn get_values<T>(
         check_count(function, "nvr", nvr, inst.variable_count(), "variables")?;
         // SAFETY: vr and value hold nvr elements per the FMI contract.
         let (vrs, out) = unsafe { (input(vr, nvr)?, output(value, nvr)?) };
-        if vrs.is_empty() {
-            // No chunk below: the call's phase is checked all the same.
-            return inst.get(function, kind, &[], &mut []);
-        }
-        // Read through a fixed buffer: nothing is allocated per call.
-        let mut buffer = [0.0; GET_CHUNK];
-        for (vrs, out) in vrs.chunks(GET_CHUNK).zip(out.chunks_mut(GET_CHUNK)) {
-            let values = &mut buffer[..vrs.len()];
-            inst.get(function, kind, vrs, values)?;
-            for (slot, v) in out.iter_mut().zip(values.iter()) {
-                *slot = convert(*v);
-            }
-        }
-        Ok(())
+        read_converted(inst, function, kind, vrs, out, convert)
     })
 }
 
@@ -625,65 +447,6 @@ const _: fmi2SetStringTYPE = Some(fmi2SetString);
 
 // ---------------------------------------------------------------- FMU state
 
-const STATE_TAG: u64 = 0x4353_464d_5553_5431;
-
-/// What an `fmi2FMUstate` points to: the instance's bytes behind a tag that
-/// catches pointers that are not ours (a best effort: a pointer to freed
-/// memory is still the importer's error).
-#[repr(C)]
-struct SavedState {
-    tag: u64,
-    bytes: Vec<u8>,
-}
-
-/// Checks the tag of `state` before any reference to it is made.
-///
-/// # Safety
-/// `state` is NULL or points to at least 8 readable bytes.
-unsafe fn check_state(state: fmi2FMUstate) -> Result<(), Refusal> {
-    if state.is_null() {
-        return Err(Refusal {
-            status: Status::Error,
-            message: "the FMU state is NULL".to_string(),
-        });
-    }
-    // SAFETY: non-null with 8 readable bytes per the contract.
-    if unsafe { tagged(state, STATE_TAG) } {
-        Ok(())
-    } else {
-        Err(Refusal {
-            status: Status::Error,
-            message: "the FMU state was not made by this FMU, or was freed".to_string(),
-        })
-    }
-}
-
-/// # Safety
-/// `state` is NULL or a pointer made by this library.
-unsafe fn saved<'a>(state: fmi2FMUstate) -> Result<&'a SavedState, Refusal> {
-    // SAFETY: forwarded contract.
-    unsafe { check_state(state) }?;
-    // SAFETY: it carries our tag, so it is a live SavedState from new_state.
-    Ok(unsafe { &*state.cast::<SavedState>() })
-}
-
-/// # Safety
-/// As [`saved`]; no other reference to the state is alive.
-unsafe fn saved_mut<'a>(state: fmi2FMUstate) -> Result<&'a mut SavedState, Refusal> {
-    // SAFETY: forwarded contract.
-    unsafe { check_state(state) }?;
-    // SAFETY: it carries our tag, so it is a live SavedState from new_state.
-    Ok(unsafe { &mut *state.cast::<SavedState>() })
-}
-
-fn new_state(bytes: Vec<u8>) -> fmi2FMUstate {
-    Box::into_raw(Box::new(SavedState {
-        tag: STATE_TAG,
-        bytes,
-    }))
-    .cast()
-}
-
 /// # Safety
 /// `FMUstate` points to NULL or to a state from this library.
 #[no_mangle]
@@ -692,19 +455,8 @@ pub unsafe extern "C" fn fmi2GetFMUstate(
     FMUstate: *mut fmi2FMUstate,
 ) -> fmi2Status {
     call(c, "fmi2GetFMUstate", |inst| {
-        let bytes = inst.save()?;
         // SAFETY: FMUstate is a valid out-pointer per the standard.
-        let slot = unsafe { FMUstate.as_mut() }.ok_or_else(|| Refusal {
-            status: Status::Error,
-            message: "fmi2GetFMUstate: FMUstate is NULL".to_string(),
-        })?;
-        if slot.is_null() {
-            *slot = new_state(bytes);
-        } else {
-            // SAFETY: a non-null *FMUstate is a state returned earlier (reuse).
-            unsafe { saved_mut(*slot) }?.bytes = bytes;
-        }
-        Ok(())
+        unsafe { get_state(inst, "fmi2GetFMUstate", FMUstate) }
     })
 }
 const _: fmi2GetFMUstateTYPE = Some(fmi2GetFMUstate);
@@ -715,8 +467,7 @@ const _: fmi2GetFMUstateTYPE = Some(fmi2GetFMUstate);
 pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstate) -> fmi2Status {
     call(c, "fmi2SetFMUstate", |inst| {
         // SAFETY: the importer passes a state this library returned.
-        let state = unsafe { saved(FMUstate) }?;
-        inst.restore(&state.bytes)
+        unsafe { set_state(inst, FMUstate) }
     })
 }
 const _: fmi2SetFMUstateTYPE = Some(fmi2SetFMUstate);
@@ -729,22 +480,8 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(
     FMUstate: *mut fmi2FMUstate,
 ) -> fmi2Status {
     // Freeing states stays allowed in every phase, Fatal included.
-    call(c, "fmi2FreeFMUstate", |_| {
-        // SAFETY: FMUstate is NULL or a valid pointer to a state pointer.
-        let Some(slot) = (unsafe { FMUstate.as_mut() }) else {
-            return Ok(());
-        };
-        if !slot.is_null() {
-            // SAFETY: refuses anything without our tag (foreign or already freed).
-            unsafe { check_state(*slot) }?;
-            // SAFETY: a live SavedState from Box::into_raw, freed once: its tag is cleared.
-            let mut state = unsafe { Box::from_raw(slot.cast::<SavedState>()) };
-            state.tag = 0;
-            drop(state);
-            *slot = ptr::null_mut();
-        }
-        Ok(())
-    })
+    // SAFETY: FMUstate is NULL or a valid pointer to a state pointer.
+    call(c, "fmi2FreeFMUstate", |_| unsafe { free_state(FMUstate) })
 }
 const _: fmi2FreeFMUstateTYPE = Some(fmi2FreeFMUstate);
 
@@ -756,20 +493,16 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
     FMUstate: fmi2FMUstate,
     size: *mut usize,
 ) -> fmi2Status {
-    call(c, "fmi2SerializedFMUstateSize", |inst| {
-        inst.check_phase(Call::SaveState, "fmi2SerializedFMUstateSize")?;
-        // SAFETY: the importer passes a state from this library.
-        let state = unsafe { saved(FMUstate) }?;
-        // SAFETY: size is a valid out-pointer per the standard.
-        let out = unsafe { output(size, 1) }?;
-        out[0] = state.bytes.len();
-        Ok(())
+    let function = "fmi2SerializedFMUstateSize";
+    // SAFETY: the importer passes a state from this library and an out-pointer.
+    call(c, function, |inst| unsafe {
+        state_size(inst, function, FMUstate, size)
     })
 }
 const _: fmi2SerializedFMUstateSizeTYPE = Some(fmi2SerializedFMUstateSize);
 
 /// # Safety
-/// `serializedState` has room for `size` bytes.
+/// `FMUstate` is a state from this library; `serializedState` has `size` bytes.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SerializeFMUstate(
     c: fmi2Component,
@@ -777,23 +510,10 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
     serializedState: *mut fmi2Byte,
     size: usize,
 ) -> fmi2Status {
-    call(c, "fmi2SerializeFMUstate", |inst| {
-        inst.check_phase(Call::SaveState, "fmi2SerializeFMUstate")?;
-        // SAFETY: the importer passes a state from this library.
-        let state = unsafe { saved(FMUstate) }?;
-        if size < state.bytes.len() {
-            return Err(Refusal {
-                status: Status::Error,
-                message: format!(
-                    "fmi2SerializeFMUstate: size = {size} is smaller than the state's {} bytes",
-                    state.bytes.len()
-                ),
-            });
-        }
-        // SAFETY: serializedState has size >= len writable bytes.
-        let out = unsafe { output(serializedState.cast::<u8>(), state.bytes.len()) }?;
-        out.copy_from_slice(&state.bytes);
-        Ok(())
+    let function = "fmi2SerializeFMUstate";
+    call(c, function, |inst| {
+        // SAFETY: a state from this library and size writable bytes.
+        unsafe { serialize_state(inst, function, FMUstate, serializedState.cast(), size) }
     })
 }
 const _: fmi2SerializeFMUstateTYPE = Some(fmi2SerializeFMUstate);
@@ -807,30 +527,10 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
     size: usize,
     FMUstate: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    call(c, "fmi2DeSerializeFMUstate", |inst| {
-        check_count(
-            "fmi2DeSerializeFMUstate",
-            "size",
-            size,
-            MAX_STATE_BYTES,
-            "bytes an FMU state can have",
-        )?;
-        // SAFETY: serializedState holds size bytes per the standard.
-        let given = unsafe { input(serializedState.cast::<u8>(), size) }?;
-        inst.check_state_bytes(given)?;
-        let bytes = given.to_vec();
-        // SAFETY: FMUstate is a valid out-pointer per the standard.
-        let slot = unsafe { FMUstate.as_mut() }.ok_or_else(|| Refusal {
-            status: Status::Error,
-            message: "fmi2DeSerializeFMUstate: FMUstate is NULL".to_string(),
-        })?;
-        if slot.is_null() {
-            *slot = new_state(bytes);
-        } else {
-            // SAFETY: a non-null *FMUstate is a state returned earlier (reuse).
-            unsafe { saved_mut(*slot) }?.bytes = bytes;
-        }
-        Ok(())
+    let function = "fmi2DeSerializeFMUstate";
+    call(c, function, |inst| {
+        // SAFETY: size readable bytes and a valid out-pointer per the standard.
+        unsafe { deserialize_state(inst, function, serializedState.cast(), size, FMUstate) }
     })
 }
 const _: fmi2DeSerializeFMUstateTYPE = Some(fmi2DeSerializeFMUstate);
@@ -1190,10 +890,8 @@ pub unsafe extern "C" fn fmi2NewDiscreteStates(
 ) -> fmi2Status {
     call(c, "fmi2NewDiscreteStates", |inst| {
         // SAFETY: a valid out-pointer per the standard.
-        let slot = unsafe { fmi2eventInfo.as_mut() }.ok_or_else(|| Refusal {
-            status: Status::Error,
-            message: "fmi2NewDiscreteStates: fmi2eventInfo is NULL".to_string(),
-        })?;
+        let slot = unsafe { fmi2eventInfo.as_mut() }
+            .ok_or_else(|| null("fmi2NewDiscreteStates", "fmi2eventInfo"))?;
         let info = inst.new_discrete_states()?;
         *slot = fmi2EventInfo {
             newDiscreteStatesNeeded: 0,
@@ -1228,14 +926,11 @@ pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
     terminateSimulation: *mut fmi2Boolean,
 ) -> fmi2Status {
     call(c, "fmi2CompletedIntegratorStep", |inst| {
-        let null = |name: &str| Refusal {
-            status: Status::Error,
-            message: format!("fmi2CompletedIntegratorStep: {name} is NULL"),
-        };
+        let function = "fmi2CompletedIntegratorStep";
         // SAFETY: valid out-pointers per the standard.
         let (event, terminate) = unsafe { (enterEventMode.as_mut(), terminateSimulation.as_mut()) };
-        let event = event.ok_or_else(|| null("enterEventMode"))?;
-        let terminate = terminate.ok_or_else(|| null("terminateSimulation"))?;
+        let event = event.ok_or_else(|| null(function, "enterEventMode"))?;
+        let terminate = terminate.ok_or_else(|| null(function, "terminateSimulation"))?;
         let completion = inst.completed_integrator_step()?;
         *event = fmi2Boolean::from(completion.enter_event_mode);
         *terminate = fmi2Boolean::from(completion.terminate);

@@ -2,7 +2,7 @@
 //! start and stop, the FMU's time as a compensated sum of the steps, and the
 //! tolerance with which a master's communication point must match it.
 
-use crate::fmi2::machine::{Kind, Phase};
+use crate::generic::machine::{Kind, Phase, Version};
 
 /// The refusal of a saved state from before initialisation that holds a run
 /// (time moved, or a model's integrals or motion not at their start).
@@ -14,6 +14,8 @@ pub const BEFORE_INITIALISATION: &str = "a state before initialisation holds a r
 pub struct Clock {
     /// The interface the instance serves.
     pub kind: Kind,
+    /// The FMI version whose functions it serves.
+    pub version: Version,
     /// Where the instance is.
     pub phase: Phase,
     /// From `fmi2SetupExperiment`.
@@ -35,10 +37,11 @@ pub struct Clock {
 }
 
 impl Clock {
-    /// The clock of a freshly instantiated instance of `kind`.
-    pub fn fresh(kind: Kind) -> Clock {
+    /// The clock of a freshly instantiated instance of `kind` and `version`.
+    pub fn fresh(kind: Kind, version: Version) -> Clock {
         Clock {
             kind,
+            version,
             phase: Phase::Instantiated,
             start_time: 0.0,
             stop_time: None,
@@ -177,10 +180,16 @@ impl Clock {
                 self.time_magnitude_sum
             ));
         }
-        if self.terminated || self.phase == Phase::Fatal || !self.phase.belongs_to(self.kind) {
+        let lacking =
+            self.version == Version::Fmi3 && matches!(self.phase, Phase::Error | Phase::StepFailed);
+        if self.terminated
+            || self.phase == Phase::Fatal
+            || lacking
+            || !self.phase.belongs_to(self.kind)
+        {
             return Err(format!(
                 "phase {} of a {} instance cannot be restored",
-                self.phase.name(),
+                self.phase.name(self.version),
                 self.kind.name()
             ));
         }
@@ -197,7 +206,7 @@ mod tests {
 
     #[test]
     fn ten_million_steps_of_a_millisecond_do_not_drift() {
-        let mut clock = Clock::fresh(Kind::CoSimulation);
+        let mut clock = Clock::fresh(Kind::CoSimulation, Version::Fmi2);
         for _ in 0..10_000_000 {
             clock.advance(1e-3);
         }
@@ -212,7 +221,7 @@ mod tests {
 
     #[test]
     fn a_step_past_stop_time_by_more_than_rounding_is_refused() {
-        let mut clock = Clock::fresh(Kind::CoSimulation);
+        let mut clock = Clock::fresh(Kind::CoSimulation, Version::Fmi2);
         clock.stop_time = Some(3.0);
         clock.restart(0.0);
         clock.advance(3.0 - 1e-3);

@@ -10,10 +10,10 @@ use std::marker::PhantomData;
 
 use compressor_physics::blocks::{ExplicitBlock, Interface, Role};
 
-use crate::fmi2::clock::Clock;
-use crate::fmi2::engine::values::{check_parameter_changes, Values};
-use crate::fmi2::engine::{name_of, Engine, EventInfo};
-use crate::fmi2::machine::Kind;
+use crate::generic::clock::Clock;
+use crate::generic::engine::values::{check_parameter_changes, Values};
+use crate::generic::engine::{name_of, Engine, EventInfo};
+use crate::generic::machine::Kind;
 
 /// An explicit engine's part of an FMU state.
 #[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]

@@ -9,7 +9,7 @@
 //! * [`explicit::ExplicitEngine`] serves every [`ExplicitBlock`] (closed
 //!   forms of time with switching times as time events).
 //!
-//! [`Engine`] is what the generic [`crate::fmi2::instance::Instance`] asks
+//! [`Engine`] is what the generic [`crate::generic::instance::Instance`] asks
 //! of either; [`values`] holds the parameters, settings and inputs both keep.
 //!
 //! [`LinearBlock`]: compressor_physics::blocks::LinearBlock
@@ -24,8 +24,8 @@ use std::fmt::Debug;
 
 use compressor_physics::blocks::{Interface, Role};
 
-use crate::fmi2::clock::Clock;
-use crate::fmi2::machine::Kind;
+use crate::generic::clock::Clock;
+use crate::generic::machine::Kind;
 
 /// What Model Exchange's `fmi2NewDiscreteStates` reports.
 #[derive(Clone, Copy, Debug, PartialEq)]
