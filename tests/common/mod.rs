@@ -11,7 +11,6 @@
 pub mod importer;
 pub mod names;
 
-use std::f64::consts::TAU;
 use std::path::{Path, PathBuf};
 use std::sync::{Mutex, OnceLock};
 
@@ -22,6 +21,7 @@ use compressor_suspension::export::{Entry, MODELS as REGISTRY};
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{Common, InstanceCS};
 use fmi::fmi3::import::Fmi3Import;
+use suspension_master::package::cross_check::{signal, signal_amplitude};
 use suspension_master::package::{build_model_fmu, Version};
 
 /// One model of the registry with its packaged FMU.
@@ -82,20 +82,6 @@ pub fn model(identifier: &str) -> &'static Model {
         .iter()
         .find(|m| m.entry.identifier == identifier)
         .unwrap_or_else(|| panic!("the registry has no model {identifier}"))
-}
-
-/// Amplitude of the harmonic test signal for an input of `unit`: small
-/// against the models' static deflections (~mm, mrad) and loads (~50 N),
-/// so every model stays in its linear, well-conditioned range.
-fn test_amplitude(unit: &str) -> f64 {
-    match unit {
-        "m" => 2e-5,
-        "rad" => 2e-4,
-        "m/s" => 2e-3,
-        "rad/s" => 2e-2,
-        "N" => 2.0,
-        _ => 0.1,
-    }
 }
 
 impl Model {
@@ -206,9 +192,7 @@ impl Model {
         let values = names
             .iter()
             .enumerate()
-            .map(|(k, n)| {
-                test_amplitude(self.variable(n).unit) * (TAU * 37.0 * t + 0.7 * k as f64).sin()
-            })
+            .map(|(k, n)| signal(self.variable(n).unit, k, t))
             .collect();
         (names.iter().map(|n| self.vr(n)).collect(), values)
     }
@@ -220,7 +204,7 @@ impl Model {
             let sign = if k % 2 == 0 { 1.0 } else { -0.5 };
             inst.set_real(
                 &[self.vr(n)],
-                &[sign * test_amplitude(self.variable(n).unit)],
+                &[sign * signal_amplitude(self.variable(n).unit)],
             )
             .expect("a constant input is accepted");
         }

@@ -4,6 +4,7 @@
 //! deterministically (fixed order and timestamps: the same inputs give the
 //! same bytes).
 
+pub mod cross_check;
 mod docs;
 pub mod ssp;
 

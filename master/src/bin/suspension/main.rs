@@ -7,6 +7,7 @@ mod build_fmu;
 mod build_ssp;
 mod cosim;
 mod cosim_study;
+mod cross_check;
 mod files;
 mod inspect;
 mod modes;
@@ -45,8 +46,8 @@ const EXAMPLES: &str = r"EXAMPLES:
     version,
     about,
     long_about = "A hermetic refrigerator compressor on four helical springs, as a 6-DoF model, \
-an FMI 2.0 Co-Simulation FMU (fmu/CompressorSuspension.fmu) and this master, which drives any \
-FMI 2.0 Co-Simulation FMU through the fmi crate.\n\n\
+FMUs of it in FMI 2.0 and 3.0 (fmu/CompressorSuspension.fmu, fmu/fmi3/...) and this master, \
+which drives any FMI 2.0 Co-Simulation FMU through the fmi crate.\n\n\
 A bad value or file ends a command with one readable error line and a non-zero exit; a \
 mistake in the command-line syntax itself (an unknown option, a missing argument, an invalid \
 choice) shows clap's usage hint instead. No command writes over a file it reads. Results are \
@@ -63,7 +64,7 @@ enum Command {
     /// Modes, steady-state RMS, transmitted force, spring values and a run-up
     /// for one parameter set.
     Report(report::Args),
-    /// Build fmu/CompressorSuspension.fmu from the FMU library cargo built.
+    /// Build a model's FMU (FMI 2.0 or 3.0) from the FMU library cargo built.
     BuildFmu(build_fmu::Args),
     /// Build systems/refrigerator.ssp, the SSP package of drive, compressor and shell.
     BuildSsp(build_ssp::Args),
@@ -71,6 +72,8 @@ enum Command {
     Cosim(cosim::Args),
     /// The refrigerator system's co-simulation error against the exact solution, per scheme and step.
     CosimStudy(cosim_study::Args),
+    /// Write the FMI Cross-Check folders of every model, FMI version and interface.
+    CrossCheck(cross_check::Args),
     /// Model info, capabilities and the variables of an FMI 2.0 FMU.
     Inspect(inspect::Args),
     /// Simulate an FMI 2.0 Co-Simulation FMU and write its outputs as CSV.
@@ -134,6 +137,7 @@ fn main() -> ExitCode {
         Command::BuildSsp(args) => build_ssp::run(&args),
         Command::Cosim(args) => cosim::run(&args),
         Command::CosimStudy(args) => cosim_study::run(&args),
+        Command::CrossCheck(args) => cross_check::run(&args),
         Command::Inspect(args) => inspect::run(&args),
         Command::Simulate(args) => simulate::run(&args),
         Command::Sweep(args) => sweep::run(&args),
