@@ -163,6 +163,15 @@ fn the_fmi3_archive_holds_its_description_binary_terminals_and_documentation() {
         assert_eq!(three[2].1, model.entry.terminals.as_bytes());
         // One library serves both versions: the same bytes as the 2.0 archive's.
         assert_eq!(three[1].1, entries(model)[1].1, "{}", model.id());
+        // The page names its version and identity.
+        let html = String::from_utf8(three[3].1.clone()).unwrap();
+        assert!(
+            html.contains("FMI 3.0 FMU") && html.contains(model.entry.instantiation_token),
+            "{}: the 3.0 page does not say it is FMI 3.0",
+            model.id()
+        );
+        let html2 = String::from_utf8(entries(model)[2].1.clone()).unwrap();
+        assert!(html2.contains("FMI 2.0 FMU") && html2.contains(model.entry.guid));
     }
 }
 

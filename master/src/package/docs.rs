@@ -1,7 +1,7 @@
-//! `documentation/index.html` of each model's FMU: the model's own page
+//! `documentation/index.html` of each model's FMU (either version): the model's own page
 //! text around the rows generated from its variable table.
 
-use compressor_suspension::export::{Entry, ValueType};
+use compressor_suspension::export::{Entry, ValueType, Version};
 
 use crate::MasterError;
 
@@ -40,15 +40,39 @@ fn variable_rows(model: &Entry) -> String {
 }
 
 /// The page of `model`.
-pub fn index_html(model: &Entry) -> Result<String, MasterError> {
-    match model.identifier {
-        "CompressorSuspension" => Ok(compressor_suspension(model)),
-        "CompressorShell" => Ok(compressor_shell(model)),
-        "CompressorInShell" => Ok(compressor_in_shell(model)),
-        "CompressorDrive" => Ok(compressor_drive(model)),
-        other => Err(MasterError::Experiment(format!(
-            "no documentation page is written for model {other}"
-        ))),
+pub fn index_html(model: &Entry, version: Version) -> Result<String, MasterError> {
+    let page = match model.identifier {
+        "CompressorSuspension" => compressor_suspension(model),
+        "CompressorShell" => compressor_shell(model),
+        "CompressorInShell" => compressor_in_shell(model),
+        "CompressorDrive" => compressor_drive(model),
+        other => {
+            return Err(MasterError::Experiment(format!(
+                "no documentation page is written for model {other}"
+            )))
+        }
+    };
+    Ok(page.replacen(VERSION_MARK, &version_note(model, version), 1))
+}
+
+/// Where [`page`] puts the line that names the FMI version.
+const VERSION_MARK: &str = "<!-- version -->";
+
+/// The page's line on the FMI version of the archive it is in.
+fn version_note(model: &Entry, version: Version) -> String {
+    match version {
+        Version::Fmi2 => format!(
+            "<p>FMI 2.0 FMU (Model Exchange and Co-Simulation), GUID <code>{}</code>.</p>",
+            model.guid
+        ),
+        Version::Fmi3 => format!(
+            "<p>FMI 3.0 FMU (Model Exchange and Co-Simulation), instantiation token \
+             <code>{}</code>: the same variables, value references and results as the \
+             model's FMI 2.0 FMU, with FMI 3.0's functions (<code>fmi3...</code>). FMI 3.0 \
+             has no input derivatives: in Co-Simulation an input holds over a step. The \
+             mechanical ports are terminals (<code>terminalsAndIcons/terminalsAndIcons.xml</code>).</p>",
+            model.instantiation_token
+        ),
     }
 }
 
@@ -61,7 +85,7 @@ fn page(model: &Entry, title: &str, body: &str) -> String {
 <style>body{{font-family:sans-serif;max-width:70em;margin:2em auto}}table{{border-collapse:collapse}}td,th{{border:1px solid #ccc;padding:2px 6px;font-size:90%}}</style></head>
 <body>
 <h1>{id}: {title}</h1>
-<p>FMI 2.0 Co-Simulation FMU, GUID <code>{guid}</code>.</p>
+{mark}
 {body}
 <h2>Variables</h2>
 <table>
@@ -70,7 +94,7 @@ fn page(model: &Entry, title: &str, body: &str) -> String {
 </body></html>
 "#,
         id = model.identifier,
-        guid = model.guid,
+        mark = VERSION_MARK,
         rows = variable_rows(model)
     )
 }

@@ -71,7 +71,7 @@ pub fn archive_version(
     binary: &[u8],
     version: Version,
 ) -> Result<Vec<u8>, MasterError> {
-    let html = docs::index_html(model)?;
+    let html = docs::index_html(model, version)?;
     match version {
         Version::Fmi2 => archive_parts(model.identifier, model.description, binary, Some(&html)),
         Version::Fmi3 => {
