@@ -13,13 +13,16 @@
 //!   outputs through (regular files, bounded archives, whole XML documents,
 //!   outputs never over inputs, printable names);
 //! * [`optimize`]: the spring GA evaluated through the pool, with the library
-//!   or through an FMU; [`package`]: builds the FMU archive.
+//!   or through an FMU; [`package`]: builds the FMU archive;
+//! * [`calibrate`]: the model fitted to bench records, with confidence
+//!   intervals and what the records cannot determine.
 //!
 //! Nothing here is linked into the FMU library.
 
 #![deny(unsafe_code)]
 #![warn(missing_docs)]
 
+pub mod calibrate;
 pub mod cosim;
 pub mod designs;
 pub mod error;

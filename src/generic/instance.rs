@@ -1,11 +1,15 @@
-//! One FMU instance of any block in safe Rust, for either interface: the
-//! state machines, value references, all-or-nothing set, time, logging, FMU
-//! states, Model Exchange's calls and directional derivatives. The
-//! dynamics are the [`Engine`]'s; the C shims in `ffi` only translate
-//! pointers and reach an instance through the object-safe [`Fmu`] trait.
+//! One FMU instance of any block in safe Rust, for either interface and
+//! either FMI version: the state machines, value references, all-or-nothing
+//! set, time, logging, FMU states, Model Exchange's calls, directional and
+//! adjoint derivatives. The dynamics are the [`Engine`]'s; the C shims in
+//! `ffi` only translate pointers and reach an instance through the
+//! object-safe [`Fmu`] trait. The trait's methods are named after FMI 2.0's
+//! functions; each names the function of the instance's version in its
+//! messages.
 //!
 //! A refused call (illegal sequence, unknown value reference, bad value)
-//! changes nothing and returns an error; the instance stays in its phase.
+//! changes nothing and returns an error; the instance stays in its phase
+//! (in FMI 3.0 the call wrapper then moves it to Terminated, [`Fmu::refused`]).
 
 use compressor_physics::blocks::table::LOG_CATEGORIES;
 use compressor_physics::blocks::{Causality, Role, ValueType, Variability, Variable};

@@ -30,7 +30,7 @@ impl Version {
     }
 }
 
-/// Which FMI 2.0 interface an instance serves.
+/// Which interface an instance serves.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub enum Kind {
     /// Model Exchange: the importer integrates the states.
@@ -311,6 +311,34 @@ mod tests {
         assert!(!Call::DoStep.is_allowed_in(Version::Fmi2, Phase::InitializationMode));
         assert!(!Call::SetupExperiment.is_allowed_in(Version::Fmi2, Phase::InitializationMode));
         assert!(Call::Reset.is_allowed_in(Version::Fmi2, Phase::Error));
+    }
+
+    #[test]
+    fn fmi3_masks_name_no_phase_fmi3_lacks_and_drop_the_calls_it_lacks() {
+        let calls = [
+            Call::SetDebugLogging,
+            Call::Reset,
+            Call::SaveState,
+            Call::RestoreState,
+            Call::GetValues,
+            Call::GetOutputDerivatives,
+            Call::Terminate,
+            Call::GetNominals,
+        ];
+        for call in calls {
+            for phase in [Phase::Error, Phase::StepFailed, Phase::Fatal] {
+                assert!(
+                    !call.is_allowed_in(Version::Fmi3, phase),
+                    "{call:?} in {phase:?}"
+                );
+            }
+        }
+        for call in [Call::SetInputDerivatives, Call::CancelStep, Call::GetStatus] {
+            assert_eq!(call.allowed(Version::Fmi3), 0, "{call:?}");
+        }
+        // Values are readable from Instantiated on in 3.0, not in 2.0.
+        assert!(Call::GetValues.is_allowed_in(Version::Fmi3, Phase::Instantiated));
+        assert!(!Call::GetValues.is_allowed_in(Version::Fmi2, Phase::Instantiated));
     }
 
     #[test]

@@ -5,6 +5,7 @@
 
 mod build_fmu;
 mod build_ssp;
+mod calibrate;
 mod cosim;
 mod cosim_study;
 mod cross_check;
@@ -68,6 +69,8 @@ enum Command {
     BuildFmu(build_fmu::Args),
     /// Build systems/refrigerator.ssp, the SSP package of drive, compressor and shell.
     BuildSsp(build_ssp::Args),
+    /// Fit parameters to bench records, with intervals and what the records cannot determine.
+    Calibrate(calibrate::Args),
     /// Co-simulate an SSP system of FMUs (Jacobi or Gauss-Seidel) and write CSV.
     Cosim(cosim::Args),
     /// The refrigerator system's co-simulation error against the exact solution, per scheme and step.
@@ -135,6 +138,7 @@ fn main() -> ExitCode {
         Command::Report(args) => report::run(&args),
         Command::BuildFmu(args) => build_fmu::run(&args),
         Command::BuildSsp(args) => build_ssp::run(&args),
+        Command::Calibrate(args) => calibrate::run(&args),
         Command::Cosim(args) => cosim::run(&args),
         Command::CosimStudy(args) => cosim_study::run(&args),
         Command::CrossCheck(args) => cross_check::run(&args),
