@@ -144,6 +144,7 @@ pub fn read(
     };
     let width = cells.len();
     let mut times = Vec::new();
+    let mut line_of = Vec::new();
     let mut axes: [Vec<f64>; 3] = Default::default();
     let mut numbers = Vec::with_capacity(width);
     for (index, line) in lines {
@@ -194,10 +195,10 @@ pub fn read(
             continue;
         }
         times.push(t);
-        for axis in 0..3 {
-            axes[axis].push(numbers[columns[axis]] * unit.scale());
+        line_of.push(number);
+        for (axis, column) in axes.iter_mut().zip(columns) {
+            axis.push(numbers[column] * unit.scale());
         }
-        let _ = number;
     }
     if times.len() < 2 {
         return Err(MasterError::input(
@@ -209,14 +210,11 @@ pub fn read(
     let n = times.len();
     let dt = (times[n - 1] - times[0]) / (n - 1) as f64;
     if let Some(k) = (0..n).find(|k| (times[*k] - (times[0] + *k as f64 * dt)).abs() > 0.01 * dt) {
-        return Err(MasterError::input(
-            path,
+        return Err(refuse(
+            line_of[k],
             format!(
-                "the sampling is not uniform: sample {} at {} s is off the {} s grid from {} s",
-                k + 1,
-                times[k],
-                dt,
-                times[0]
+                "the sampling is not uniform: time {} s is off the {dt} s grid from {} s",
+                times[k], times[0]
             ),
         ));
     }
@@ -284,7 +282,7 @@ mod tests {
             (
                 "time,ax,ay,az\n0,1,2,3\n0.001,1,2,3\n0.0025,1,2,3\n0.003,1,2,3\n",
                 Some(Unit::G),
-                "not uniform: sample 3",
+                "line 4: the sampling is not uniform",
             ),
         ];
         for (text, unit, expected) in cases {
