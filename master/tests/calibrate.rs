@@ -98,9 +98,12 @@ fn fitted() -> Vec<Param> {
 }
 
 #[test]
-fn over_fifty_seeds_the_95_percent_intervals_cover_the_truth() {
+fn over_fifty_seeds_the_95_percent_intervals_cover_the_truth_and_the_unseen_is_flagged() {
     let truth = truth();
     let clean = clean(5000.0);
+    // body.Izz besides: the crank force never turns the body about z, so
+    // no record of the sensor determines it, and every fit must say so.
+    let fitted: Vec<Param> = fitted().into_iter().chain([Param::BodyIzz]).collect();
     let mut covered = [0usize; 3];
     let seeds = 50;
     for seed in 0..seeds {
@@ -116,13 +119,13 @@ fn over_fifty_seeds_the_95_percent_intervals_cover_the_truth() {
                 h.frequency
             );
         }
-        let c = calibrate::calibrate(&start(), &fitted(), &records).unwrap();
-        assert!(
-            c.undetermined.is_empty(),
-            "seed {seed}: {:?}",
-            c.undetermined
+        let c = calibrate::calibrate(&start(), &fitted, &records).unwrap();
+        assert_eq!(c.undetermined.len(), 1, "seed {seed}: {:?}", c.undetermined);
+        assert_eq!(
+            c.undetermined[0].combination[0].0, "body.Izz",
+            "seed {seed}"
         );
-        for (k, e) in c.estimates.iter().enumerate() {
+        for (k, e) in c.estimates.iter().take(CHANGES.len()).enumerate() {
             let value = truth[CHANGES[k].0];
             if e.interval.0 <= value && value <= e.interval.1 {
                 covered[k] += 1;
@@ -331,6 +334,23 @@ fn the_command_writes_a_preset_that_report_accepts_as_it_is() {
     assert!(
         text.contains("# estimates") && text.contains("rec0.csv"),
         "{text}"
+    );
+    // The comments give the values as the --set arguments of an FMU run.
+    let sets = text
+        .lines()
+        .find_map(|l| l.strip_prefix("# the same values on an FMU run: "))
+        .expect("a --set line");
+    let mut simulate = Command::new(suspension());
+    simulate
+        .arg("simulate")
+        .arg(common::fmu())
+        .args(["--stop", "0.01", "-o", "/dev/null"]);
+    simulate.args(sets.split_whitespace());
+    let done = simulate.output().unwrap();
+    assert!(
+        done.status.success(),
+        "{}",
+        String::from_utf8_lossy(&done.stderr)
     );
     let report = Command::new(suspension())
         .args(["report", "--json", "--preset"])

@@ -195,5 +195,14 @@ pub fn preset_toml(outcome: &Outcome) -> String {
     if let Some(w) = warning(c) {
         comment.push_str(&format!("\n# warning: {w}"));
     }
+    let sets: Vec<String> = c
+        .estimates
+        .iter()
+        .map(|e| format!("--set {}={:e}", e.name, e.value))
+        .collect();
+    comment.push_str(&format!(
+        "\n# the same values on an FMU run: {}",
+        sets.join(" ")
+    ));
     compressor_physics::model::presets::to_toml(&c.parameters, &comment)
 }
