@@ -4,6 +4,11 @@
 
 use crate::generic::machine::{Kind, Phase, Version};
 
+/// The longest communication step any model takes [s] (about 32 years):
+/// longer ones are refused before any arithmetic, which for a step of 1e35 s
+/// would never end (the matrix exponential) and for 1e308 s overflow the time.
+pub const MAX_STEP: f64 = 1e9;
+
 /// The refusal of a saved state from before initialisation that holds a run
 /// (time moved, or a model's integrals or motion not at their start).
 pub const BEFORE_INITIALISATION: &str = "a state before initialisation holds a run";
@@ -103,7 +108,12 @@ impl Clock {
             Some(stop) => self.time + h <= stop + 1e3 * f64::EPSILON * stop.abs().max(1.0),
             None => true,
         };
-        if h > 0.0 && h.is_finite() && (t - self.time).abs() <= self.tolerance(t) && ends_in_time {
+        if h > 0.0
+            && h <= MAX_STEP
+            && t.is_finite()
+            && (t - self.time).abs() <= self.tolerance(t)
+            && ends_in_time
+        {
             return Ok(());
         }
         Err(self.step_refusal(function, t, h))
@@ -113,8 +123,10 @@ impl Clock {
     #[cold]
     #[inline(never)]
     fn step_refusal(&self, function: &str, t: f64, h: f64) -> String {
-        if !(h > 0.0 && h.is_finite()) {
-            return format!("{function}: communicationStepSize = {h} must be positive and finite");
+        if !(h > 0.0 && h <= MAX_STEP) {
+            return format!(
+                "{function}: communicationStepSize = {h} must be positive and at most {MAX_STEP:e} s"
+            );
         }
         let now = self.time;
         let tolerance = self.tolerance(t);
@@ -217,6 +229,20 @@ mod tests {
             clock.time
         );
         assert!(clock.check_step("fmi2DoStep", 1e4, 1e-3).is_ok());
+    }
+
+    #[test]
+    fn an_endless_step_and_an_infinite_communication_point_are_refused() {
+        let clock = Clock::fresh(Kind::CoSimulation, Version::Fmi3);
+        for h in [1e35, 1e50, 1e308, f64::INFINITY] {
+            let err = clock.check_step("fmi3DoStep", 0.0, h).unwrap_err();
+            assert!(err.contains("at most 1e9 s"), "{err}");
+        }
+        for t in [f64::INFINITY, f64::NEG_INFINITY, f64::NAN] {
+            let err = clock.check_step("fmi3DoStep", t, 1e-3).unwrap_err();
+            assert!(err.contains("does not match the FMU's time"), "{err}");
+        }
+        assert!(clock.check_step("fmi3DoStep", 0.0, MAX_STEP).is_ok());
     }
 
     #[test]

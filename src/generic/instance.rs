@@ -90,6 +90,7 @@ fn type_name(value_type: ValueType, version: Version) -> &'static str {
     match (value_type, version) {
         (ValueType::Real, Version::Fmi3) => "Float64",
         (ValueType::Integer, Version::Fmi3) => "Int32",
+        (ValueType::Enumeration(_), Version::Fmi3) => "Enumeration (use fmi3GetInt64/fmi3SetInt64)",
         _ => value_type.name(),
     }
 }

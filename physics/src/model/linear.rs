@@ -97,6 +97,11 @@ pub const MAX_ORDER: u32 = 2;
 /// or two, so 32 keep them within 1e-14 of exact.
 const ROTATIONS: u32 = 32;
 
+/// A step's crank turn [rad] beyond which its sine and cosine come from the
+/// wrapped angle rather than a rotation: where the turn's ulp (5.7e-14 rad
+/// at 256 rad) would begin to part angle and rotation.
+const LONG_TURN: f64 = 256.0;
+
 /// How many step lengths keep their transition matrices.
 const PROPAGATOR_CACHE: usize = 4;
 
@@ -503,14 +508,19 @@ where
         Ok(())
     }
 
-    /// The sine and cosine of `next`, the angle `start + turn` wrapped: the
+    /// The sine and cosine of `next`, the angle `start + turn` wrapped (from
+    /// `next` itself for a turn beyond [`LONG_TURN`]): the
     /// start's (when they are the cached ones) rotated by `turn`, exact ones
     /// every [`ROTATIONS`] steps, so that the rotations' rounding never
     /// gathers beyond a few dozen ulps.
     #[inline]
     fn sin_cos_after(&mut self, start: f64, turn: f64, next: f64) -> (f64, f64) {
         let (cached, s0, c0) = self.trig.get();
-        if cached != start || self.rotated >= ROTATIONS {
+        // A long step's wrapped angle is off by the rounding of `turn` (an
+        // ulp of 3.6e-12 rad at 3e4 rad): its sine and cosine are then taken
+        // from the wrapped angle itself, so that the three stay consistent
+        // (an FMU state checks them to 1e-12).
+        if cached != start || self.rotated >= ROTATIONS || turn.abs() > LONG_TURN {
             self.rotated = 0;
             return next.sin_cos();
         }

@@ -588,8 +588,8 @@ pub unsafe extern "C" fn fmi3GetInt64(
 }
 const _: fmi3GetInt64TYPE = Some(fmi3GetInt64);
 
-/// Enumerations; a value beyond ±2^53 cannot be an item and is refused as
-/// out of range, not rounded.
+/// Enumerations; a value beyond 2^53 in size can be no item and is refused
+/// with the value given (it would not convert to f64 exactly).
 ///
 /// # Safety
 /// `valueReferences` and `values` hold `nValueReferences` elements.
@@ -601,25 +601,31 @@ pub unsafe extern "C" fn fmi3SetInt64(
     values: *const fmi3Int64,
     nValues: usize,
 ) -> fmi3Status {
-    set_values(
-        instance,
-        "fmi3SetInt64",
-        CallKind::Int64,
-        valueReferences,
-        nValueReferences,
-        values,
-        nValues,
-        // Items are small: a value that does not convert exactly becomes
-        // one that the range check names (never a rounded item).
-        |v| {
-            let x = v as f64;
-            if x as i64 == v {
-                x
-            } else {
-                f64::INFINITY.copysign(x)
-            }
-        },
-    )
+    let function = "fmi3SetInt64";
+    call(instance, function, |inst| {
+        let n = nValueReferences;
+        check_count(
+            function,
+            "nValueReferences",
+            n,
+            inst.variable_count(),
+            "variables",
+        )?;
+        check_scalars(function, n, nValues)?;
+        // SAFETY: valueReferences and values hold n elements per the FMI contract.
+        let (vrs, given) = unsafe { (input(valueReferences, n)?, input(values, n)?) };
+        if let Some((vr, v)) = vrs
+            .iter()
+            .zip(given)
+            .find(|(_, v)| v.unsigned_abs() > 1 << 53)
+        {
+            return Err(error(format!(
+                "{function}: {v} for value reference {vr} is no enumeration item of this FMU \
+                 (every item is an integer of size at most 2^53)"
+            )));
+        }
+        inst.set(function, CallKind::Int64, vrs, &|k| given[k] as f64)
+    })
 }
 const _: fmi3SetInt64TYPE = Some(fmi3SetInt64);
 

@@ -901,6 +901,54 @@ fn states_restore_across_instances_but_never_across_versions() {
 }
 
 #[test]
+fn long_steps_end_promptly_or_are_refused_and_their_states_restore() {
+    let (mut flag, mut last) = (false, 0.0);
+    for h in [1e50, 1e308, f64::INFINITY] {
+        let name = format!("long-{h}");
+        let c = started(&name, Kind::CoSimulation);
+        let (a, b, d) = (
+            &mut flag as *mut bool,
+            &mut flag as *mut bool,
+            &mut flag as *mut bool,
+        );
+        // SAFETY: live instance and locals.
+        let status = unsafe { fmi3DoStep(c, 0.0, h, false, a, b, d, &mut last) };
+        assert_eq!(status, fmi3Status_fmi3Error, "{h}");
+        assert!(
+            messages_of(&name)
+                .iter()
+                .any(|m| m.contains("at most 1e9 s")),
+            "{h}"
+        );
+        // SAFETY: c is live and freed once.
+        unsafe { fmi3FreeInstance(c) };
+    }
+    // Steps that turn the crank by thousands of radians: the state taken
+    // after them restores (its angle, sine and cosine agree).
+    for h in [39.6459976730408, 82.0, 100.0, 200.0, 1e6] {
+        let c = started("long-state", Kind::CoSimulation);
+        let mut state: fmi3FMUState = ptr::null_mut();
+        let (a, b, d) = (
+            &mut flag as *mut bool,
+            &mut flag as *mut bool,
+            &mut flag as *mut bool,
+        );
+        // SAFETY: live instance and locals.
+        unsafe {
+            assert_eq!(
+                fmi3DoStep(c, 0.0, h, false, a, b, d, &mut last),
+                fmi3Status_fmi3OK,
+                "{h}"
+            );
+            assert_eq!(fmi3GetFMUState(c, &mut state), fmi3Status_fmi3OK, "{h}");
+            assert_eq!(fmi3SetFMUState(c, state), fmi3Status_fmi3OK, "{h}");
+            fmi3FreeFMUState(c, &mut state);
+            fmi3FreeInstance(c);
+        }
+    }
+}
+
+#[test]
 fn eight_threads_of_instances_give_the_results_of_one() {
     let one = {
         let c = started("thread-reference", Kind::CoSimulation);
